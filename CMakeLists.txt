@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(settle VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SETTLE_CUDA "Build the CUDA backend when nvcc is found" ON)
+option(SETTLE_TESTS "Build the tests" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(assimp REQUIRED)
+find_package(meshoptimizer REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 QUIET)
+find_package(spdlog REQUIRED)
+find_package(fcl REQUIRED)
+
+add_subdirectory(planner)
+add_subdirectory(cuda)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(SETTLE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

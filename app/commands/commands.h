@@ -1,0 +1,12 @@
+#pragma once
+// Each subcommand registers itself on the root CLI11 app; one file per command.
+#include <CLI/CLI.hpp>
+
+namespace settle::app {
+
+void addMeshCommand(CLI::App& root);
+void addQueryCommand(CLI::App& root);
+void addBenchCommand(CLI::App& root);
+void addSnapshotCommand(CLI::App& root);
+
+}  // namespace settle::app

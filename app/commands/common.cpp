@@ -1,0 +1,70 @@
+#include "commands/common.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "settle/error.h"
+
+namespace settle::app {
+namespace {
+
+std::vector<double> parseNumbers(const std::string& text, const std::string& option, size_t count) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw Error(option + ": '" + item + "' is not a finite number");
+    values.push_back(v);
+  }
+  if (values.size() != count)
+    throw Error(option + ": expected " + std::to_string(count) + " comma-separated numbers, got " +
+                std::to_string(values.size()));
+  return values;
+}
+
+}  // namespace
+
+Vec3 parseVec3(const std::string& text, const std::string& option) {
+  const auto v = parseNumbers(text, option, 3);
+  return {v[0], v[1], v[2]};
+}
+
+Pose parsePose(const std::string& text, const std::string& option) {
+  const auto v = parseNumbers(text, option, 16);
+  Eigen::Matrix4d m;
+  for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = v[i];
+  const Mat3 r = m.topLeftCorner<3, 3>();
+  if ((r.transpose() * r - Mat3::Identity()).norm() > 1e-6 || r.determinant() < 0)
+    throw Error(option + ": the 3x3 block is not a rotation");
+  if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) throw Error(option + ": the last row must be 0,0,0,1");
+  Pose pose = Pose::Identity();
+  // Re-orthonormalise so small rounding in the text does not make an improper rotation.
+  Eigen::JacobiSVD<Mat3> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  pose.linear() = svd.matrixU() * svd.matrixV().transpose();
+  pose.translation() = m.topRightCorner<3, 1>();
+  return pose;
+}
+
+nlohmann::json toJson(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+nlohmann::json toJson(const Contact& c) {
+  return {{"point", toJson(c.point)}, {"normal", toJson(c.normal)}, {"kind", std::string(contactKindName(c.kind))}};
+}
+
+nlohmann::json toJson(const Contacts& contacts) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Contact& c : contacts) out.push_back(toJson(c));
+  return out;
+}
+
+}  // namespace settle::app

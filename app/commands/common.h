@@ -1,0 +1,21 @@
+#pragma once
+// Parsing and printing shared by the commands.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "settle/contact.h"
+#include "settle/types.h"
+
+namespace settle::app {
+
+/// "x,y,z" -> vector; throws settle::Error naming the option.
+Vec3 parseVec3(const std::string& text, const std::string& option);
+/// 16 comma-separated numbers, row-major -> rigid pose; throws for a non-rigid or malformed matrix.
+Pose parsePose(const std::string& text, const std::string& option);
+
+nlohmann::json toJson(const Vec3& v);
+nlohmann::json toJson(const Contact& c);
+nlohmann::json toJson(const Contacts& contacts);
+
+}  // namespace settle::app

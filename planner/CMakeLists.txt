@@ -1,0 +1,21 @@
+# settle_core: geometry, kd-trees, base algorithms, planners. No GL, no ImGui, no CUDA runtime.
+add_library(settle_core
+  src/mesh.cpp
+  src/kdtree.cpp
+  src/cpu_backend.cpp
+  src/mesh_data.cpp
+  src/backend_common.cpp
+  src/shapes.cpp
+  src/simplify.cpp
+)
+target_include_directories(settle_core PUBLIC include)
+target_link_libraries(settle_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE meshoptimizer::meshoptimizer)
+target_compile_options(settle_core PRIVATE -Wall -Wextra)
+
+# settle_io: files in and out (meshes through assimp, JSON).
+add_library(settle_io
+  src/io/mesh_io.cpp
+  src/io/scene.cpp
+)
+target_link_libraries(settle_io PUBLIC settle_core PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
+target_compile_options(settle_io PRIVATE -Wall -Wextra)

@@ -1,0 +1,78 @@
+#pragma once
+// The batched base-algorithm interface the planners talk to. Meshes are registered once; queries name them by id.
+// Directions, axes and points are in world coordinates; poses map each mesh's own frame into the world.
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "settle/contact.h"
+#include "settle/mesh.h"
+
+namespace settle {
+
+using MeshId = uint32_t;
+
+/// Translate `moving` along unit `direction` until it first touches `fixed`, at most max_distance.
+struct TranslationQuery {
+  MeshId moving = 0, fixed = 0;
+  Pose moving_pose = Pose::Identity(), fixed_pose = Pose::Identity();
+  Vec3 direction{0, 0, -1};
+  double max_distance = std::numeric_limits<double>::infinity();
+};
+
+/// Rotate `moving` about the line through axis_point along unit axis (right hand) until it first touches `fixed`.
+struct RotationQuery {
+  MeshId moving = 0, fixed = 0;
+  Pose moving_pose = Pose::Identity(), fixed_pose = Pose::Identity();
+  Vec3 axis_point{0, 0, 0};
+  Vec3 axis{0, 0, 1};
+  double max_angle = 3.14159265358979323846;
+};
+
+/// All feature pairs within the backend's tolerance at the given poses.
+struct ContactQuery {
+  MeshId moving = 0, fixed = 0;
+  Pose moving_pose = Pose::Identity(), fixed_pose = Pose::Identity();
+};
+
+/// amount: the distance or angle to first contact; equals the query's maximum when hit is false.
+struct Motion {
+  double amount = 0;
+  bool hit = false;
+};
+
+struct BackendOptions {
+  /// Absolute contact tolerance in metres. Use defaultTolerance() for a scene-relative value.
+  double tolerance = 1e-5;
+  /// Worker threads for the CPU backend; 0 means all cores.
+  int threads = 0;
+};
+
+/// About 1e-5 of the larger bounding-box diagonal of the meshes involved.
+double defaultTolerance(const Mesh& a, const Mesh& b, double relative = 1e-5);
+
+class QueryBackend {
+ public:
+  virtual ~QueryBackend() = default;
+  virtual std::string name() const = 0;
+  /// Registers a mesh (uploads it, builds its search structures) and returns its id.
+  virtual MeshId addMesh(const Mesh& mesh) = 0;
+  virtual void translate(std::span<const TranslationQuery> queries, std::span<Motion> out) = 0;
+  virtual void rotate(std::span<const RotationQuery> queries, std::span<Motion> out) = 0;
+  virtual void contacts(std::span<const ContactQuery> queries, std::span<Contacts> out) = 0;
+  double tolerance() const { return options_.tolerance; }
+
+ protected:
+  explicit QueryBackend(BackendOptions options) : options_(options) {}
+  BackendOptions options_;
+};
+
+/// The kd-tree backend on the CPU (TBB over the batch).
+std::unique_ptr<QueryBackend> makeCpuBackend(BackendOptions options = {});
+/// The reference: every feature pair tested, no search structure. Slow; for tests and benchmarks.
+std::unique_ptr<QueryBackend> makeBruteForceBackend(BackendOptions options = {});
+
+}  // namespace settle

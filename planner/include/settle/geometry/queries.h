@@ -1,0 +1,237 @@
+#pragma once
+// The base algorithms for one query: first contact under a translation or a rotation, and the contact points.
+// Written once over a Search policy: KdSearch walks the kd-trees (the fast path), BruteSearch offers every primitive
+// (the reference). Both run the same primitives in the same order of ideas, so their answers agree exactly.
+//
+// Frames: m2f maps the moving mesh's frame into the fixed mesh's frame, f2m back. Features of the moving mesh are
+// tested in the fixed frame, fixed vertices against moving faces in the moving frame.
+#include "settle/geometry/mesh_view.h"
+
+namespace settle::geo {
+
+struct KdSearch {
+  template <class V>
+  SETTLE_HD static bool ray(const KdTreeView& t, uint32_t, V3<double> o, V3<double> d, double limit, V&& visit) {
+    return traverseRay(t, o, d, limit, visit);
+  }
+  template <class V>
+  SETTLE_HD static bool arc(const KdTreeView& t, uint32_t, const Circle<double>& c, double limit, V&& visit) {
+    return traverseArc(t, c, limit, visit);
+  }
+  template <class V>
+  SETTLE_HD static void box(const KdTreeView& t, uint32_t, const Box3<double>& b, V&& visit) {
+    queryBox(t, b, visit);
+  }
+};
+
+struct BruteSearch {
+  template <class V>
+  SETTLE_HD static bool ray(const KdTreeView&, uint32_t n, V3<double>, V3<double>, double limit, V&& visit) {
+    for (uint32_t i = 0; i < n; ++i) visit(&i, 1u, 0.0, limit);
+    return true;
+  }
+  template <class V>
+  SETTLE_HD static bool arc(const KdTreeView&, uint32_t n, const Circle<double>&, double limit, V&& visit) {
+    for (uint32_t i = 0; i < n; ++i) visit(&i, 1u, 0.0, limit);
+    return true;
+  }
+  template <class V>
+  SETTLE_HD static void box(const KdTreeView&, uint32_t n, const Box3<double>&, V&& visit) {
+    for (uint32_t i = 0; i < n; ++i) visit(&i, 1u);
+  }
+};
+
+/// Result of a first-contact search: the amount (distance or angle) and whether anything was hit before the limit.
+struct FirstContact {
+  double amount;
+  bool hit;
+};
+
+/// The moving mesh's box in the fixed frame.
+SETTLE_HD Box3<double> movingBoxInFixed(const MeshView& moving, const Rigid<double>& m2f) {
+  Box3<double> b{m2f.apply(boxCorner(moving.bounds, 0)), m2f.apply(boxCorner(moving.bounds, 0))};
+  for (int i = 1; i < 8; ++i) growBox(b, m2f.apply(boxCorner(moving.bounds, i)));
+  return b;
+}
+
+/// Translate the moving mesh along d (unit, world) until first contact; d_f and d_m are d in the fixed and moving
+/// frames.
+template <class Search>
+SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
+                                             const Rigid<double>& f2m, V3<double> d_f, V3<double> d_m, double limit,
+                                             double tol) {
+  double best = limit;
+  bool hit = false;
+  // Vertices of the moving mesh cast along d against the fixed triangles.
+  for (uint32_t i = 0; i < moving.vertex_count && best > 0.0; ++i) {
+    const V3<double> p = m2f.apply(moving.vertices[i]);
+    auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
+      for (uint32_t j = 0; j < count; ++j) {
+        const double s = translateVertexTriangle(p, d_f, fixed.tris[prims[j]], tol, best);
+        if (s >= 0.0 && (!hit || s < best)) best = s, hit = true;
+      }
+      return hit ? best : -1.0;
+    };
+    if (!Search::ray(fixed.tri_tree, fixed.tri_count, p, d_f, best, visit))
+      BruteSearch::ray(fixed.tri_tree, fixed.tri_count, p, d_f, best, visit);
+  }
+  // Vertices of the fixed mesh that the moving mesh can sweep over, cast backwards against the moving triangles.
+  if (best > 0.0) {
+    Box3<double> swept = movingBoxInFixed(moving, m2f);
+    const double reach = best < 1e300 ? best : 1e300;
+    growBox(swept, swept.lo + reach * d_f);
+    growBox(swept, swept.hi + reach * d_f);
+    const V3<double> back = -d_m;
+    Search::box(fixed.vertex_tree, fixed.vertex_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+      for (uint32_t j = 0; j < count && best > 0.0; ++j) {
+        const V3<double> q = f2m.apply(fixed.vertices[prims[j]]);
+        auto visit = [&](const uint32_t* tris, uint32_t n, double, double) {
+          for (uint32_t k = 0; k < n; ++k) {
+            const double s = translateVertexTriangle(q, back, moving.tris[tris[k]], tol, best);
+            if (s >= 0.0 && (!hit || s < best)) best = s, hit = true;
+          }
+          return hit ? best : -1.0;
+        };
+        if (!Search::ray(moving.tri_tree, moving.tri_count, q, back, best, visit))
+          BruteSearch::ray(moving.tri_tree, moving.tri_count, q, back, best, visit);
+      }
+    });
+  }
+  // Edge against edge: each moving feature edge's swept parallelogram, boxed, against the fixed feature edges.
+  for (uint32_t i = 0; i < moving.edge_count && best > 0.0; ++i) {
+    const EdgeSeg<double>& em = moving.edges[i];
+    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n)};
+    const double reach = best < 1e300 ? best : 1e300;
+    Box3<double> swept{e.p, e.p};
+    growBox(swept, e.q);
+    growBox(swept, e.p + reach * d_f);
+    growBox(swept, e.q + reach * d_f);
+    Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+      for (uint32_t j = 0; j < count; ++j) {
+        const double s = translateEdgeEdge(e, d_f, fixed.edges[prims[j]], tol, best);
+        if (s >= 0.0 && (!hit || s < best)) best = s, hit = true;
+      }
+    });
+  }
+  return {best, hit};
+}
+
+/// Rotate the moving mesh about the axis through c along a (unit) until first contact; c_f, a_f in the fixed frame,
+/// c_m, a_m in the moving frame.
+template <class Search>
+SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
+                                          const Rigid<double>& f2m, V3<double> c_f, V3<double> a_f, V3<double> c_m,
+                                          V3<double> a_m, double limit, double tol) {
+  double best = limit;
+  bool hit = false;
+  // Vertex circles of the moving mesh against the fixed triangles.
+  for (uint32_t i = 0; i < moving.vertex_count && best > 0.0; ++i) {
+    const V3<double> p = m2f.apply(moving.vertices[i]);
+    const Circle<double> circle = circleOf(p, c_f, a_f);
+    auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
+      for (uint32_t j = 0; j < count; ++j) {
+        const double ang = rotateVertexTriangle(p, c_f, a_f, fixed.tris[prims[j]], tol, best);
+        if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
+      }
+      return hit ? best : -1.0;
+    };
+    if (!Search::arc(fixed.tri_tree, fixed.tri_count, circle, best, visit))
+      BruteSearch::arc(fixed.tri_tree, fixed.tri_count, circle, best, visit);
+  }
+  // Fixed vertices in the region the moving box sweeps, on circles the other way round, against the moving triangles.
+  if (best > 0.0) {
+    const Box3<double> box_f = movingBoxInFixed(moving, m2f);
+    Box3<double> swept = arcBox(circleOf(boxCorner(box_f, 0), c_f, a_f), best);
+    for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_f, k), c_f, a_f), best));
+    const V3<double> back = -a_m;
+    Search::box(fixed.vertex_tree, fixed.vertex_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+      for (uint32_t j = 0; j < count && best > 0.0; ++j) {
+        const V3<double> q = f2m.apply(fixed.vertices[prims[j]]);
+        const Circle<double> circle = circleOf(q, c_m, back);
+        auto visit = [&](const uint32_t* tris, uint32_t n, double, double) {
+          for (uint32_t k = 0; k < n; ++k) {
+            const double ang = rotateVertexTriangle(q, c_m, back, moving.tris[tris[k]], tol, best);
+            if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
+          }
+          return hit ? best : -1.0;
+        };
+        if (!Search::arc(moving.tri_tree, moving.tri_count, circle, best, visit))
+          BruteSearch::arc(moving.tri_tree, moving.tri_count, circle, best, visit);
+      }
+    });
+  }
+  // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles.
+  for (uint32_t i = 0; i < moving.edge_count && best > 0.0; ++i) {
+    const EdgeSeg<double>& em = moving.edges[i];
+    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n)};
+    Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), best);
+    growBox(swept, arcBox(circleOf(e.q, c_f, a_f), best));
+    Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+      for (uint32_t j = 0; j < count; ++j) {
+        const double ang = rotateEdgeEdge(e, c_f, a_f, fixed.edges[prims[j]], tol, best);
+        if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
+      }
+    });
+  }
+  return {best, hit};
+}
+
+/// One contact found by contactPairs, in the fixed frame (kind: 0 vertex-face, 1 face-vertex, 2 edge-edge).
+struct RawContact {
+  V3<double> point, normal;
+  int kind;
+  uint32_t moving_feature, fixed_feature;
+};
+
+/// Every feature pair within tol: emit(RawContact) for each (a pair may come more than once from the kd-trees).
+template <class Search, class Emit>
+SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
+                            const Rigid<double>& f2m, double tol, Emit&& emit) {
+  const double tol2 = tol * tol;
+  for (uint32_t i = 0; i < moving.vertex_count; ++i) {
+    const V3<double> p = m2f.apply(moving.vertices[i]);
+    Search::box(fixed.tri_tree, fixed.tri_count, Box3<double>{p, p}, [&](const uint32_t* prims, uint32_t count) {
+      for (uint32_t j = 0; j < count; ++j) {
+        const Tri<double>& t = fixed.tris[prims[j]];
+        if (norm2(closestOnTriangle(p, t) - p) <= tol2) emit(RawContact{p, t.n, 0, i, prims[j]});
+      }
+    });
+  }
+  const Box3<double> box_f = inflated(movingBoxInFixed(moving, m2f), tol);
+  Search::box(fixed.vertex_tree, fixed.vertex_count, box_f, [&](const uint32_t* prims, uint32_t count) {
+    for (uint32_t j = 0; j < count; ++j) {
+      const V3<double> qf = fixed.vertices[prims[j]];
+      const V3<double> q = f2m.apply(qf);
+      Search::box(moving.tri_tree, moving.tri_count, Box3<double>{q, q}, [&](const uint32_t* tris, uint32_t n) {
+        for (uint32_t k = 0; k < n; ++k) {
+          const Tri<double>& t = moving.tris[tris[k]];
+          if (norm2(closestOnTriangle(q, t) - q) <= tol2) emit(RawContact{qf, -m2f.rotate(t.n), 1, tris[k], prims[j]});
+        }
+      });
+    }
+  });
+  for (uint32_t i = 0; i < moving.edge_count; ++i) {
+    const EdgeSeg<double>& em = moving.edges[i];
+    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n)};
+    Box3<double> box{e.p, e.p};
+    growBox(box, e.q);
+    Search::box(fixed.edge_tree, fixed.edge_count, inflated(box, tol), [&](const uint32_t* prims, uint32_t count) {
+      for (uint32_t j = 0; j < count; ++j) {
+        const EdgeSeg<double>& f = fixed.edges[prims[j]];
+        const V3<double> e1 = e.q - e.p, e2 = f.q - f.p;
+        const V3<double> n = cross(e1, e2);
+        const double l1 = norm(e1), l2 = norm(e2);
+        if (!(norm(n) > 1e-12 * l1 * l2)) continue;  // parallel: vertex contacts cover it
+        double s, t;
+        closestSegmentSegment(e.p, e.q, f.p, f.q, s, t);
+        // Ends of either edge are vertex contacts, reported as such.
+        if (s * l1 <= tol || (1.0 - s) * l1 <= tol || t * l2 <= tol || (1.0 - t) * l2 <= tol) continue;
+        const V3<double> x = e.p + s * e1, y = f.p + t * e2;
+        if (norm2(x - y) > tol2) continue;
+        emit(RawContact{0.5 * (x + y), edgeContactNormal(n, e, f, dot(x - y, n)), 2, i, prims[j]});
+      }
+    });
+  }
+}
+
+}  // namespace settle::geo

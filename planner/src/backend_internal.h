@@ -1,0 +1,31 @@
+#pragma once
+// Conversions between the Eigen host types and the plain geometry types, shared by the backends.
+#include <vector>
+
+#include "settle/backend.h"
+#include "settle/geometry/queries.h"
+
+namespace settle::detail {
+
+inline geo::V3<double> toV3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline Vec3 toVec3(const geo::V3<double>& v) { return {v.x, v.y, v.z}; }
+
+inline geo::Rigid<double> toRigid(const Pose& pose) {
+  geo::Rigid<double> r;
+  const Mat3 m = pose.linear();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.r[3 * i + j] = m(i, j);
+  r.t = toV3(pose.translation());
+  return r;
+}
+
+/// Contacts in world coordinates, sorted by kind and features, with those closer than tol to an earlier one merged
+/// (normals summed). raw is in the fixed mesh's frame.
+Contacts finishContacts(std::vector<geo::RawContact> raw, const Pose& fixed_pose, double tol);
+
+/// Throws settle::Error for a non-unit direction or axis, a negative limit, or non-finite input.
+void checkQuery(const TranslationQuery& q, size_t mesh_count);
+void checkQuery(const RotationQuery& q, size_t mesh_count);
+void checkQuery(const ContactQuery& q, size_t mesh_count);
+
+}  // namespace settle::detail

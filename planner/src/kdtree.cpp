@@ -1,0 +1,126 @@
+#include "settle/kdtree.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+namespace settle {
+namespace {
+
+using Box = geo::Box3<double>;
+
+double area(const Box& b) {
+  const double x = b.hi.x - b.lo.x, y = b.hi.y - b.lo.y, z = b.hi.z - b.lo.z;
+  return 2.0 * (x * y + y * z + z * x);
+}
+double lo(const Box& b, int k) { return b.lo[k]; }
+double hi(const Box& b, int k) { return b.hi[k]; }
+void setLo(Box& b, int k, double v) { (k == 0 ? b.lo.x : k == 1 ? b.lo.y : b.lo.z) = v; }
+void setHi(Box& b, int k, double v) { (k == 0 ? b.hi.x : k == 1 ? b.hi.y : b.hi.z) = v; }
+
+constexpr int kBins = 16;
+constexpr double kTraversalCost = 1.0;
+constexpr double kIntersectCost = 1.5;
+
+struct Builder {
+  std::span<const Box> boxes;
+  int leaf_size;
+  std::vector<geo::KdNode>& nodes;
+  std::vector<uint32_t>& slots;
+  int max_depth_seen = 0;
+
+  void build(std::vector<uint32_t>& ids, const Box& cell, int depth) {
+    max_depth_seen = std::max(max_depth_seen, depth);
+    const uint32_t self = static_cast<uint32_t>(nodes.size());
+    nodes.push_back({});
+    int axis = -1;
+    double split = 0;
+    if (static_cast<int>(ids.size()) > leaf_size && depth < geo::kMaxKdDepth) chooseSplit(ids, cell, axis, split);
+    if (axis < 0) {
+      nodes[self] = {0.0, -1, static_cast<uint32_t>(slots.size()), static_cast<uint32_t>(ids.size())};
+      slots.insert(slots.end(), ids.begin(), ids.end());
+      return;
+    }
+    std::vector<uint32_t> left, right;
+    for (uint32_t id : ids) {
+      if (lo(boxes[id], axis) <= split) left.push_back(id);
+      if (hi(boxes[id], axis) >= split) right.push_back(id);
+    }
+    ids.clear();
+    ids.shrink_to_fit();
+    Box lcell = cell, rcell = cell;
+    setHi(lcell, axis, split);
+    setLo(rcell, axis, split);
+    build(left, lcell, depth + 1);
+    const uint32_t right_index = static_cast<uint32_t>(nodes.size());
+    build(right, rcell, depth + 1);
+    nodes[self] = {split, axis, right_index, 0};
+  }
+
+  // Binned SAH over the cell; axis stays -1 when a leaf is cheaper.
+  void chooseSplit(const std::vector<uint32_t>& ids, const Box& cell, int& axis, double& split) const {
+    const double n = static_cast<double>(ids.size());
+    const double parent_area = area(cell);
+    double best_cost = kIntersectCost * n;
+    for (int k = 0; k < 3; ++k) {
+      const double a = lo(cell, k), b = hi(cell, k);
+      if (!(b > a)) continue;
+      std::array<int, kBins> starts{}, ends{};
+      for (uint32_t id : ids) {
+        const double l = (lo(boxes[id], k) - a) / (b - a) * kBins, h = (hi(boxes[id], k) - a) / (b - a) * kBins;
+        starts[std::clamp(static_cast<int>(l), 0, kBins - 1)]++;
+        ends[std::clamp(static_cast<int>(h), 0, kBins - 1)]++;
+      }
+      // Candidate plane i sits at the start of bin i; left holds boxes starting before it, right those ending after.
+      int left_count = 0, ended = 0;
+      for (int i = 1; i < kBins; ++i) {
+        left_count += starts[i - 1];
+        ended += ends[i - 1];
+        const int right_count = static_cast<int>(ids.size()) - ended;
+        const double s = a + (b - a) * i / kBins;
+        Box lb = cell, rb = cell;
+        setHi(lb, k, s);
+        setLo(rb, k, s);
+        const double cost = kTraversalCost + kIntersectCost * (area(lb) * left_count + area(rb) * right_count) / parent_area;
+        if (cost < best_cost && left_count < n && right_count < n) {
+          best_cost = cost;
+          axis = k;
+          split = s;
+        }
+      }
+    }
+  }
+};
+
+}  // namespace
+
+KdTree KdTree::build(std::span<const geo::Box3<double>> boxes, double inflate, int leaf_size) {
+  KdTree tree;
+  tree.prim_count_ = static_cast<uint32_t>(boxes.size());
+  if (boxes.empty()) return tree;
+  std::vector<Box> grown(boxes.size());
+  Box bounds = geo::inflated(boxes[0], inflate);
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    grown[i] = geo::inflated(boxes[i], inflate);
+    geo::growBox(bounds, grown[i]);
+  }
+  std::vector<uint32_t> ids(boxes.size());
+  for (uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
+  Builder builder{grown, leaf_size, tree.nodes_, tree.prims_};
+  builder.build(ids, bounds, 0);
+  tree.bounds_ = bounds;
+  tree.depth_ = builder.max_depth_seen;
+  return tree;
+}
+
+geo::KdTreeView KdTree::view() const {
+  geo::KdTreeView v;
+  v.nodes = nodes_.data();
+  v.prims = prims_.data();
+  v.bounds = bounds_;
+  v.node_count = static_cast<uint32_t>(nodes_.size());
+  v.prim_count = prim_count_;
+  return v;
+}
+
+}  // namespace settle

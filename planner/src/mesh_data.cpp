@@ -1,0 +1,58 @@
+#include "settle/mesh_data.h"
+
+namespace settle {
+namespace {
+
+geo::V3<double> toV3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+geo::Box3<double> boxOf(std::initializer_list<geo::V3<double>> points) {
+  geo::Box3<double> b{*points.begin(), *points.begin()};
+  for (const auto& p : points) geo::growBox(b, p);
+  return b;
+}
+
+}  // namespace
+
+MeshData::MeshData(const Mesh& mesh, double tolerance) {
+  vertices_.reserve(mesh.vertices.size());
+  for (const Vec3& v : mesh.vertices) vertices_.push_back(toV3(v));
+  tris_.reserve(mesh.triangles.size());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    tris_.push_back({vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], toV3(mesh.face_normals[f])});
+  }
+  for (size_t e = 0; e < mesh.edges.size(); ++e) {
+    const MeshEdge& edge = mesh.edges[e];
+    if (!edge.feature) continue;
+    Vec3 n = Vec3::Zero();
+    for (int32_t f : edge.face)
+      if (f >= 0) n += mesh.face_normals[f];
+    if (n.norm() > 0) n.normalize();
+    edges_.push_back({vertices_[edge.v[0]], vertices_[edge.v[1]], toV3(n)});
+    feature_edges_.push_back(static_cast<uint32_t>(e));
+  }
+  std::vector<geo::Box3<double>> boxes;
+  boxes.reserve(tris_.size());
+  for (const auto& t : tris_) boxes.push_back(boxOf({t.a, t.b, t.c}));
+  tri_tree_ = KdTree::build(boxes, tolerance);
+  boxes.clear();
+  for (const auto& e : edges_) boxes.push_back(boxOf({e.p, e.q}));
+  edge_tree_ = KdTree::build(boxes, tolerance);
+  boxes.clear();
+  for (const auto& v : vertices_) boxes.push_back({v, v});
+  vertex_tree_ = KdTree::build(boxes, tolerance);
+
+  view_.vertices = vertices_.data();
+  view_.tris = tris_.data();
+  view_.edges = edges_.data();
+  view_.vertex_count = static_cast<uint32_t>(vertices_.size());
+  view_.tri_count = static_cast<uint32_t>(tris_.size());
+  view_.edge_count = static_cast<uint32_t>(edges_.size());
+  view_.tri_tree = tri_tree_.view();
+  view_.edge_tree = edge_tree_.view();
+  view_.vertex_tree = vertex_tree_.view();
+  view_.bounds = vertices_.empty() ? geo::Box3<double>{} : geo::Box3<double>{vertices_[0], vertices_[0]};
+  for (const auto& v : vertices_) geo::growBox(view_.bounds, v);
+}
+
+}  // namespace settle

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real test data lives beside the project (../shared/data); tests that need it skip when it is absent.
+get_filename_component(SETTLE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+# settle_add_test(NAME SOURCES... [LIBS ...] [LABELS ...])
+function(settle_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    SETTLE_DATA_DIR="${SETTLE_DATA_DIR}"
+    SETTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SETTLE_BINARY="$<TARGET_FILE:settle>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+settle_add_test(mesh_test SOURCES planner/mesh_test.cpp io/mesh_io_test.cpp LIBS settle_core settle_io LABELS unit)
+settle_add_test(geometry_test SOURCES planner/trig_roots_test.cpp planner/primitives_test.cpp LIBS settle_core LABELS unit)
+settle_add_test(base_test SOURCES planner/translate_test.cpp planner/rotate_test.cpp planner/contacts_test.cpp LIBS settle_core LABELS unit)
+settle_add_test(property_test SOURCES planner/property_test.cpp ../app/bench/fcl_stepping.cpp LIBS settle_core settle_io fcl LABELS property)
+target_include_directories(property_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
+settle_add_test(cli_test SOURCES app/cli_test.cpp LIBS settle_core settle_io nlohmann_json::nlohmann_json LABELS cli)

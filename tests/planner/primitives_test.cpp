@@ -1,0 +1,98 @@
+// Feature-pair primitives on cases with known answers.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "settle/geometry/primitives.h"
+
+namespace settle::geo {
+namespace {
+
+using V = V3<double>;
+const Tri<double> kFloor{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, {0, 0, 1}};
+constexpr double kTol = 1e-6;
+
+TEST(TranslateVertexTriangle, HitsAtTheHeight) {
+  EXPECT_NEAR(translateVertexTriangle(V{0, 0, 0.3}, V{0, 0, -1}, kFloor, kTol, 10.0), 0.3, 1e-15);
+  // A slanted approach travels further.
+  const double s = 1 / std::sqrt(2.0);
+  EXPECT_NEAR(translateVertexTriangle(V{0, 0, 0.3}, V{s, 0, -s}, kFloor, kTol, 10.0), 0.3 * std::sqrt(2.0), 1e-14);
+  EXPECT_LT(translateVertexTriangle(V{0, 0, 0.3}, V{0, 0, -1}, kFloor, kTol, 0.2), 0.0);  // beyond the limit
+  EXPECT_LT(translateVertexTriangle(V{5, 0, 0.3}, V{0, 0, -1}, kFloor, kTol, 10.0), 0.0);  // misses
+  EXPECT_LT(translateVertexTriangle(V{0, 0, 0.3}, V{0, 0, 1}, kFloor, kTol, 10.0), 0.0);   // away
+}
+
+TEST(TranslateVertexTriangle, StartContactStopsOnlyWhenDrivenInward) {
+  EXPECT_EQ(translateVertexTriangle(V{0, 0, 0.5 * kTol}, V{0, 0, -1}, kFloor, kTol, 1.0), 0.0);
+  EXPECT_LT(translateVertexTriangle(V{0, 0, -0.5 * kTol}, V{0, 0, 1}, kFloor, kTol, 1.0), 0.0);  // leaves
+  EXPECT_LT(translateVertexTriangle(V{0, 0, 0}, V{1, 0, 0}, kFloor, kTol, 1.0), 0.0);            // slides
+}
+
+TEST(TranslateEdgeEdge, CrossingRidgesMeetAtTheGap) {
+  const EdgeSeg<double> moving{{-1, 0, 0.25}, {1, 0, 0.25}, {0, 0, -1}};
+  const EdgeSeg<double> fixed{{0, -1, 0}, {0, 1, 0}, {0, 0, 1}};
+  EXPECT_NEAR(translateEdgeEdge(moving, V{0, 0, -1}, fixed, kTol, 1.0), 0.25, 1e-15);
+  // Offset so the crossing falls outside the fixed segment: no contact.
+  const EdgeSeg<double> off{{-1, 2, 0.25}, {1, 2, 0.25}, {0, 0, -1}};
+  EXPECT_LT(translateEdgeEdge(off, V{0, 0, -1}, fixed, kTol, 1.0), 0.0);
+  // Touching: pushing in stops at once, pulling away does not stop.
+  const EdgeSeg<double> touching{{-1, 0, 0}, {1, 0, 0}, {0, 0, -1}};
+  EXPECT_EQ(translateEdgeEdge(touching, V{0, 0, -1}, fixed, kTol, 1.0), 0.0);
+  EXPECT_LT(translateEdgeEdge(touching, V{0, 0, 1}, fixed, kTol, 1.0), 0.0);
+}
+
+TEST(RotateVertexTriangle, ReachesThePlaneAtTheAnalyticAngle) {
+  // A point at radius 0.2 from an axis along x at height 0.1, turning down: meets z = 0 where 0.1 - 0.2 sin t = 0.
+  const V axis_point{0, 0, 0.1}, axis{-1, 0, 0};
+  const double t = rotateVertexTriangle(V{0, 0.2, 0.1}, axis_point, axis, kFloor, kTol, M_PI);
+  EXPECT_NEAR(t, M_PI / 6, 1e-14);
+  // The other sense goes up and around: it reaches the plane after pi + pi/6, beyond the limit.
+  EXPECT_LT(rotateVertexTriangle(V{0, 0.2, 0.1}, axis_point, V{1, 0, 0}, kFloor, kTol, M_PI), 0.0);
+  EXPECT_NEAR(rotateVertexTriangle(V{0, 0.2, 0.1}, axis_point, V{1, 0, 0}, kFloor, kTol, 2 * M_PI),
+              M_PI + M_PI / 6, 1e-13);
+}
+
+TEST(RotateVertexTriangle, PivotAndStartContacts) {
+  // On the axis: never stops.
+  EXPECT_LT(rotateVertexTriangle(V{0, 0, 0}, V{0, 0, 0}, V{1, 0, 0}, kFloor, kTol, M_PI), 0.0);
+  // Resting on the floor at y = 0.2 from an axis along x through the origin: +x turns it up (leaves), -x drives it in.
+  EXPECT_LT(rotateVertexTriangle(V{0, 0.2, 0}, V{0, 0, 0}, V{1, 0, 0}, kFloor, kTol, M_PI - 0.01), 0.0);
+  EXPECT_EQ(rotateVertexTriangle(V{0, 0.2, 0}, V{0, 0, 0}, V{-1, 0, 0}, kFloor, kTol, M_PI), 0.0);
+}
+
+TEST(RotateEdgeEdge, SweptRidgeMeetsFixedRidgeAtTheAnalyticAngle) {
+  // A ridge along x, 0.1 from an axis along -x through (0, 0, 0.05), turning down onto a ridge along y at z = 0:
+  // it meets z = 0 where 0.05 - 0.1 sin t = 0, t = pi/6.
+  const EdgeSeg<double> moving{{-0.5, 0.1, 0.05}, {0.5, 0.1, 0.05}, {0, 1, 0}};
+  const EdgeSeg<double> fixed{{0, -0.5, 0}, {0, 0.5, 0}, {0, 0, 1}};
+  const double t = rotateEdgeEdge(moving, V{0, 0, 0.05}, V{-1, 0, 0}, fixed, kTol, M_PI);
+  EXPECT_NEAR(t, M_PI / 6, 1e-12);
+  // A skew case: the moving edge tilted in x-y. Check the answer is a true crossing by evaluating the geometry.
+  const EdgeSeg<double> skew{{-0.5, 0.05, 0.05}, {0.5, 0.15, 0.05}, {0, 1, 0}};
+  const double ts = rotateEdgeEdge(skew, V{0, 0, 0.05}, V{-1, 0, 0}, fixed, kTol, M_PI);
+  ASSERT_GT(ts, 0.0);
+  // At x = 0 the skew edge is at radius 0.1 as well, so the crossing on the fixed ridge is also at pi/6.
+  EXPECT_NEAR(ts, M_PI / 6, 1e-12);
+}
+
+TEST(Primitives, FloatMatchesDouble) {
+  const Tri<float> floor_f{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, {0, 0, 1}};
+  const float tf = rotateVertexTriangle(V3<float>{0, 0.2f, 0.1f}, V3<float>{0, 0, 0.1f}, V3<float>{-1, 0, 0},
+                                        floor_f, 1e-5f, float(M_PI));
+  EXPECT_NEAR(tf, M_PI / 6, 1e-5);
+}
+
+TEST(Closest, PointTriangleAndSegments) {
+  const V c = closestOnTriangle(V{0, 0, 0.5}, kFloor);
+  EXPECT_NEAR(c.z, 0.0, 1e-15);
+  const V corner = closestOnTriangle(V{3, -3, 1}, kFloor);
+  EXPECT_NEAR(corner.x, 1.0, 1e-15);
+  EXPECT_NEAR(corner.y, -1.0, 1e-15);
+  double s, t;
+  closestSegmentSegment(V{-1, 0, 1}, V{1, 0, 1}, V{0, -1, 0}, V{0, 1, 0}, s, t);
+  EXPECT_NEAR(s, 0.5, 1e-15);
+  EXPECT_NEAR(t, 0.5, 1e-15);
+}
+
+}  // namespace
+}  // namespace settle::geo
