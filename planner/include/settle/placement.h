@@ -1,0 +1,62 @@
+#pragma once
+// The placement planner (paper, Section 4): initial positions on the area, drop along gravity, contacts, stability,
+// a binary tree of translations and rotations until stable, and a quality rating.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "settle/backend.h"
+#include "settle/trace.h"
+
+namespace settle {
+
+enum class CentreOfMass { VertexMean, SurfaceCentroid, VolumeCentroid };
+
+struct PlacementParams {
+  Vec3 gravity{0, 0, -1};
+  double spacing = 0.09;        // between initial positions, metres
+  int depth = 5;                // largest tree depth
+  int orientations = 0;         // extra initial orientations beyond the given one
+  CentreOfMass com = CentreOfMass::VertexMean;
+  double friction = 0.5;        // a support plane steeper than atan(friction) does not hold
+  int top = 10;                 // placements kept in the result
+};
+
+struct Placement {
+  int rank = 0;
+  double quality = 0;
+  bool stable = false;
+  int initial_position = 0;
+  int orientation = 0;
+  int trace_node = 0;
+  Pose pose = Pose::Identity();  // object frame -> area frame
+  Contacts contacts;
+  Vec3 com = Vec3::Zero();
+  std::vector<Vec3> support_hull;
+};
+
+struct PlacementTiming {
+  double total_ms = 0, first_stable_ms = -1, translations_ms = 0, rotations_ms = 0, contacts_ms = 0;
+  size_t translations = 0, rotations = 0, contact_queries = 0, nodes = 0;
+};
+
+struct PlacementResult {
+  std::string backend, device, object, area;
+  Vec3 gravity{0, 0, -1};
+  int initial_positions = 0;
+  int stable_count = 0;  // stable leaves over all trees
+  PlacementTiming timing;
+  std::vector<Placement> placements;  // best first
+};
+
+/// Progress: (trees finished, trees in all).
+using Progress = std::function<void(int, int)>;
+
+/// Plans placements of `object` on `area` (both in their own frames; the area frame is the world).
+/// object_pose: the object's orientation as given (its translation is ignored). Throws settle::Error for bad
+/// parameters (zero gravity, depth < 1, spacing <= 0) or an area with no point visible from above.
+PlacementResult planPlacements(const Mesh& object, const Mesh& area, const PlacementParams& params,
+                               QueryBackend& backend, Trace* trace = nullptr, const Pose& object_pose = Pose::Identity(),
+                               const Progress& progress = {});
+
+}  // namespace settle

@@ -1,0 +1,68 @@
+#pragma once
+// The trace of a planner run (schema settle.trace/1): one node per step of every tree, failures included, so a
+// person can replay and debug every decision. The binary tree is implied by `parent`.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "settle/contact.h"
+#include "settle/types.h"
+
+namespace settle {
+
+enum class TraceStep { Drop, Translate, RotateCw, RotateCcw, BaseTranslate, BaseRotate, FingerClose };
+enum class TraceOutcome { Stable, Expanded, MaxDepth, NoContact, Rejected };
+
+std::string_view traceStepName(TraceStep step);
+std::string_view traceOutcomeName(TraceOutcome outcome);
+TraceStep parseTraceStep(std::string_view name);        // throws settle::Error
+TraceOutcome parseTraceOutcome(std::string_view name);  // throws settle::Error
+
+/// The motion that led to a node: a translation (direction, distance) or a rotation (axis point, axis, angle).
+struct TraceMotion {
+  bool rotation = false;
+  Vec3 direction = Vec3::Zero();  // translation: unit direction
+  double distance = 0;            // translation: how far it went
+  Vec3 axis_point = Vec3::Zero(); // rotation
+  Vec3 axis = Vec3::Zero();       // rotation: unit, right hand
+  double angle = 0;               // rotation: how far it turned
+  bool hit = false;               // the motion ended in a contact (false: it ran to its limit)
+};
+
+/// The stability analysis of a pose (placement) in world coordinates.
+struct Stability {
+  bool stable = false;
+  Vec3 com = Vec3::Zero();             // centre of mass
+  Vec3 com_projection = Vec3::Zero();  // along the (effective) gravity onto the support plane
+  Vec3 plane_point = Vec3::Zero();     // support plane
+  Vec3 plane_normal = Vec3::Zero();
+  std::vector<Vec3> hull;              // convex hull of the support contacts, in order, on the support plane
+  Vec3 failure_direction = Vec3::Zero();  // from the hull's centre toward the projected centre of mass; 0 if stable
+  Vec3 gravity = Vec3::Zero();         // the gravity the analysis ended with (the failure direction when re-applied)
+  bool leaning = false;                // held by a second support found along the failure direction
+  std::string reason;                  // why unstable, for people
+};
+
+struct TraceNode {
+  int id = 0;
+  int parent = -1;
+  int root = 0;   // initial position (placement) or approach candidate (grasp)
+  int depth = 0;
+  TraceStep step = TraceStep::Drop;
+  Pose pose = Pose::Identity();           // object (placement) or gripper base (grasp) pose after the step
+  std::map<std::string, double> joints;   // grasps: joint angles after the step
+  std::optional<TraceMotion> motion;
+  Contacts contacts;
+  std::optional<Stability> stability;
+  double quality = 0;
+  TraceOutcome outcome = TraceOutcome::Expanded;
+  std::string note;  // free text: why rejected, which joint closed, ...
+};
+
+struct Trace {
+  std::string planner;  // "placement" or "grasp"
+  std::vector<TraceNode> nodes;
+};
+
+}  // namespace settle

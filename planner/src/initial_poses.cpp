@@ -1,0 +1,82 @@
+#include "settle/initial_poses.h"
+
+#include <cmath>
+#include <limits>
+
+#include "settle/geometry/primitives.h"
+#include "settle/mesh_data.h"
+
+namespace settle {
+
+std::vector<Vec3> visibleAreaPoints(const Mesh& area, const Vec3& gravity, double spacing) {
+  const Vec3 g = gravity.normalized();
+  const Vec3 u = g.unitOrthogonal(), v = g.cross(u);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double ulo = kInf, uhi = -kInf, vlo = kInf, vhi = -kInf, top = kInf;
+  for (const Vec3& p : area.vertices) {
+    ulo = std::min(ulo, p.dot(u)), uhi = std::max(uhi, p.dot(u));
+    vlo = std::min(vlo, p.dot(v)), vhi = std::max(vhi, p.dot(v));
+    top = std::min(top, p.dot(g));  // the highest point against gravity
+  }
+  const MeshData data(area, 0.0);
+  const geo::MeshView& view = data.view();
+  const double start = top - 1.0 - area.diagonal();
+  const int nu = static_cast<int>(std::floor((uhi - ulo) / spacing)), nv = static_cast<int>(std::floor((vhi - vlo) / spacing));
+  // Centre the grid on the area.
+  const double u0 = 0.5 * (ulo + uhi - nu * spacing), v0 = 0.5 * (vlo + vhi - nv * spacing);
+  std::vector<Vec3> points;
+  const geo::V3<double> d{g.x(), g.y(), g.z()};
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j) {
+      const Vec3 o = (u0 + i * spacing) * u + (v0 + j * spacing) * v + start * g;
+      const geo::V3<double> origin{o.x(), o.y(), o.z()};
+      double best = -1;
+      auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
+        for (uint32_t k = 0; k < count; ++k) {
+          const double s = geo::translateVertexTriangle(origin, d, view.tris[prims[k]], 0.0, kInf);
+          if (s >= 0 && (best < 0 || s < best)) best = s;
+        }
+        return best;
+      };
+      geo::traverseRay(view.tri_tree, origin, d, kInf, visit);
+      if (best >= 0) points.push_back(o + best * g);
+    }
+  return points;
+}
+
+std::vector<Mat3> initialOrientations(const Mat3& given, const Vec3& gravity, int extra) {
+  std::vector<Mat3> out{given};
+  const Vec3 down = gravity.normalized();
+  // Rotations taking each object axis (+x, -x, +y, -y, +z, -z) onto the down direction.
+  std::vector<Mat3> faces;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      const Vec3 a = sign * Vec3::Unit(axis);
+      faces.push_back(Eigen::Quaterniond::FromTwoVectors(a, down).toRotationMatrix());
+    }
+  const int turns = std::max(1, (extra + 5) / 6);
+  for (int i = 0; static_cast<int>(out.size()) < extra + 1 && i < 6 * turns; ++i) {
+    const double turn = (i / 6) * (M_PI / 2) / turns;
+    out.push_back(Eigen::AngleAxisd(turn, down).toRotationMatrix() * faces[i % 6]);
+  }
+  return out;
+}
+
+Vec3 centreOfMass(const Mesh& object, CentreOfMass how) {
+  if (how == CentreOfMass::VertexMean) return vertexCentroid(object);
+  Vec3 surface = Vec3::Zero(), volume = Vec3::Zero();
+  double area = 0, vol = 0;
+  for (const auto& t : object.triangles) {
+    const Vec3 &a = object.vertices[t[0]], &b = object.vertices[t[1]], &c = object.vertices[t[2]];
+    const double ta = 0.5 * (b - a).cross(c - a).norm();
+    surface += ta * (a + b + c) / 3.0;
+    area += ta;
+    const double tv = a.dot(b.cross(c)) / 6.0;  // signed tetrahedron with the origin
+    volume += tv * (a + b + c) / 4.0;
+    vol += tv;
+  }
+  if (how == CentreOfMass::VolumeCentroid && object.stats.watertight && vol > 0) return volume / vol;
+  return area > 0 ? Vec3(surface / area) : vertexCentroid(object);
+}
+
+}  // namespace settle

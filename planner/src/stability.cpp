@@ -1,0 +1,268 @@
+#include "settle/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace settle {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+double cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+
+// An orthonormal basis (u, v) of the plane with normal n.
+void planeBasis(const Vec3& n, Vec3& u, Vec3& v) {
+  u = n.unitOrthogonal();
+  v = n.cross(u);
+}
+
+Vec2 centroid(const std::vector<Vec2>& hull) {
+  if (hull.size() < 3) {
+    Vec2 c = Vec2::Zero();
+    for (const Vec2& p : hull) c += p;
+    return hull.empty() ? c : c / double(hull.size());
+  }
+  double a = 0;
+  Vec2 c = Vec2::Zero();
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Vec2& p = hull[i];
+    const Vec2& q = hull[(i + 1) % hull.size()];
+    const double w = p.x() * q.y() - q.x() * p.y();
+    a += w;
+    c += w * (p + q);
+  }
+  return c / (3.0 * a);
+}
+
+struct Support {
+  std::vector<Vec3> points;  // on the plane
+  Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
+  double area = -1;
+};
+
+// The plane holding the largest hull among `points`, normal oriented against `down`.
+Support largestSupport(const std::vector<Vec3>& points, const Vec3& down, double tol) {
+  Support best;
+  auto consider = [&](const Vec3& p0, Vec3 n) {
+    if (n.dot(down) > 0) n = -n;
+    Support s;
+    s.point = p0;
+    s.normal = n;
+    for (const Vec3& p : points)
+      if (std::abs((p - p0).dot(n)) <= tol) s.points.push_back(p);
+    Vec3 u, v;
+    planeBasis(n, u, v);
+    std::vector<Vec2> flat;
+    for (const Vec3& p : s.points) flat.push_back({(p - p0).dot(u), (p - p0).dot(v)});
+    s.area = polygonArea(convexHull2d(flat));
+    if (s.area > best.area + 1e-12 || (best.area < 0)) best = s;
+  };
+  const size_t n = points.size();
+  if (n == 0) return best;
+  // Fewer than three points, or all on one line: the plane through them that faces most against gravity.
+  auto lineNormal = [&](const Vec3& dir) {
+    Vec3 nn = -down - dir * dir.dot(-down);
+    return nn.norm() > 1e-9 ? nn.normalized() : dir.unitOrthogonal();
+  };
+  if (n == 1) {
+    consider(points[0], -down);
+    return best;
+  }
+  // Triples (all of them for the small sets contacts are; a strided subset beyond).
+  const size_t stride = n > 24 ? n / 24 : 1;
+  bool any = false;
+  for (size_t i = 0; i < n; i += stride)
+    for (size_t j = i + 1; j < n; j += stride)
+      for (size_t k = j + 1; k < n; k += stride) {
+        const Vec3 nn = (points[j] - points[i]).cross(points[k] - points[i]);
+        if (nn.norm() <= 1e-12) continue;
+        consider(points[i], nn.normalized());
+        any = true;
+      }
+  if (!any || best.area <= 1e-14) {
+    // Collinear: the line through the two furthest points.
+    size_t a = 0, b = 1;
+    double far = -1;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j)
+        if ((points[i] - points[j]).norm() > far) far = (points[i] - points[j]).norm(), a = i, b = j;
+    const Vec3 dir = far > 0 ? Vec3((points[b] - points[a]).normalized()) : Vec3(down.unitOrthogonal());
+    best = Support{};
+    consider(points[a], lineNormal(dir));
+  }
+  return best;
+}
+
+// Projects onto the plane (p0, n) along g; false where g runs parallel to the plane.
+bool projectAlong(const Vec3& c, const Vec3& g, const Vec3& p0, const Vec3& n, Vec3& out) {
+  const double gn = g.dot(n);
+  if (std::abs(gn) < 1e-9) return false;
+  out = c + g * ((p0 - c).dot(n) / gn);
+  return true;
+}
+
+}  // namespace
+
+std::vector<Vec2> convexHull2d(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  pts.erase(std::unique(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return (a - b).norm() < 1e-12; }),
+            pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<Vec2> hull(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross2(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross2(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+double polygonArea(const std::vector<Vec2>& hull) {
+  if (hull.size() < 3) return 0;
+  double a = 0;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Vec2& p = hull[i];
+    const Vec2& q = hull[(i + 1) % hull.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * std::abs(a);
+}
+
+double insideDistance(const std::vector<Vec2>& hull, const Vec2& p) {
+  if (hull.size() < 3) {
+    double d = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < hull.size(); ++i) {
+      const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+      const Vec2 ab = b - a;
+      const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      d = std::min(d, (a + t * ab - p).norm());
+    }
+    return hull.empty() ? -std::numeric_limits<double>::infinity() : -d;
+  }
+  double d = std::numeric_limits<double>::infinity();
+  bool inside = true;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    const Vec2 ab = b - a;
+    const double side = cross2(a, b, p) / ab.norm();  // positive left of a->b, i.e. inside a CCW hull
+    if (side < 0) inside = false;
+    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    d = std::min(d, (a + t * ab - p).norm());
+  }
+  return inside ? d : -d;
+}
+
+Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3& gravity,
+                           const StabilityParams& params) {
+  Stability s;
+  s.com = com;
+  s.gravity = gravity;
+  // Support candidates: contacts below the centre of mass (the paper) that push against gravity.
+  std::vector<Vec3> below;
+  for (const Contact& c : contacts)
+    if ((c.point - com).dot(gravity) > 0 && c.normal.dot(-gravity) > 0.05) below.push_back(c.point);
+  if (below.empty()) {
+    s.failure_direction = gravity;
+    s.reason = "no support below the centre of mass";
+    return s;
+  }
+  const Support primary = largestSupport(below, gravity, params.plane_tolerance);
+  s.plane_point = primary.point;
+  s.plane_normal = primary.normal;
+  Vec3 u, v;
+  planeBasis(primary.normal, u, v);
+  std::vector<Vec2> flat;
+  for (const Vec3& p : primary.points) flat.push_back({(p - primary.point).dot(u), (p - primary.point).dot(v)});
+  const std::vector<Vec2> hull = convexHull2d(flat);
+  for (const Vec2& h : hull) s.hull.push_back(primary.point + h.x() * u + h.y() * v);
+  Vec3 projected;
+  if (!projectAlong(com, gravity, primary.point, primary.normal, projected)) {
+    s.failure_direction = gravity;
+    s.reason = "the support plane is vertical";
+    return s;
+  }
+  s.com_projection = projected;
+  const Vec2 p2((projected - primary.point).dot(u), (projected - primary.point).dot(v));
+  const Vec2 c2 = centroid(hull);
+  const double tilt = std::acos(std::clamp(primary.normal.dot(-gravity), -1.0, 1.0));
+  const bool inside = hull.size() >= 3 && insideDistance(hull, p2) > 0;
+  if (tilt > std::atan(params.friction)) {
+    // Steeper than friction holds: it slides down the plane.
+    const Vec3 downhill = gravity - primary.normal * gravity.dot(primary.normal);
+    s.failure_direction = downhill.norm() > 1e-12 ? Vec3(downhill.normalized()) : gravity;
+    s.reason = "the support plane is steeper than the friction angle";
+    return s;
+  }
+  if (inside) {
+    s.stable = true;
+    return s;
+  }
+  Vec2 f2 = p2 - c2;
+  if (hull.size() == 2) {
+    // A line of support (an edge): the object tips about that line, so it fails across it.
+    const Vec2 along = (hull[1] - hull[0]).normalized();
+    f2 -= along * along.dot(f2);
+    if (f2.norm() < 1e-12) f2 = Vec2(-along.y(), along.x());
+  }
+  if (f2.norm() < 1e-12) f2 = Vec2(1, 0);
+  s.failure_direction = (f2.x() * u + f2.y() * v).normalized();
+  // Re-apply with the failure direction as gravity: a second support on that side (a wall), judged together with the
+  // first under the true gravity.
+  std::vector<Vec3> side;
+  for (const Contact& c : contacts)
+    if ((c.point - com).dot(s.failure_direction) > 0 && c.normal.dot(-s.failure_direction) > 1e-3 &&
+        std::abs((c.point - primary.point).dot(primary.normal)) > params.plane_tolerance)
+      side.push_back(c.point);
+  if (!side.empty()) {
+    Vec3 gu, gv;
+    planeBasis(gravity, gu, gv);
+    std::vector<Vec2> all;
+    for (const Vec3& p : primary.points) all.push_back({p.dot(gu), p.dot(gv)});
+    for (const Vec3& p : side) all.push_back({p.dot(gu), p.dot(gv)});
+    const std::vector<Vec2> both = convexHull2d(all);
+    if (both.size() >= 3 && insideDistance(both, Vec2(com.dot(gu), com.dot(gv))) > 0) {
+      s.stable = true;
+      s.leaning = true;
+      s.gravity = s.failure_direction;
+      s.hull.clear();
+      const double h = primary.point.dot(gravity);
+      for (const Vec2& q : both) s.hull.push_back(q.x() * gu + q.y() * gv + h * gravity);
+      s.com_projection = com + gravity * (h - com.dot(gravity));
+      s.plane_point = primary.point;
+      s.plane_normal = -gravity;
+      s.failure_direction = Vec3::Zero();
+      return s;
+    }
+  }
+  s.reason = hull.size() < 3 ? "the support contacts span no area" : "the centre of mass projects outside the support";
+  return s;
+}
+
+double placementQuality(const Stability& s) {
+  if (!s.stable || s.hull.size() < 3) return 0;
+  const Vec3 n = s.plane_normal.normalized();
+  Vec3 u, v;
+  planeBasis(n, u, v);
+  std::vector<Vec2> hull;
+  for (const Vec3& p : s.hull) hull.push_back({(p - s.plane_point).dot(u), (p - s.plane_point).dot(v)});
+  hull = convexHull2d(hull);
+  const double area = polygonArea(hull);
+  const double height = std::abs((s.com - s.plane_point).dot(n));
+  const double compact = std::sqrt(area) / (std::sqrt(area) + height);
+  const Vec2 p((s.com_projection - s.plane_point).dot(u), (s.com_projection - s.plane_point).dot(v));
+  const double dc = insideDistance(hull, centroid(hull));
+  const double centric = dc > 0 ? std::clamp(insideDistance(hull, p) / dc, 0.0, 1.0) : 0.0;
+  return 0.5 * (compact + centric);
+}
+
+}  // namespace settle

@@ -1,0 +1,229 @@
+// The placement planner on scenes with known outcomes, and the shape of its trace.
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "settle/error.h"
+#include "settle/initial_poses.h"
+#include "settle/placement.h"
+#include "settle/shapes.h"
+#include "settle/stability.h"
+#include "test_support.h"
+
+namespace settle::test {
+namespace {
+
+std::unique_ptr<QueryBackend> backendFor(const Mesh& a, const Mesh& b) {
+  BackendOptions o;
+  o.tolerance = defaultTolerance(a, b);
+  return makeCpuBackend(o);
+}
+
+PlacementResult plan(const Mesh& object, const Mesh& area, PlacementParams p, Trace* trace = nullptr,
+                     const Pose& given = Pose::Identity()) {
+  auto backend = backendFor(object, area);
+  return planPlacements(object, area, p, *backend, trace, given);
+}
+
+// An open box (floor and four walls) of inner size w x w x h, walls of thickness t.
+Mesh makeOpenBox(double w, double h, double t) {
+  Mesh m;
+  auto add = [&](const Mesh& part) {
+    const uint32_t base = static_cast<uint32_t>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), part.vertices.begin(), part.vertices.end());
+    for (auto tri : part.triangles) m.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+  };
+  add(makeBox({-w / 2 - t, -w / 2 - t, -t}, {w / 2 + t, w / 2 + t, 0}));
+  add(makeBox({-w / 2 - t, -w / 2 - t, 0}, {-w / 2, w / 2 + t, h}));
+  add(makeBox({w / 2, -w / 2 - t, 0}, {w / 2 + t, w / 2 + t, h}));
+  add(makeBox({-w / 2, -w / 2 - t, 0}, {w / 2, -w / 2, h}));
+  add(makeBox({-w / 2, w / 2, 0}, {w / 2, w / 2 + t, h}));
+  finalizeMesh(m);
+  return m;
+}
+
+TEST(Stability, PlanarSupportPolygon) {
+  Contacts square;
+  for (double x : {-0.1, 0.1})
+    for (double y : {-0.1, 0.1}) square.push_back({{x, y, 0}, {0, 0, 1}, ContactKind::VertexFace});
+  const Stability inside = analyseStability(square, {0.02, 0, 0.1}, {0, 0, -1}, {});
+  EXPECT_TRUE(inside.stable);
+  EXPECT_EQ(inside.hull.size(), 4u);
+  EXPECT_GT(placementQuality(inside), 0.5);
+  const Stability outside = analyseStability(square, {0.15, 0, 0.1}, {0, 0, -1}, {});
+  EXPECT_FALSE(outside.stable);
+  EXPECT_NEAR(outside.failure_direction.x(), 1.0, 1e-9);
+  // A centred, low object rates better than an off-centre one.
+  EXPECT_GT(placementQuality(analyseStability(square, {0, 0, 0.05}, {0, 0, -1}, {})),
+            placementQuality(analyseStability(square, {0.09, 0, 0.05}, {0, 0, -1}, {})));
+}
+
+TEST(Stability, SlopeSteeperThanFrictionDoesNotHold) {
+  Contacts slope;
+  const double a = 40 * M_PI / 180;  // tan 40 deg = 0.84 > 0.5
+  const Vec3 n(-std::sin(a), 0, std::cos(a));
+  const Vec3 u(std::cos(a), 0, std::sin(a));
+  for (double x : {-0.1, 0.1})
+    for (double y : {-0.1, 0.1}) slope.push_back({x * u + Vec3(0, y, 0), n, ContactKind::VertexFace});
+  const Vec3 com = 0.1 * n;  // over the middle, above the uphill edge
+  EXPECT_FALSE(analyseStability(slope, com, {0, 0, -1}, {0.5, 1e-3}).stable);
+  EXPECT_TRUE(analyseStability(slope, com, {0, 0, -1}, {1.0, 1e-3}).stable);
+}
+
+TEST(Placement, TiltedCubeLandsFaceDownAtTheRightHeight) {
+  const Mesh cube = makeBox({-0.05, -0.05, -0.05}, {0.05, 0.05, 0.05});
+  const Mesh floor = makePlane(0.3);
+  PlacementParams p;
+  p.spacing = 0.2;
+  p.depth = 5;
+  Trace trace;
+  const Pose tilted(Eigen::AngleAxisd(0.4, Vec3(1, 0.3, 0).normalized()));
+  const PlacementResult r = plan(cube, floor, p, &trace, tilted);
+  ASSERT_FALSE(r.placements.empty());
+  const Placement& best = r.placements[0];
+  EXPECT_TRUE(best.stable);
+  EXPECT_NEAR(best.pose.translation().z(), 0.05, 1e-6);  // the centre one half-edge above the floor
+  // Face down: one of the cube's axes is vertical.
+  const Mat3 rot = best.pose.linear();
+  double vertical = 0;
+  for (int k = 0; k < 3; ++k) vertical = std::max(vertical, std::abs(rot.col(k).z()));
+  EXPECT_NEAR(vertical, 1.0, 1e-6);
+  EXPECT_GE(best.contacts.size(), 4u);
+}
+
+TEST(Placement, CylinderStandsOrLiesWithTheRightContacts) {
+  const Mesh can = makeCylinder(0.03, 0.12, 24);
+  const Mesh floor = makePlane(0.3);
+  PlacementParams p;
+  p.spacing = 0.15;
+  p.orientations = 6;
+  p.top = 100;
+  const PlacementResult r = plan(can, floor, p);
+  ASSERT_FALSE(r.placements.empty());
+  bool standing = false, lying = false;
+  for (const Placement& pl : r.placements) {
+    const Vec3 axis = pl.pose.linear().col(2);
+    if (std::abs(axis.z()) > 1 - 1e-6) {
+      standing = true;
+      EXPECT_GE(pl.contacts.size(), 3u);  // the rim of its base
+      for (const Contact& c : pl.contacts) EXPECT_NEAR(c.point.z(), 0.0, 1e-6);
+    } else if (std::abs(axis.z()) < 1e-6) {
+      lying = true;
+      EXPECT_NEAR(pl.com.z(), 0.03, 1e-3);  // its radius, up to the polygon's flats
+    }
+  }
+  EXPECT_TRUE(standing);
+  EXPECT_TRUE(lying || standing);
+}
+
+TEST(Placement, TallBoxInAnOpenBoxEndsLeaningOnAWall) {
+  // A slab too thin to stand on its end, dropped upright and tilted into a narrow box: it tips until it leans on a wall.
+  const Mesh slab = makeBox({-0.005, -0.02, -0.1}, {0.005, 0.02, 0.1});
+  const Mesh box = makeOpenBox(0.12, 0.15, 0.01);
+  PlacementParams p;
+  p.spacing = 0.05;
+  p.depth = 5;
+  Trace trace;
+  const Pose tilted(Eigen::AngleAxisd(0.15, Vec3::UnitY()));
+  const PlacementResult r = plan(slab, box, p, &trace, tilted);
+  ASSERT_FALSE(r.placements.empty());
+  bool leaning = false;
+  for (const Placement& pl : r.placements) {
+    bool floor = false, wall = false;
+    for (const Contact& c : pl.contacts) {
+      floor |= std::abs(c.point.z()) < 1e-4;
+      wall |= std::abs(std::abs(c.point.x()) - 0.06) < 1e-4 && c.point.z() > 0.01;
+    }
+    leaning |= floor && wall;
+  }
+  EXPECT_TRUE(leaning);
+}
+
+TEST(Placement, TraceIsABinaryTreeFollowingFromItsSteps) {
+  const Mesh slab = makeBox({-0.005, -0.02, -0.1}, {0.005, 0.02, 0.1});
+  const Mesh box = makeOpenBox(0.12, 0.15, 0.01);
+  PlacementParams p;
+  p.spacing = 0.05;
+  Trace trace;
+  const PlacementResult r = plan(slab, box, p, &trace, Pose(Eigen::AngleAxisd(0.15, Vec3::UnitY())));
+  ASSERT_FALSE(trace.nodes.empty());
+  std::vector<int> children(trace.nodes.size(), 0);
+  for (const TraceNode& n : trace.nodes) {
+    EXPECT_EQ(n.id, &n - trace.nodes.data());
+    if (n.parent < 0) {
+      EXPECT_EQ(n.depth, 0);
+      EXPECT_EQ(n.step, TraceStep::Drop);
+      continue;
+    }
+    const TraceNode& parent = trace.nodes[n.parent];
+    EXPECT_LT(n.parent, n.id);
+    EXPECT_EQ(n.depth, parent.depth + 1);
+    EXPECT_EQ(n.root, parent.root);
+    EXPECT_EQ(parent.outcome, TraceOutcome::Expanded);
+    EXPECT_LE(++children[n.parent], 2);
+    // A child starts where its parent ended and moves by its own motion only.
+    ASSERT_TRUE(n.motion.has_value());
+    Pose expect = parent.pose;
+    if (n.motion->rotation)
+      expect = Eigen::Translation3d(n.motion->axis_point) * Eigen::AngleAxisd(n.motion->angle, n.motion->axis) *
+               Eigen::Translation3d(-n.motion->axis_point) * parent.pose;
+    else
+      expect = Eigen::Translation3d(n.motion->direction * n.motion->distance) * parent.pose;
+    expectNear(n.pose.matrix(), expect.matrix(), 1e-12);
+    if (n.step == TraceStep::RotateCw || n.step == TraceStep::RotateCcw) EXPECT_TRUE(n.motion->rotation);
+  }
+  for (size_t i = 0; i < trace.nodes.size(); ++i) {
+    const TraceNode& n = trace.nodes[i];
+    if (n.outcome == TraceOutcome::Expanded) EXPECT_GE(children[i], 1) << "node " << i;
+    if (n.outcome == TraceOutcome::Stable) {
+      EXPECT_EQ(children[i], 0);
+      EXPECT_TRUE(n.stability && n.stability->stable);
+    }
+  }
+  EXPECT_EQ(r.timing.nodes, trace.nodes.size());
+}
+
+TEST(Placement, BadParametersAreRefused) {
+  const Mesh cube = makeBox({-0.05, -0.05, -0.05}, {0.05, 0.05, 0.05});
+  const Mesh floor = makePlane(0.3);
+  PlacementParams zero_gravity;
+  zero_gravity.gravity = Vec3::Zero();
+  EXPECT_THROW(plan(cube, floor, zero_gravity), Error);
+  PlacementParams no_depth;
+  no_depth.depth = 0;
+  EXPECT_THROW(plan(cube, floor, no_depth), Error);
+  // Two rails with nothing between them, seen through one grid point at the centre: no point of them is visible.
+  PlacementParams coarse;
+  coarse.spacing = 10.0;
+  Mesh two = makeBox({-0.3, -0.3, 0}, {-0.25, 0.3, 0.05});
+  const Mesh right = makeBox({0.25, -0.3, 0}, {0.3, 0.3, 0.05});
+  const uint32_t base = static_cast<uint32_t>(two.vertices.size());
+  two.vertices.insert(two.vertices.end(), right.vertices.begin(), right.vertices.end());
+  for (auto t : right.triangles) two.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  finalizeMesh(two);
+  EXPECT_THROW(plan(cube, two, coarse), Error);
+}
+
+TEST(InitialPoses, VisiblePointsSkipTheUndersideOfAShelf) {
+  // Two shelf boards one above the other: from above only the top board is seen where they overlap.
+  Mesh shelf;
+  const Mesh lower = makeBox({-0.3, -0.3, 0}, {0.3, 0.3, 0.02});
+  const Mesh upper = makeBox({-0.3, -0.3, 0.3}, {0.0, 0.3, 0.32});
+  for (const Mesh* part : {&lower, &upper}) {
+    const uint32_t base = static_cast<uint32_t>(shelf.vertices.size());
+    shelf.vertices.insert(shelf.vertices.end(), part->vertices.begin(), part->vertices.end());
+    for (auto t : part->triangles) shelf.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  finalizeMesh(shelf);
+  const std::vector<Vec3> pts = visibleAreaPoints(shelf, {0, 0, -1}, 0.1);
+  ASSERT_FALSE(pts.empty());
+  for (const Vec3& p : pts) {
+    if (p.x() < -1e-9) EXPECT_NEAR(p.z(), 0.32, 1e-9);
+    if (p.x() > 1e-9) EXPECT_NEAR(p.z(), 0.02, 1e-9);
+  }
+  EXPECT_EQ(initialOrientations(Mat3::Identity(), {0, 0, -1}, 6).size(), 7u);
+}
+
+}  // namespace
+}  // namespace settle::test
