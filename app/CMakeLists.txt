@@ -1,3 +1,13 @@
+# settle_physics: Bullet as an independent check of planned poses (settle validate, the placement benchmark).
+# Debian's BulletConfig.cmake gives paths relative to BULLET_ROOT_DIR and lists libraries it does not ship
+# (BulletInverseDynamics), so name the three we use.
+find_package(Bullet REQUIRED)
+add_library(settle_physics STATIC physics/bullet_check.cpp)
+target_include_directories(settle_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(settle_physics SYSTEM PUBLIC ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+target_link_libraries(settle_physics PUBLIC settle_core BulletDynamics BulletCollision LinearMath)
+target_compile_options(settle_physics PRIVATE -Wall -Wextra)
+
 add_executable(settle
   main.cpp
   commands/common.cpp
@@ -5,10 +15,15 @@ add_executable(settle
   commands/query_command.cpp
   commands/bench_command.cpp
   commands/snapshot_command.cpp
+  commands/bench_render.cpp
+  commands/assets_command.cpp
+  commands/validate_command.cpp
+  commands/place_command.cpp
+  commands/placement_pictures.cpp
   bench/bench_base.cpp
   bench/fcl_stepping.cpp
 )
 target_include_directories(settle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(settle PRIVATE settle_core settle_io settle_render CLI11::CLI11 nlohmann_json::nlohmann_json fcl)
-target_compile_definitions(settle PRIVATE SETTLE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(settle PRIVATE settle_core settle_io settle_physics settle_render CLI11::CLI11 nlohmann_json::nlohmann_json fcl)
+target_compile_definitions(settle PRIVATE SETTLE_VERSION="${PROJECT_VERSION}" SETTLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_compile_options(settle PRIVATE -Wall -Wextra)

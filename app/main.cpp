@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   settle::app::addQueryCommand(app);
   settle::app::addBenchCommand(app);
   settle::app::addSnapshotCommand(app);
+  settle::app::addAssetsCommand(app);
+  settle::app::addValidateCommand(app);
+  settle::app::addPlaceCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

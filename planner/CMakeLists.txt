@@ -6,7 +6,12 @@ add_library(settle_core
   src/mesh_data.cpp
   src/backend_common.cpp
   src/shapes.cpp
+  src/stability.cpp
+  src/initial_poses.cpp
+  src/placement_planner.cpp
   src/simplify.cpp
+  src/trace.cpp
+  src/asset_shapes.cpp
 )
 target_include_directories(settle_core PUBLIC include)
 target_link_libraries(settle_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE meshoptimizer::meshoptimizer)
@@ -16,6 +21,8 @@ target_compile_options(settle_core PRIVATE -Wall -Wextra)
 add_library(settle_io
   src/io/mesh_io.cpp
   src/io/scene.cpp
+  src/io/results_io.cpp
 )
 target_link_libraries(settle_io PUBLIC settle_core PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
+target_link_libraries(settle_io PUBLIC nlohmann_json::nlohmann_json)  # results_io.h uses nlohmann/json_fwd.hpp
 target_compile_options(settle_io PRIVATE -Wall -Wextra)

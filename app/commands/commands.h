@@ -8,5 +8,8 @@ void addMeshCommand(CLI::App& root);
 void addQueryCommand(CLI::App& root);
 void addBenchCommand(CLI::App& root);
 void addSnapshotCommand(CLI::App& root);
+void addAssetsCommand(CLI::App& root);
+void addValidateCommand(CLI::App& root);
+void addPlaceCommand(CLI::App& root);
 
 }  // namespace settle::app

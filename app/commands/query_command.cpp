@@ -77,12 +77,12 @@ void run(const std::string& kind, const QueryOptions& o) {
             Eigen::Translation3d(-q.axis_point) * mp;
   }
   out["tolerance"] = bo.tolerance;
-  Contacts contacts(1);
+  Contacts contacts;
   if (kind == "contacts" || out["hit"].get<bool>()) {
     ContactQuery cq{m, f, after, fp};
     backend->contacts({&cq, 1}, {&contacts, 1});
   }
-  out["contacts"] = toJson(contacts[0]);
+  out["contacts"] = toJson(contacts);
   nlohmann::json pose = nlohmann::json::array();
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) pose.push_back(after.matrix()(i, j));

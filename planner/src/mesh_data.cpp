@@ -28,7 +28,9 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
     for (int32_t f : edge.face)
       if (f >= 0) n += mesh.face_normals[f];
     if (n.norm() > 0) n.normalize();
-    edges_.push_back({vertices_[edge.v[0]], vertices_[edge.v[1]], toV3(n)});
+    const Vec3 n1 = edge.face[0] >= 0 ? mesh.face_normals[edge.face[0]] : Vec3::Zero();
+    const Vec3 n2 = edge.face[1] >= 0 ? mesh.face_normals[edge.face[1]] : Vec3(-n1);
+    edges_.push_back({vertices_[edge.v[0]], vertices_[edge.v[1]], toV3(n), toV3(n1), toV3(n2)});
     feature_edges_.push_back(static_cast<uint32_t>(e));
   }
   std::vector<geo::Box3<double>> boxes;

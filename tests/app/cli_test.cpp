@@ -1,4 +1,8 @@
 // The settle executable as users and scripts call it: exit codes, JSON on stdout, one-line errors on stderr.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -16,17 +20,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct Outcome {
   int code;
   std::string out, err;
 };
 
-Run settle(const std::string& args) {
+Outcome settle(const std::string& args) {
   const fs::path dir = fs::temp_directory_path() / "settle_cli_test";
   fs::create_directories(dir);
   const std::string err_file = (dir / "stderr.txt").string();
   const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " 2>" + err_file;
-  Run r{-1, "", ""};
+  Outcome r{-1, "", ""};
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buf;
@@ -55,22 +59,22 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, HelpAndVersion) {
-  const Run help = settle("--help");
+  const Outcome help = settle("--help");
   EXPECT_EQ(help.code, 0);
   for (const char* cmd : {"mesh", "query", "bench"}) EXPECT_NE(help.out.find(cmd), std::string::npos) << cmd;
-  const Run version = settle("--version");
+  const Outcome version = settle("--version");
   EXPECT_EQ(version.code, 0);
   EXPECT_NE(version.out.find("settle 0."), std::string::npos);
 }
 
 TEST_F(Cli, UnknownOptionFails) {
-  const Run r = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --bogus 1");
+  const Outcome r = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --bogus 1");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, TranslateAnswersJson) {
-  const Run r = settle("query translate --moving " + cube_ + " --fixed " + plane_ +
+  const Outcome r = settle("query translate --moving " + cube_ + " --fixed " + plane_ +
                        " --moving-pose 1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1 --direction 0,0,-1");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -86,7 +90,7 @@ TEST_F(Cli, TranslateAnswersJson) {
 
 TEST_F(Cli, RotateAnswersJson) {
   // Resting cube tipped about its bottom edge at y = 0.05: its side face lands after 90 degrees.
-  const Run r = settle("query rotate --moving " + cube_ + " --fixed " + plane_ + " --axis-point 0,0.05,0 --axis -1,0,0");
+  const Outcome r = settle("query rotate --moving " + cube_ + " --fixed " + plane_ + " --axis-point 0,0.05,0 --axis -1,0,0");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["hit"].get<bool>());
@@ -95,29 +99,29 @@ TEST_F(Cli, RotateAnswersJson) {
 }
 
 TEST_F(Cli, ContactsAnswersJson) {
-  const Run r = settle("query contacts --moving " + cube_ + " --fixed " + plane_ + " --tolerance 1e-4");
+  const Outcome r = settle("query contacts --moving " + cube_ + " --fixed " + plane_ + " --tolerance 1e-4");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["contacts"].size(), 4u);
 }
 
 TEST_F(Cli, BadInputIsAOneLineErrorNamingTheFile) {
   const std::string missing = (dir_ / "missing.stl").string();
-  const Run r = settle("query contacts --moving " + missing + " --fixed " + plane_);
+  const Outcome r = settle("query contacts --moving " + missing + " --fixed " + plane_);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  const Run pose = settle("query contacts --moving " + cube_ + " --fixed " + plane_ + " --moving-pose 1,2,3");
+  const Outcome pose = settle("query contacts --moving " + cube_ + " --fixed " + plane_ + " --moving-pose 1,2,3");
   EXPECT_EQ(pose.code, 1);
   EXPECT_NE(pose.err.find("--moving-pose"), std::string::npos) << pose.err;
-  const Run zero = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --direction 0,0,0");
+  const Outcome zero = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --direction 0,0,0");
   EXPECT_EQ(zero.code, 1);
   EXPECT_NE(zero.err.find("--direction"), std::string::npos) << zero.err;
-  const Run nan = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --direction nan,0,1");
+  const Outcome nan = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --direction nan,0,1");
   EXPECT_EQ(nan.code, 1);
 }
 
 TEST_F(Cli, MeshInfoReportsTheCube) {
-  const Run r = settle("mesh info " + cube_ + " --json");
+  const Outcome r = settle("mesh info " + cube_ + " --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["triangles"], 12);

@@ -89,17 +89,33 @@ SETTLE_HD bool traverseRay(const KdTreeView& tree, V3<T> o, V3<T> d, T limit, Vi
   return false;
 }
 
+/// A circle's coordinates as amplitude and phase: x_k(t) = center_k + radius_k cos(t - phase_k). Computed once per
+/// traversal, so that split planes out of a coordinate's range cost no trigonometry at all.
+template <class T>
+struct CirclePhases {
+  T radius[3], phase[3];
+  SETTLE_HD explicit CirclePhases(const Circle<T>& c) {
+    for (int k = 0; k < 3; ++k) {
+      radius[k] = std::sqrt(c.u[k] * c.u[k] + c.w[k] * c.w[k]);
+      phase[k] = std::atan2(c.w[k], c.u[k]);
+    }
+  }
+};
+
 /// The first angle in (after, after + 2 pi] at which coordinate k of circle c equals value; negative if never.
 template <class T>
-SETTLE_HD T nextPlaneCrossing(const Circle<T>& c, int k, T value, T after) {
-  T roots[2];
-  const int n = trig1Roots(c.center[k] - value, c.u[k], c.w[k], roots);
-  T best = T(-1);
+SETTLE_HD T nextPlaneCrossing(const Circle<T>& c, const CirclePhases<T>& ph, int k, T value, T after) {
+  const T r = ph.radius[k];
+  const T cosv = (value - c.center[k]) / r;
+  if (!(r > T(0)) || cosv >= T(1) || cosv <= T(-1)) return T(-1);
+  const T alpha = std::acos(cosv);
   const T two_pi = T(2) * kPi<T>();
-  for (int i = 0; i < n; ++i) {
-    T r = roots[i];
-    while (r <= after) r += two_pi;
-    if (best < T(0) || r < best) best = r;
+  T best = T(-1);
+  const T roots[2] = {ph.phase[k] - alpha, ph.phase[k] + alpha};
+  for (T root : roots) {
+    if (root <= after) root += two_pi * (std::floor((after - root) / two_pi) + T(1));
+    while (root <= after) root += two_pi;
+    if (best < T(0) || root < best) best = root;
   }
   return best;
 }
@@ -114,6 +130,7 @@ SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<T>& c, T limit, 
     const T hi = T(k == 0 ? tree.bounds.hi.x : (k == 1 ? tree.bounds.hi.y : tree.bounds.hi.z));
     if (c.center[k] + r < lo || c.center[k] - r > hi) return true;
   }
+  const CirclePhases<T> phases(c);
   T t_min = T(0);
   for (int restart = 0; restart < kMaxRestarts; ++restart) {
     T t_max = limit;
@@ -122,10 +139,16 @@ SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<T>& c, T limit, 
       const KdNode& nd = tree.nodes[node];
       const int k = nd.axis;
       const T split = T(nd.split);
-      const T cross_at = nextPlaneCrossing(c, k, split, t_min);
+      const T offset = split - c.center[k];
+      if (offset >= phases.radius[k] || -offset >= phases.radius[k]) {  // the whole circle is on one side
+        node = offset > T(0) ? node + 1 : nd.index;
+        continue;
+      }
+      const T cross_at = nextPlaneCrossing(c, phases, k, split, t_min);
       if (cross_at > T(0) && cross_at < t_max) t_max = cross_at;
       // The side on which the arc runs during (t_min, t_max): judged at the middle, never on the plane itself.
-      const T side = c.at(T(0.5) * (t_min + t_max))[k];
+      const T mid = T(0.5) * (t_min + t_max);
+      const T side = c.center[k] + phases.radius[k] * std::cos(mid - phases.phase[k]);
       node = side < split ? node + 1 : nd.index;
     }
     const KdNode& leaf = tree.nodes[node];

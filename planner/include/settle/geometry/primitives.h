@@ -16,11 +16,20 @@ struct Tri {
   V3<T> a, b, c, n;  // corners and unit outward normal
 };
 
-/// A feature edge and the outward direction of the surface along it (sum of its faces' normals, unit).
+/// A feature edge: its ends, the outward direction of the surface along it (sum of its faces' normals, unit), and the
+/// normals of its two faces, which bound the directions it can touch along (an open edge has n2 = -n1: either side).
 template <class T>
 struct EdgeSeg {
   V3<T> p, q, n;
+  V3<T> n1{}, n2{};
 };
+
+/// Whether an edge whose ends move with velocities vp and vq can lead into a contact: some normal of its cone must
+/// face the motion somewhere along it (velocities are linear along the edge for translations and rotations alike).
+template <class T>
+SETTLE_HD bool edgeCanLead(const EdgeSeg<T>& e, V3<T> vp, V3<T> vq) {
+  return dot(vp, e.n1) > T(0) || dot(vq, e.n1) > T(0) || dot(vp, e.n2) > T(0) || dot(vq, e.n2) > T(0);
+}
 
 /// True when q (on or near the triangle's plane) lies inside the triangle or within tol of its edges.
 template <class T>

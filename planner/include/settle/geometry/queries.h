@@ -41,6 +41,25 @@ struct BruteSearch {
   }
 };
 
+/// The heights along a rotation axis and the distances from it that a segment covers; a rotation keeps both.
+struct CylinderSpan {
+  double h_lo, h_hi, r_lo, r_hi;
+  SETTLE_HD bool overlaps(const CylinderSpan& o, double tol) const {
+    return h_lo <= o.h_hi + tol && o.h_lo <= h_hi + tol && r_lo <= o.r_hi + tol && o.r_lo <= r_hi + tol;
+  }
+};
+
+SETTLE_HD CylinderSpan cylinderSpan(V3<double> p, V3<double> q, V3<double> c, V3<double> a) {
+  const double hp = dot(p - c, a), hq = dot(q - c, a);
+  const V3<double> rp = (p - c) - hp * a, rq = (q - c) - hq * a;
+  // The radius is convex along the segment: its minimum is at the closest point of the radial part to the axis.
+  const V3<double> dr = rq - rp;
+  const double dd = norm2(dr);
+  const double t = dd > 0.0 ? minT(maxT(-dot(rp, dr) / dd, 0.0), 1.0) : 0.0;
+  const double np = norm(rp), nq = norm(rq);
+  return {minT(hp, hq), maxT(hp, hq), norm(rp + t * dr), maxT(np, nq)};
+}
+
 /// Result of a first-contact search: the amount (distance or angle) and whether anything was hit before the limit.
 struct FirstContact {
   double amount;
@@ -100,7 +119,8 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
   // Edge against edge: each moving feature edge's swept parallelogram, boxed, against the fixed feature edges.
   for (uint32_t i = 0; i < moving.edge_count && best > 0.0; ++i) {
     const EdgeSeg<double>& em = moving.edges[i];
-    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n)};
+    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
+    if (!edgeCanLead(e, d_f, d_f)) continue;  // its faces look away from the motion
     const double reach = best < 1e300 ? best : 1e300;
     Box3<double> swept{e.p, e.p};
     growBox(swept, e.q);
@@ -108,7 +128,9 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
     growBox(swept, e.q + reach * d_f);
     Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count; ++j) {
-        const double s = translateEdgeEdge(e, d_f, fixed.edges[prims[j]], tol, best);
+        const EdgeSeg<double>& f = fixed.edges[prims[j]];
+        if (!edgeCanLead(f, -d_f, -d_f)) continue;
+        const double s = translateEdgeEdge(e, d_f, f, tol, best);
         if (s >= 0.0 && (!hit || s < best)) best = s, hit = true;
       }
     });
@@ -163,12 +185,18 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
   // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles.
   for (uint32_t i = 0; i < moving.edge_count && best > 0.0; ++i) {
     const EdgeSeg<double>& em = moving.edges[i];
-    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n)};
+    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
+    const V3<double> vp = cross(a_f, e.p - c_f), vq = cross(a_f, e.q - c_f);
+    if (!edgeCanLead(e, vp, vq)) continue;  // its faces look away from the turn
+    const CylinderSpan span = cylinderSpan(e.p, e.q, c_f, a_f);
     Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), best);
     growBox(swept, arcBox(circleOf(e.q, c_f, a_f), best));
     Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count; ++j) {
-        const double ang = rotateEdgeEdge(e, c_f, a_f, fixed.edges[prims[j]], tol, best);
+        const EdgeSeg<double>& f = fixed.edges[prims[j]];
+        if (!edgeCanLead(f, -cross(a_f, f.p - c_f), -cross(a_f, f.q - c_f))) continue;
+        if (!span.overlaps(cylinderSpan(f.p, f.q, c_f, a_f), tol)) continue;  // never at the same radius and height
+        const double ang = rotateEdgeEdge(e, c_f, a_f, f, tol, best);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
     });
@@ -212,7 +240,7 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
   });
   for (uint32_t i = 0; i < moving.edge_count; ++i) {
     const EdgeSeg<double>& em = moving.edges[i];
-    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n)};
+    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
     Box3<double> box{e.p, e.p};
     growBox(box, e.q);
     Search::box(fixed.edge_tree, fixed.edge_count, inflated(box, tol), [&](const uint32_t* prims, uint32_t count) {

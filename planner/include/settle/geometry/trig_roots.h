@@ -16,9 +16,9 @@ template <class T> SETTLE_HD T kPi() { return T(3.14159265358979323846); }
 template <class T>
 SETTLE_HD T wrapAngle(T a) {
   const T two_pi = T(2) * kPi<T>();
-  a = std::fmod(a, two_pi);
-  if (a < T(0)) a += two_pi;
+  if (a < T(0) || a >= two_pi) a -= two_pi * std::floor(a / two_pi);  // rarely more than one turn off
   if (a >= two_pi) a -= two_pi;
+  if (a < T(0)) a = T(0);
   return a;
 }
 

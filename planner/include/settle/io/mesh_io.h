@@ -14,7 +14,8 @@ struct MeshLoadOptions {
 
 /// Loads OBJ, STL (ASCII and binary), PLY, OFF, glTF/GLB, DAE and whatever else assimp reads, merges all its meshes,
 /// applies units and up axis, and finalizes it (finalizeMesh). Throws settle::Error naming the file for a missing or
-/// unreadable file, an empty mesh, or non-finite coordinates.
+/// unreadable file, a truncated binary STL, a file without triangles, non-finite coordinates, or bad options (an up
+/// axis other than x, y, z; a scale that is not positive and finite).
 Mesh loadMesh(const std::string& path, const MeshLoadOptions& options = {});
 
 /// Writes OBJ or PLY, chosen by the extension. Writes to a temporary file first, so a failure leaves nothing behind.

@@ -1,0 +1,178 @@
+// settle place: plan placements of an object on an area; settle demo: the same on the bundled default scene.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "commands/placement_pictures.h"
+#include "settle/error.h"
+#include "settle/io/mesh_io.h"
+#include "settle/io/results_io.h"
+#include "settle/io/scene.h"
+#include "settle/simplify.h"
+
+namespace settle::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PlaceOptions {
+  std::string scene, object, area, object_pose, gravity;
+  std::string out, trace, snapshot;
+  std::string backend = "auto", com = "vertex";
+  double spacing = 0.09, friction = 0.5;
+  int depth = 5, orientations = 0, top = 10;
+  int triangles = 1000, area_triangles = 0;
+  double scale = 1.0;
+  std::string up = "z";
+};
+
+CentreOfMass parseCom(const std::string& s) {
+  if (s == "vertex") return CentreOfMass::VertexMean;
+  if (s == "surface") return CentreOfMass::SurfaceCentroid;
+  if (s == "volume") return CentreOfMass::VolumeCentroid;
+  throw Error("--com: expected vertex, surface or volume, got '" + s + "'");
+}
+
+void progressBar(int done, int all) {
+  if (!isatty(STDERR_FILENO) || all <= 0) return;
+  const int width = 40, filled = width * done / all;
+  std::fprintf(stderr, "\r  planning [%s%s] %d/%d trees", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, all);
+  if (done == all) std::fprintf(stderr, "\n");
+}
+
+std::unique_ptr<QueryBackend> makeBackend(const std::string& name, const Mesh& a, const Mesh& b) {
+  BackendOptions o;
+  o.tolerance = defaultTolerance(a, b);
+  if (name == "cuda") throw Error("--backend cuda: this build has no CUDA backend; use --backend cpu");
+  if (name != "auto" && name != "cpu") throw Error("--backend: expected auto, cpu or cuda, got '" + name + "'");
+  return makeCpuBackend(o);
+}
+
+void printSummary(const PlacementResult& r) {
+  std::printf("\n  %-28s %s\n", "object", r.object.c_str());
+  std::printf("  %-28s %s\n", "area", r.area.c_str());
+  std::printf("  %-28s %d\n", "initial positions", r.initial_positions);
+  std::printf("  %-28s %zu (%zu translations, %zu rotations, %zu contact computations)\n", "tree nodes",
+              r.timing.nodes, r.timing.translations, r.timing.rotations, r.timing.contact_queries);
+  std::printf("  %-28s %d\n", "stable poses found", r.stable_count);
+  std::printf("  %-28s %zu\n", "placements kept (distinct)", r.placements.size());
+  std::printf("  %-28s %.3f\n", "best quality", r.placements.empty() ? 0.0 : r.placements[0].quality);
+  std::printf("  %-28s %.1f ms (first stable after %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.first_stable_ms);
+  if (r.placements.empty()) return;
+  std::printf("  %4s  %7s  %8s  %5s  %8s  %s\n", "rank", "quality", "contacts", "tree", "node", "position (m)");
+  for (const Placement& p : r.placements)
+    std::printf("  %4d  %7.3f  %8zu  %5d  %8d  %.3f %.3f %.3f\n", p.rank, p.quality, p.contacts.size(),
+                p.initial_position, p.trace_node, p.pose.translation().x(), p.pose.translation().y(),
+                p.pose.translation().z());
+}
+
+// Loads, plans, and writes what was asked for; nothing is written when planning fails.
+void runPlace(PlaceOptions o) {
+  Mesh object, area;
+  Pose object_pose = Pose::Identity();
+  PlacementParams p;
+  if (!o.scene.empty()) {
+    if (!o.object.empty() || !o.area.empty()) throw Error("place: give --scene or --object/--area, not both");
+    const Scene scene = loadScene(o.scene);
+    if (!scene.area) throw Error(o.scene + ": area: a placement scene needs an area");
+    object = loadSceneMesh(scene, scene.object, "object");
+    area = transformed(loadSceneMesh(scene, *scene.area, "area"), scene.area->pose);
+    object_pose = scene.object.pose;
+    p.gravity = scene.gravity;
+    o.object = scene.object.resolved;
+    o.area = scene.area->resolved;
+  } else {
+    if (o.object.empty() || o.area.empty()) throw Error("place: give --object and --area (or --scene)");
+    object = loadMesh(o.object, {o.scale, o.up[0]});
+    area = loadMesh(o.area, {o.scale, o.up[0]});
+  }
+  if (!o.object_pose.empty()) object_pose = parsePose(o.object_pose, "--object-pose");
+  if (!o.gravity.empty()) p.gravity = parseVec3(o.gravity, "--gravity");
+  if (o.triangles < 0 || o.area_triangles < 0) throw Error("--triangles and --area-triangles must be >= 0");
+  if (o.triangles > 0) object = simplifyMesh(object, o.triangles);
+  if (o.area_triangles > 0) area = simplifyMesh(area, o.area_triangles);
+  if (!object.stats.watertight)
+    std::fprintf(stderr, "settle: warning: %s is not watertight (%zu open edges): a scan; planning goes on\n",
+                 o.object.c_str(), object.stats.open_edges);
+  p.spacing = o.spacing;
+  p.depth = o.depth;
+  p.orientations = o.orientations;
+  p.top = o.top;
+  p.friction = o.friction;
+  p.com = parseCom(o.com);
+  auto backend = makeBackend(o.backend, object, area);
+  Trace trace;
+  PlacementResult r = planPlacements(object, area, p, *backend, &trace, object_pose, progressBar);
+  r.object = o.object;
+  r.area = o.area;
+  printSummary(r);
+  if (r.placements.empty()) throw Error("no stable placement found (" + std::to_string(r.timing.nodes) + " nodes tried)");
+  if (!o.out.empty()) writePlacements(r, o.out), std::printf("  wrote %s\n", o.out.c_str());
+  if (!o.trace.empty()) writeTrace(trace, o.trace), std::printf("  wrote %s\n", o.trace.c_str());
+  if (!o.snapshot.empty()) {
+    const auto files = writePlacementPictures(object, area, r, trace, o.snapshot, o.top);
+    std::printf("  wrote %zu pictures to %s\n", files.size(), o.snapshot.c_str());
+  }
+}
+
+struct DemoOptions {
+  std::string scene, out_dir = "settle-out";
+};
+
+void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
+  cmd->add_option("--gravity", o.gravity, "x,y,z direction of gravity (default from the scene, else 0,0,-1)");
+  cmd->add_option("--spacing", o.spacing, "distance between initial positions (m)")->check(CLI::PositiveNumber);
+  cmd->add_option("--depth", o.depth, "largest tree depth");
+  cmd->add_option("--orientations", o.orientations, "extra initial orientations (faces down, turns about gravity)");
+  cmd->add_option("--object-pose", o.object_pose, "the object's given orientation, 16 numbers row-major");
+  cmd->add_option("--triangles", o.triangles, "simplify the object to this many triangles first (0: as it is)");
+  cmd->add_option("--area-triangles", o.area_triangles, "simplify the area first (0: as it is)");
+  cmd->add_option("--top", o.top, "placements to keep")->check(CLI::PositiveNumber);
+  cmd->add_option("--com", o.com, "centre of mass: vertex (mean of vertices, the paper's), surface or volume");
+  cmd->add_option("--friction", o.friction, "support planes steeper than atan(friction) do not hold");
+  cmd->add_option("--backend", o.backend, "auto, cpu or cuda");
+  cmd->add_option("--out", o.out, "write the result (settle.placements/1)");
+  cmd->add_option("--trace", o.trace, "write the trace (settle.trace/1)");
+  cmd->add_option("--snapshot", o.snapshot, "render the top placements and the best one's tree into this folder");
+}
+
+}  // namespace
+
+void addPlaceCommand(CLI::App& root) {
+  auto o = std::make_shared<PlaceOptions>();
+  auto* cmd = root.add_subcommand("place", "plan stable placements of an object on a placement area");
+  cmd->add_option("--scene", o->scene, "scene file (settle.scene/1)");
+  cmd->add_option("--object", o->object, "object mesh");
+  cmd->add_option("--area", o->area, "placement area mesh");
+  cmd->add_option("--scale", o->scale, "units of both mesh files (0.01 for cm)")->check(CLI::PositiveNumber);
+  cmd->add_option("--up", o->up, "up axis of both mesh files")->check(CLI::IsMember({"x", "y", "z"}));
+  addPlaceOptions(cmd, *o);
+  cmd->callback([o] { runPlace(*o); });
+
+  auto d = std::make_shared<DemoOptions>();
+  auto* demo = root.add_subcommand("demo", "plan the bundled default scene; results and pictures go to ./settle-out/");
+  demo->add_option("--out-dir", d->out_dir, "where results and pictures go");
+  demo->add_option("--scene", d->scene, "scene to plan (default: the bundled one)");
+  demo->callback([d] {
+    PlaceOptions o;
+    o.scene = d->scene.empty() ? std::string(SETTLE_ASSETS_DIR) + "/scenes/default.json" : d->scene;
+    o.orientations = 6;
+    o.spacing = 0.06;
+    std::error_code ec;
+    fs::create_directories(d->out_dir, ec);
+    if (!fs::is_directory(d->out_dir)) throw Error(d->out_dir + ": cannot create the output folder");
+    o.out = (fs::path(d->out_dir) / "placements.json").string();
+    o.trace = (fs::path(d->out_dir) / "trace.json").string();
+    o.snapshot = (fs::path(d->out_dir) / "pictures").string();
+    o.top = 5;
+    runPlace(o);
+  });
+}
+
+}  // namespace settle::app

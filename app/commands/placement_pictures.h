@@ -1,0 +1,18 @@
+#pragma once
+// Pictures of placement results: the top placements, and every step of the best one's tree.
+#include <string>
+#include <vector>
+
+#include "settle/mesh.h"
+#include "settle/placement.h"
+#include "settle/trace.h"
+
+namespace settle::app {
+
+/// Writes DIR/placement_K.png for the first `top` placements and DIR/best_step_D.png along the best one's path from
+/// its root; returns the files written. Renders everything before writing anything.
+std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& area, const PlacementResult& result,
+                                                const Trace& trace, const std::string& dir, int top,
+                                                int width = 1280, int height = 720);
+
+}  // namespace settle::app

@@ -1,0 +1,115 @@
+// settle snapshot: headless pictures (OSMesa). Every picture is rendered to memory first and written only when all
+// succeeded, each through a temporary file, so bad input leaves no PNG behind.
+// Later issues add pictures (--placement K, --node N, --grasp K) by appending SnapshotJobs in collectJobs().
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "settle/error.h"
+#include "settle/io/mesh_io.h"
+#include "settle/io/scene.h"
+#include "settle/render/gl/renderer.h"
+#include "settle/render/scene_builder.h"
+
+namespace settle::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SnapshotOptions {
+  std::string scene, out, object, area, pose, up = "z", camera = "iso", context = "osmesa";
+  double scale = 1.0;
+  int width = 1280, height = 720, samples = 4;
+};
+
+/// One picture: what to draw and where it goes.
+struct SnapshotJob {
+  std::string path;
+  render::DrawList list;
+};
+
+std::shared_ptr<const Mesh> shareMesh(Mesh mesh) { return std::make_shared<const Mesh>(std::move(mesh)); }
+
+render::SceneContent sceneContent(const Scene& scene) {
+  render::SceneContent content;
+  content.title = fs::path(scene.file).filename().string();
+  content.object = render::PlacedMesh{shareMesh(loadSceneMesh(scene, scene.object, "object")), scene.object.pose};
+  if (scene.area) content.area = render::PlacedMesh{shareMesh(loadSceneMesh(scene, *scene.area, "area")), scene.area->pose};
+  content.gravity = scene.gravity;
+  return content;
+}
+
+std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
+  std::vector<SnapshotJob> jobs;
+  if (!o.scene.empty()) {
+    const Scene scene = loadScene(o.scene);
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (!fs::is_directory(o.out, ec)) throw Error(o.out + ": cannot create the output folder");
+    jobs.push_back({(fs::path(o.out) / "scene.png").string(), render::buildDrawList(sceneContent(scene))});
+    return jobs;
+  }
+  // quick look: meshes straight from the command line
+  if (o.up.size() != 1 || o.up.find_first_of("xyz") != 0) throw Error("--up: expected x, y or z, got '" + o.up + "'");
+  if (!(o.scale > 0)) throw Error("--scale: must be positive");
+  const MeshLoadOptions load{o.scale, o.up[0]};
+  render::SceneContent content;
+  content.title = fs::path(o.object).filename().string();
+  const Pose pose = o.pose.empty() ? Pose::Identity() : parsePose(o.pose, "--pose");
+  content.object = render::PlacedMesh{shareMesh(loadMesh(o.object, load)), pose};
+  if (!o.area.empty()) {
+    content.area = render::PlacedMesh{shareMesh(loadMesh(o.area, load)), Pose::Identity()};
+    content.title += " in " + fs::path(o.area).filename().string();
+  }
+  const fs::path parent = fs::path(o.out).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec)) throw Error(o.out + ": folder " + parent.string() + " does not exist");
+  jobs.push_back({o.out, render::buildDrawList(content)});
+  return jobs;
+}
+
+void runSnapshot(const SnapshotOptions& o) {
+  if (o.scene.empty() == o.object.empty()) throw Error("snapshot: give either --scene or --object");
+  if (!o.scene.empty() && (!o.area.empty() || !o.pose.empty()))
+    throw Error("snapshot: --area and --pose go with --object; a scene file names its own");
+  const render::CameraView view = render::parseCameraView(o.camera, "--camera");
+  std::vector<SnapshotJob> jobs = collectJobs(o);
+
+  const auto context = render::createContext(o.context, {o.width, o.height, false, "settle snapshot"});
+  render::Renderer renderer(*context);
+  const double aspect = double(o.width) / o.height;
+  std::vector<render::Image> images;
+  for (const SnapshotJob& job : jobs)
+    images.push_back(renderer.render(job.list, render::frameCamera(job.list.bounds(), view, aspect),
+                                     {o.width, o.height, o.samples}));
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    render::writePng(images[i], jobs[i].path);
+    std::printf("wrote %s (%dx%d, %s camera)\n", jobs[i].path.c_str(), o.width, o.height, o.camera.c_str());
+  }
+}
+
+}  // namespace
+
+void addSnapshotCommand(CLI::App& root) {
+  auto options = std::make_shared<SnapshotOptions>();
+  CLI::App* cmd = root.add_subcommand("snapshot", "Render pictures headless (OSMesa) to PNG files");
+  cmd->add_option("--scene", options->scene, "scene file (settle.scene/1); writes OUT/scene.png");
+  cmd->add_option("--out", options->out, "output folder (with --scene) or PNG file (with --object)")->required();
+  cmd->add_option("--object", options->object, "quick look: an object mesh file");
+  cmd->add_option("--area", options->area, "quick look: an area mesh file");
+  cmd->add_option("--pose", options->pose, "quick look: the object's pose, 16 comma-separated numbers, row-major");
+  cmd->add_option("--scale", options->scale, "quick look: multiply file coordinates by this (0.01 for cm)");
+  cmd->add_option("--up", options->up, "quick look: the files' up axis, x, y or z");
+  cmd->add_option("--width", options->width, "image width in pixels")->check(CLI::Range(1, 8192));
+  cmd->add_option("--height", options->height, "image height in pixels")->check(CLI::Range(1, 8192));
+  cmd->add_option("--camera", options->camera, "iso, front, side, top or fit");
+  cmd->add_option("--context", options->context, "OpenGL context: osmesa (headless) or glfw (needs a display)");
+  cmd->add_option("--samples", options->samples, "multisampling (0 for none)")->check(CLI::Range(0, 16));
+  cmd->callback([options] { runSnapshot(*options); });
+}
+
+}  // namespace settle::app

@@ -1,0 +1,41 @@
+#pragma once
+// Scene files (schema "settle.scene/1", JSON): which object and area, where they stand, their units and up axis,
+// gravity, and (reserved for later issues) the gripper and planner parameters. Every error names the file and the key.
+#include <optional>
+#include <string>
+
+#include "settle/io/mesh_io.h"
+#include "settle/mesh.h"
+#include "settle/types.h"
+
+namespace settle {
+
+inline constexpr const char* kSceneSchema = "settle.scene/1";
+
+/// One mesh of a scene.
+struct SceneMesh {
+  std::string path;       // as written in the file
+  std::string resolved;   // relative paths resolved against the scene file's folder
+  MeshLoadOptions load;   // "scale" and "up"
+  Pose pose = Pose::Identity();  // maps the loaded mesh (metres, Z up) into the world
+};
+
+struct Scene {
+  std::string file;  // the scene file, for messages
+  SceneMesh object;
+  std::optional<SceneMesh> area;
+  Vec3 gravity{0, 0, -1};      // unit
+  std::string gripper_json;    // the "gripper" object as JSON text; empty when absent (defined by a later issue)
+  std::string planner_json;    // the "planner" object as JSON text; empty when absent
+};
+
+/// Parses and checks a scene file: schema, known keys only, types, rigid poses, mesh files that exist.
+/// Throws settle::Error "FILE: KEY: problem" otherwise.
+Scene loadScene(const std::string& path);
+/// The same from JSON text; `file` names it in messages and relative paths resolve against its folder.
+Scene parseScene(const std::string& text, const std::string& file);
+
+/// Loads a scene mesh with its units and up axis (loadMesh), naming the scene and key in errors.
+Mesh loadSceneMesh(const Scene& scene, const SceneMesh& mesh, const std::string& key);
+
+}  // namespace settle

@@ -1,0 +1,63 @@
+// Names of trace steps and outcomes as written in settle.trace/1.
+#include "settle/trace.h"
+
+#include <array>
+#include <utility>
+
+#include "settle/error.h"
+
+namespace settle {
+namespace {
+
+constexpr std::array<std::pair<TraceStep, std::string_view>, 7> kSteps{{
+    {TraceStep::Drop, "drop"},
+    {TraceStep::Translate, "translate"},
+    {TraceStep::RotateCw, "rotate_cw"},
+    {TraceStep::RotateCcw, "rotate_ccw"},
+    {TraceStep::BaseTranslate, "base_translate"},
+    {TraceStep::BaseRotate, "base_rotate"},
+    {TraceStep::FingerClose, "finger_close"},
+}};
+
+constexpr std::array<std::pair<TraceOutcome, std::string_view>, 5> kOutcomes{{
+    {TraceOutcome::Stable, "stable"},
+    {TraceOutcome::Expanded, "expanded"},
+    {TraceOutcome::MaxDepth, "max_depth"},
+    {TraceOutcome::NoContact, "no_contact"},
+    {TraceOutcome::Rejected, "rejected"},
+}};
+
+template <typename Table>
+std::string expected(const Table& table) {
+  std::string list;
+  for (const auto& [value, name] : table) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+}  // namespace
+
+std::string_view traceStepName(TraceStep step) {
+  for (const auto& [value, name] : kSteps)
+    if (value == step) return name;
+  return "unknown";
+}
+
+std::string_view traceOutcomeName(TraceOutcome outcome) {
+  for (const auto& [value, name] : kOutcomes)
+    if (value == outcome) return name;
+  return "unknown";
+}
+
+TraceStep parseTraceStep(std::string_view name) {
+  for (const auto& [value, n] : kSteps)
+    if (n == name) return value;
+  throw Error("unknown trace step '" + std::string(name) + "' (expected one of: " + expected(kSteps) + ")");
+}
+
+TraceOutcome parseTraceOutcome(std::string_view name) {
+  for (const auto& [value, n] : kOutcomes)
+    if (n == name) return value;
+  throw Error("unknown trace outcome '" + std::string(name) + "' (expected one of: " + expected(kOutcomes) + ")");
+}
+
+}  // namespace settle

@@ -1,0 +1,77 @@
+#pragma once
+// Turns what the planners know (meshes, poses, contacts, stability) into a draw list. No GL here.
+// Markers (contact spheres, arrows) are sized from the object's bounding-box diagonal, so they read the same
+// for a 5 cm object in a 60 cm bin and for a 1 m object on a table.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "settle/contact.h"
+#include "settle/mesh.h"
+#include "settle/render/draw_list.h"
+
+namespace settle::render {
+
+/// A mesh and the pose that maps its vertices into the world.
+struct PlacedMesh {
+  std::shared_ptr<const Mesh> mesh;
+  Pose pose = Pose::Identity();
+};
+
+/// A ray drawn as an arrow: origin and direction (any length; drawn at marker length).
+struct DirectionMarker {
+  Vec3 origin;
+  Vec3 direction;
+};
+
+/// Everything one picture can show; leave out what is unknown. Later issues fill it from placements and trace nodes.
+struct SceneContent {
+  std::string title;
+  std::optional<PlacedMesh> object;
+  std::optional<PlacedMesh> area;
+  Contacts contacts;                   // world coordinates, normals from the area toward the object
+  std::vector<Vec3> support_polygon;   // convex, in order, world coordinates
+  std::optional<Vec3> com;             // centre of mass, world
+  std::optional<Vec3> com_projection;  // com projected along gravity onto the support plane
+  std::optional<DirectionMarker> failure_direction;
+  std::optional<DirectionMarker> translation_direction;
+  std::optional<DirectionMarker> rotation_axis;  // origin: a point on the axis
+  Vec3 gravity{0, 0, -1};
+  bool show_gravity = true;
+  bool show_grid = true;
+  bool show_legend = true;
+};
+
+/// The marker size for a scene: the object's bounding-box diagonal in the world, else that of all meshes, else 1.
+double markerSize(const SceneContent& content);
+
+/// The whole picture: meshes, then annotations, then grid, gravity arrow and legend (entries only for what is shown).
+DrawList buildDrawList(const SceneContent& content);
+
+// The pieces buildDrawList is made of, for callers that compose their own pictures. `size` is markerSize().
+void addObject(DrawList& list, const PlacedMesh& object);
+void addArea(DrawList& list, const PlacedMesh& area);
+void addContacts(DrawList& list, const Contacts& contacts, double size);
+void addSupportPolygon(DrawList& list, const std::vector<Vec3>& polygon);
+void addCentreOfMass(DrawList& list, const Vec3& com, const std::optional<Vec3>& projection, double size);
+void addFailureDirection(DrawList& list, const DirectionMarker& marker, double size);
+void addTranslationDirection(DrawList& list, const DirectionMarker& marker, double size);
+void addRotationAxis(DrawList& list, const DirectionMarker& axis, double size);
+/// An arrow along gravity beside the scene's current bounds, labelled "g".
+void addGravityArrow(DrawList& list, const Vec3& gravity);
+/// A grid perpendicular to gravity through the lowest point of the current bounds, spaced at a round number.
+void addGrid(DrawList& list, const Vec3& gravity);
+
+/// The grid as line segments (what the renderer draws).
+std::vector<LineItem> gridLines(const Grid& grid);
+
+/// Colour of a contact kind: vertex_face red, face_vertex orange, edge_edge magenta.
+Color contactColor(ContactKind kind);
+/// Projects `point` along `gravity` onto the plane through plane_point with plane_normal; the point itself when the
+/// plane is parallel to gravity.
+Vec3 projectAlongGravity(const Vec3& point, const Vec3& gravity, const Vec3& plane_point, const Vec3& plane_normal);
+/// A round grid spacing (1, 2 or 5 times a power of ten) near extent / 10.
+double niceSpacing(double extent);
+
+}  // namespace settle::render

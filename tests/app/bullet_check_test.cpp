@@ -1,0 +1,135 @@
+// The Bullet check: resting poses hold, poses that are not resting fall, dropped objects settle, and the object's
+// shape keeps its cavities (not its convex hull).
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "physics/bullet_check.h"
+#include "settle/asset_shapes.h"
+#include "settle/error.h"
+#include "settle/shapes.h"
+#include "test_support.h"
+
+namespace settle::physics {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+const Vec3 kDown(0, 0, -1);
+
+/// A 1 m slab whose top face is z = 0.
+Mesh floorSlab() { return makeBox(Vec3(-0.5, -0.5, -0.05), Vec3(0.5, 0.5, 0)); }
+
+/// A 10 cm cube standing on z = 0 in its own frame.
+Mesh cube() { return makeBox(Vec3(-0.05, -0.05, 0), Vec3(0.05, 0.05, 0.1)); }
+
+Mesh merged(const Mesh& a, const Mesh& b) {
+  Mesh m = a;
+  const uint32_t base = uint32_t(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (const auto& t : b.triangles) m.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+  m.name = "merged";
+  finalizeMesh(m);
+  return m;
+}
+
+TEST(MassProperties, BoxMatchesClosedForm) {
+  const Mesh box = makeBox(Vec3(0, 0, 0), Vec3(0.1, 0.2, 0.3));
+  const MassProperties mp = massProperties(box);
+  EXPECT_TRUE(mp.from_volume);
+  EXPECT_NEAR(mp.volume, 0.006, 1e-12);
+  test::expectNear(mp.centroid, Vec3(0.05, 0.1, 0.15), 1e-12);
+  const Vec3 expected((0.04 + 0.09) / 12, (0.01 + 0.09) / 12, (0.01 + 0.04) / 12);  // 1 kg
+  test::expectNear(mp.inertia, Mat3(expected.asDiagonal()), 1e-12);
+}
+
+TEST(MassProperties, OpenMeshFallsBackToTheBoundingBox) {
+  const MassProperties mp = massProperties(makePlane(0.5, 0.0, 2));
+  EXPECT_FALSE(mp.from_volume);
+  EXPECT_GT(mp.inertia.diagonal().minCoeff(), 0);
+}
+
+TEST(BulletCheck, BoxRestingFlatHolds) {
+  const HoldResult r = holdsInBullet(cube(), floorSlab(), Pose::Identity(), kDown, 1.0);
+  EXPECT_TRUE(r.held);
+  EXPECT_LT(r.moved, 0.0015);  // released 1 mm up, where the margins touch
+  EXPECT_LT(r.turned, 1 * kDeg);
+}
+
+TEST(BulletCheck, BoxOnAPlaneUnderOtherGravityHolds) {
+  // the same, with the world turned: the area is the slab on its side, gravity along -x
+  Pose turn = Pose::Identity();
+  turn.linear() = Eigen::AngleAxisd(0.5 * std::numbers::pi, Vec3::UnitY()).toRotationMatrix();  // +z -> +x
+  const Mesh area = transformed(floorSlab(), turn);
+  const HoldResult r = holdsInBullet(cube(), area, turn, Vec3(-1, 0, 0), 1.0);
+  EXPECT_TRUE(r.held) << "moved " << r.moved << " turned " << r.turned;
+}
+
+TEST(BulletCheck, BoxOnItsEdgeFalls) {
+  // tilted 30 degrees about its bottom edge at x = -0.05: resting on that edge, the centre of mass outside it
+  Pose tilt = Pose::Identity();
+  tilt.translate(Vec3(-0.05, 0, 0));
+  tilt.rotate(Eigen::AngleAxisd(-30 * kDeg, Vec3::UnitY()));
+  tilt.translate(Vec3(0.05, 0, 0));
+  ASSERT_NEAR((tilt * Vec3(-0.05, 0, 0)).z(), 0, 1e-12);   // the edge on the floor
+  ASSERT_GT((tilt * Vec3(0.05, 0, 0)).z(), 0.04);         // the opposite bottom edge lifted
+  const HoldResult r = holdsInBullet(cube(), floorSlab(), tilt, kDown, 1.0);
+  EXPECT_FALSE(r.held);
+  EXPECT_GT(r.turned, 20 * kDeg);  // it fell back onto its face
+  // it ends on a face: one of the cube's axes is vertical again
+  EXPECT_GT((r.final_pose.linear().transpose() * Vec3::UnitZ()).cwiseAbs().maxCoeff(), std::cos(5 * kDeg));
+}
+
+TEST(BulletCheck, DroppedBoxSettlesFlat) {
+  Pose drop = Pose::Identity();
+  drop.translation() = Vec3(0.1, -0.05, 0.05);
+  drop.rotate(Eigen::AngleAxisd(0.4, Vec3::UnitZ()));
+  const SettleResult r = settleInBullet(cube(), floorSlab(), drop, kDown, 5.0);
+  EXPECT_TRUE(r.rested);
+  EXPECT_GT(r.simulated_s, 0.1);  // a fall of 5 cm takes 0.1 s, then 0.25 s still
+  EXPECT_LT(r.simulated_s, 2.0);
+  EXPECT_GT(r.wall_ms, 0);
+  EXPECT_NEAR(r.final_pose.translation().z(), 0, 0.002);  // on the floor, not lifted by the margins
+  EXPECT_GT((r.final_pose.linear() * Vec3::UnitZ()).z(), std::cos(2 * kDeg));
+  test::expectNear(r.final_pose.translation().head<2>(), drop.translation().head<2>(), 0.01);
+}
+
+TEST(BulletCheck, ObjectOffTheAreaDoesNotRest) {
+  Pose off = Pose::Identity();
+  off.translation() = Vec3(2, 0, 0.1);
+  const SettleResult r = settleInBullet(cube(), floorSlab(), off, kDown, 5.0);
+  EXPECT_FALSE(r.rested);
+  EXPECT_LT(r.simulated_s, 1.0);  // stopped once it fell below the area
+}
+
+TEST(BulletCheck, CavitiesAreKeptNotTheConvexHull) {
+  // an upside-down bin dropped over a post: it falls over the post onto its rim; a convex hull would sit on the post
+  const Mesh area = merged(floorSlab(), makeBox(Vec3(-0.01, -0.01, 0), Vec3(0.01, 0.01, 0.05)));
+  const Mesh bin = makeBin(0.2, 0.2, 0.1, 0.01);
+  Pose flip = Pose::Identity();
+  flip.translation() = Vec3(0, 0, 0.17);
+  flip.rotate(Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitX()));  // rim down at z = 0.07
+  ASSERT_NEAR((flip * Vec3(0.1, 0.1, 0.1)).z(), 0.07, 1e-12);
+  for (ObjectShape shape : {ObjectShape::Tetrahedra, ObjectShape::GImpact}) {
+    BulletParams params;
+    params.shape = shape;
+    const SettleResult r = settleInBullet(bin, area, flip, kDown, 5.0, params);
+    // GImpact's triangle-against-triangle contacts keep jittering (why tetrahedra are the default); it lands all the same
+    if (shape == ObjectShape::Tetrahedra) EXPECT_TRUE(r.rested);
+    EXPECT_NEAR((r.final_pose * Vec3(0.1, 0.1, 0.1)).z(), 0.0, 0.003) << int(shape);  // the rim on the floor
+  }
+  // and a mug stands on its floor, not on a hull: upright it holds
+  const Mesh mug = makeMug();
+  EXPECT_TRUE(holdsInBullet(mug, floorSlab(), Pose::Identity(), kDown, 1.0).held);
+}
+
+TEST(BulletCheck, BadInputThrows) {
+  EXPECT_THROW(holdsInBullet(cube(), floorSlab(), Pose::Identity(), Vec3::Zero(), 1.0), Error);
+  EXPECT_THROW(holdsInBullet(cube(), floorSlab(), Pose::Identity(), kDown, -1.0), Error);
+  BulletParams slow;
+  slow.hz = 10;
+  EXPECT_THROW(BulletScene(cube(), floorSlab(), slow), Error);
+}
+
+}  // namespace
+}  // namespace settle::physics

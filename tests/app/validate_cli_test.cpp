@@ -1,0 +1,107 @@
+// settle validate end to end: a hand-written result (a cube resting on a slab, and the same cube tilted on its edge)
+// gives a table and the share that held; bad input is one line and a non-zero exit.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "settle/io/mesh_io.h"
+#include "settle/io/results_io.h"
+#include "settle/shapes.h"
+
+namespace settle {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int code;
+  std::string out;
+};
+
+CommandRun run(const std::string& args) {
+  const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " 2>&1";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  CommandRun r{-1, {}};
+  if (p == nullptr) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class ValidateCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) / "validate_cli_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    saveMesh(makeBox(Vec3(-0.05, -0.05, 0), Vec3(0.05, 0.05, 0.1)), (dir_ / "cube.obj").string());
+    saveMesh(makeBox(Vec3(-0.5, -0.5, -0.05), Vec3(0.5, 0.5, 0)), (dir_ / "slab.obj").string());
+    std::ofstream(dir_ / "scene.json") << R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj"},
+      "area": {"mesh": "slab.obj"}, "gravity": [0, 0, -1]})";
+    PlacementResult r;
+    r.backend = "hand";
+    Placement flat;
+    flat.rank = 0;
+    flat.quality = 0.9;
+    flat.stable = true;
+    Placement edge = flat;  // tilted 30 degrees onto its edge at x = -0.05
+    edge.rank = 1;
+    edge.quality = 0.1;
+    edge.pose.translate(Vec3(-0.05, 0, 0));
+    edge.pose.rotate(Eigen::AngleAxisd(-30 * std::numbers::pi / 180, Vec3::UnitY()));
+    edge.pose.translate(Vec3(0.05, 0, 0));
+    Placement moved = flat;  // flat, elsewhere on the slab
+    moved.rank = 2;
+    moved.pose.translation() = Vec3(0.2, -0.1, 0);
+    r.placements = {flat, edge, moved};
+    writePlacements(r, (dir_ / "result.json").string());
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(ValidateCliTest, PrintsATableAndTheShareThatHeld) {
+  const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("rank"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("held: 2 of 3 (67%)"), std::string::npos) << r.out;
+  // the tilted cube's row says no
+  const size_t row = r.out.find("\n    1 ");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row + 1, r.out.find('\n', row + 1) - row - 1);
+  EXPECT_EQ(line.substr(line.size() - 2), "no") << line;
+}
+
+TEST_F(ValidateCliTest, TopLimitsTheRows) {
+  const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
+                    " --top 1 --seconds 0.25");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("held: 1 of 1 (100%)"), std::string::npos) << r.out;
+}
+
+TEST_F(ValidateCliTest, BadInputIsOneLineAndNonZero) {
+  for (const std::string& args :
+       {"--scene " + path("scene.json") + " --result " + path("missing.json"),
+        "--scene " + path("scene.json") + " --result " + path("scene.json"),
+        "--scene " + path("result.json") + " --result " + path("result.json"),
+        "--scene " + path("scene.json") + " --result " + path("result.json") + " --seconds 0"}) {
+    const CommandRun r = run("validate " + args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(r.out.rfind("settle: error: ", 0), 0u) << r.out;
+    EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << r.out;
+  }
+  std::ofstream(dir_ / "noarea.json") << R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj"}})";
+  const CommandRun r = run("validate --scene " + path("noarea.json") + " --result " + path("result.json"));
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("area: missing"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace settle

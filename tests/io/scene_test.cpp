@@ -1,0 +1,154 @@
+// Scene files (settle.scene/1): every key read, defaults, paths resolved against the file, and every error naming
+// the file and the key.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "settle/error.h"
+#include "settle/io/scene.h"
+#include "test_support.h"
+
+namespace settle {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) / "scene_test";
+    fs::create_directories(dir_ / "meshes");
+    std::ofstream(dir_ / "meshes" / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  }
+  std::string write(const std::string& text, const std::string& name = "s.json") {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  /// The message of the error loading `text` throws.
+  std::string errorOf(const std::string& text) {
+    try {
+      loadScene(write(text));
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+  fs::path dir_;
+};
+
+TEST_F(SceneFileTest, ReadsEveryKey) {
+  const std::string path = write(R"({
+    "schema": "settle.scene/1",
+    "object": {"mesh": "meshes/tri.obj", "scale": 0.01, "up": "y",
+               "pose": [[0,-1,0,0.1],[1,0,0,0.2],[0,0,1,0.3],[0,0,0,1]]},
+    "area": {"mesh": "meshes/tri.obj", "pose": [1,0,0,0, 0,1,0,0, 0,0,1,-0.5, 0,0,0,1]},
+    "gravity": [0, 0, -9.81],
+    "gripper": {"urdf": "g.urdf"},
+    "planner": {"spacing": 0.09}
+  })");
+  const Scene s = loadScene(path);
+  EXPECT_EQ(s.file, path);
+  EXPECT_EQ(s.object.path, "meshes/tri.obj");
+  EXPECT_EQ(fs::path(s.object.resolved), (dir_ / "meshes" / "tri.obj").lexically_normal());
+  EXPECT_DOUBLE_EQ(s.object.load.scale, 0.01);
+  EXPECT_EQ(s.object.load.up, 'y');
+  test::expectNear(s.object.pose.translation(), Vec3(0.1, 0.2, 0.3), 0);
+  test::expectNear(s.object.pose.linear() * Vec3::UnitX(), Vec3::UnitY(), 1e-15);  // row-major
+  ASSERT_TRUE(s.area);
+  EXPECT_DOUBLE_EQ(s.area->pose.translation().z(), -0.5);
+  EXPECT_DOUBLE_EQ(s.area->load.scale, 1.0);
+  test::expectNear(s.gravity, Vec3(0, 0, -1), 1e-15);
+  EXPECT_NE(s.gripper_json.find("g.urdf"), std::string::npos);
+  EXPECT_NE(s.planner_json.find("spacing"), std::string::npos);
+}
+
+TEST_F(SceneFileTest, Defaults) {
+  const Scene s = loadScene(write(R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}})"));
+  test::expectNear(s.object.pose.matrix(), Eigen::Matrix4d::Identity(), 0);
+  EXPECT_EQ(s.object.load.up, 'z');
+  EXPECT_FALSE(s.area);
+  test::expectNear(s.gravity, Vec3(0, 0, -1), 0);
+  EXPECT_TRUE(s.gripper_json.empty());
+  EXPECT_TRUE(s.planner_json.empty());
+}
+
+TEST_F(SceneFileTest, LoadsMeshesWithUnitsAndUpAxis) {
+  const Scene s = loadScene(write(R"({"schema": "settle.scene/1",
+    "object": {"mesh": "meshes/tri.obj", "scale": 0.01, "up": "y"}})"));
+  const Mesh m = loadSceneMesh(s, s.object, "object");
+  EXPECT_NEAR(m.bounds.sizes().maxCoeff(), 0.01, 1e-12);
+}
+
+struct BadScene {
+  const char* text;
+  const char* key;      // must appear in the message
+  const char* problem;  // and this
+};
+
+TEST_F(SceneFileTest, ErrorsNameTheFileAndTheKey) {
+  const BadScene cases[] = {
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "colour": 1})", "colour", "unknown key"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj", "units": "cm"}})", "object.units",
+       "unknown key"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "nothere.obj"}})", "object.mesh", "does not exist"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": 3}})", "object.mesh", "expected a string"},
+      {R"({"schema": "settle.scene/1", "object": {}})", "object.mesh", "missing"},
+      {R"({"schema": "settle.scene/1"})", "object", "missing"},
+      {R"({"schema": "settle.scene/1", "object": "meshes/tri.obj"})", "object", "expected an object"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj", "scale": "0.01"}})", "object.scale",
+       "expected a number"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj", "scale": -1}})", "object.scale",
+       "positive"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj", "up": "w"}})", "object.up", "expected"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj", "pose": [1, 2, 3]}})", "object.pose",
+       "4x4"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj",
+           "pose": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}})", "object.pose", "rigid"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj",
+           "pose": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,"x",1]]}})", "object.pose[3][2]", "expected a number"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "area": {"mesh": "gone.stl"}})",
+       "area.mesh", "does not exist"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "gravity": [0, 0]})", "gravity",
+       "3 numbers"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "gravity": [0, 0, 0]})", "gravity",
+       "zero"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "gripper": 5})", "gripper",
+       "expected an object"},
+      {R"({"object": {"mesh": "meshes/tri.obj"}})", "schema", "missing"},
+      {R"({"schema": "settle.result/1", "object": {"mesh": "meshes/tri.obj"}})", "schema", "expected"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"})", "malformed JSON", "line"},
+      {R"([1, 2])", "(top level)", "expected a JSON object"},
+  };
+  for (const BadScene& c : cases) {
+    const std::string msg = errorOf(c.text);
+    EXPECT_NE(msg.find("s.json"), std::string::npos) << c.text << " -> " << msg;
+    EXPECT_NE(msg.find(c.key), std::string::npos) << c.text << " -> " << msg;
+    EXPECT_NE(msg.find(c.problem), std::string::npos) << c.text << " -> " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST_F(SceneFileTest, MissingSceneFile) {
+  try {
+    loadScene((dir_ / "absent.json").string());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("absent.json"), std::string::npos);
+  }
+}
+
+TEST_F(SceneFileTest, UnreadableMeshNamesSceneAndKey) {
+  std::ofstream(dir_ / "meshes" / "junk.obj") << "this is not a mesh\n";
+  const Scene s = loadScene(write(R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/junk.obj"}})"));
+  try {
+    loadSceneMesh(s, s.object, "object");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.json: object.mesh"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace settle

@@ -1,0 +1,147 @@
+// `settle snapshot` end to end: a picture from a scene and from the quick look, and bad input that fails with a
+// one-line message naming the file or option, a non-zero exit and no PNG.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "settle/render/image.h"
+#include "test_support.h"
+
+namespace settle {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+CliRun settle(const std::string& args) {
+  const fs::path log = fs::path(::testing::TempDir()) / "snapshot_cli.log";
+  const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WEXITSTATUS(status), s.str()};
+}
+
+class SnapshotCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) / ("snapshot_cli_" + std::string(
+        ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    cube_ = (dir_ / "cube.obj").string();
+    std::ofstream(cube_) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
+                            "f 1 3 2\nf 2 3 4\nf 5 6 7\nf 6 8 7\nf 1 2 5\nf 2 6 5\nf 3 7 4\nf 4 7 8\n"
+                            "f 1 5 3\nf 3 5 7\nf 2 4 6\nf 4 8 6\n";
+  }
+  std::string scene(const std::string& body) {
+    const std::string path = (dir_ / "scene.json").string();
+    std::ofstream(path) << body;
+    return path;
+  }
+  bool anyPng(const fs::path& where) {
+    if (!fs::exists(where)) return false;
+    if (fs::is_regular_file(where)) return true;
+    for (const auto& e : fs::recursive_directory_iterator(where))
+      if (e.path().extension() == ".png" || e.path().string().find(".tmp") != std::string::npos) return true;
+    return false;
+  }
+  void expectFailure(const CliRun& r, const std::string& needle, const fs::path& out) {
+    EXPECT_NE(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find(needle), std::string::npos) << r.output;
+    EXPECT_FALSE(anyPng(out)) << out;
+  }
+  fs::path dir_;
+  std::string cube_;
+};
+
+TEST_F(SnapshotCli, SceneWritesScenePng) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj", "scale": 0.1}})");
+  const fs::path out = dir_ / "out";
+  const CliRun r = settle("snapshot --scene " + s + " --out " + out.string() + " --width 200 --height 150 --camera top");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const render::Image image = render::readPng((out / "scene.png").string());
+  EXPECT_EQ(image.width, 200);
+  EXPECT_EQ(image.height, 150);
+  // the green object is in the picture
+  size_t green = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4)
+    green += image.rgba[i + 1] > image.rgba[i] + 40 && image.rgba[i + 1] > image.rgba[i + 2] + 40;
+  EXPECT_GT(green, 500u);
+}
+
+TEST_F(SnapshotCli, QuickLookWritesThePng) {
+  const fs::path out = dir_ / "look.png";
+  const CliRun r = settle("snapshot --object " + cube_ + " --area " + cube_ + " --scale 0.01 --up y --pose " +
+                       "1,0,0,0.02,0,1,0,0,0,0,1,0.01,0,0,0,1 --out " + out.string() + " --width 160 --height 120");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(render::readPng(out.string()).width, 160);
+}
+
+TEST_F(SnapshotCli, MissingMesh) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "nothere.obj"}})");
+  expectFailure(settle("snapshot --scene " + s + " --out " + (dir_ / "out").string()), "object.mesh", dir_ / "out");
+}
+
+TEST_F(SnapshotCli, UnreadableMesh) {
+  std::ofstream(dir_ / "junk.obj") << "not a mesh at all\n";
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "junk.obj"}})");
+  expectFailure(settle("snapshot --scene " + s + " --out " + (dir_ / "out").string()), "junk.obj", dir_ / "out");
+}
+
+TEST_F(SnapshotCli, MalformedJson) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": )");
+  expectFailure(settle("snapshot --scene " + s + " --out " + (dir_ / "out").string()), "scene.json: malformed JSON",
+                dir_ / "out");
+}
+
+TEST_F(SnapshotCli, UnknownCamera) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj"}})");
+  expectFailure(settle("snapshot --scene " + s + " --out " + (dir_ / "out").string() + " --camera fisheye"),
+                "--camera", dir_ / "out");
+}
+
+TEST_F(SnapshotCli, UnwritableOutput) {
+  const fs::path out = dir_ / "no" / "such" / "folder" / "look.png";
+  expectFailure(settle("snapshot --object " + cube_ + " --out " + out.string()), "does not exist", dir_ / "no");
+}
+
+TEST_F(SnapshotCli, OutputFolderIsAFile) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj"}})");
+  std::ofstream(dir_ / "file") << "x";
+  const CliRun r = settle("snapshot --scene " + s + " --out " + (dir_ / "file").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("file"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "file" / "scene.png"));
+}
+
+TEST_F(SnapshotCli, SceneAndObjectTogether) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj"}})");
+  expectFailure(settle("snapshot --scene " + s + " --object " + cube_ + " --out " + (dir_ / "out").string()),
+                "either --scene or --object", dir_ / "out");
+}
+
+TEST_F(SnapshotCli, BadPoseAndUp) {
+  expectFailure(settle("snapshot --object " + cube_ + " --pose 1,2,3 --out " + (dir_ / "a.png").string()), "--pose",
+                dir_ / "a.png");
+  expectFailure(settle("snapshot --object " + cube_ + " --up w --out " + (dir_ / "a.png").string()), "--up",
+                dir_ / "a.png");
+}
+
+TEST_F(SnapshotCli, ErrorsAreOneLine) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "nothere.obj"}})");
+  const CliRun r = settle("snapshot --scene " + s + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;
+}
+
+}  // namespace
+}  // namespace settle
