@@ -24,7 +24,7 @@ struct PlaceOptions {
   std::string scene, object, area, object_pose, gravity;
   std::string out, trace, snapshot;
   std::string backend = "auto", com = "vertex";
-  double spacing = 0.09, friction = 0.5;
+  double spacing = 0.09, friction = 0.5, margin = 0.05;
   int depth = 5, orientations = 0, top = 10;
   int triangles = 1000, area_triangles = 0;
   double scale = 1.0;
@@ -105,6 +105,7 @@ void runPlace(PlaceOptions o) {
   p.orientations = o.orientations;
   p.top = o.top;
   p.friction = o.friction;
+  p.margin = o.margin;
   p.com = parseCom(o.com);
   auto backend = makeBackend(o.backend, object, area);
   Trace trace;
@@ -136,6 +137,7 @@ void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
   cmd->add_option("--top", o.top, "placements to keep")->check(CLI::PositiveNumber);
   cmd->add_option("--com", o.com, "centre of mass: vertex (mean of vertices, the paper's), surface or volume");
   cmd->add_option("--friction", o.friction, "support planes steeper than atan(friction) do not hold");
+  cmd->add_option("--margin", o.margin, "the centre of mass must project this share of the object's size inside the support");
   cmd->add_option("--backend", o.backend, "auto, cpu or cuda");
   cmd->add_option("--out", o.out, "write the result (settle.placements/1)");
   cmd->add_option("--trace", o.trace, "write the trace (settle.trace/1)");
@@ -164,6 +166,7 @@ void addPlaceCommand(CLI::App& root) {
     o.scene = d->scene.empty() ? std::string(SETTLE_ASSETS_DIR) + "/scenes/default.json" : d->scene;
     o.orientations = 6;
     o.spacing = 0.06;
+    o.com = "volume";  // the generated mug is a closed solid; its handle's dense vertices would pull a vertex mean
     std::error_code ec;
     fs::create_directories(d->out_dir, ec);
     if (!fs::is_directory(d->out_dir)) throw Error(d->out_dir + ": cannot create the output folder");

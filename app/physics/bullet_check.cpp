@@ -167,7 +167,7 @@ struct BulletScene::Impl {
     area_shape = std::make_unique<btBvhTriangleMeshShape>(area_arrays->array.get(), true, true);
     area_shape->setMargin(btScalar(p.margin));
     btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, area_shape.get());
-    info.m_friction = btScalar(p.friction);
+    info.m_friction = btScalar(std::sqrt(p.friction));  // Bullet multiplies the two bodies' frictions
     info.m_restitution = btScalar(p.restitution);
     area_body = std::make_unique<btRigidBody>(info);
     world.addRigidBody(area_body.get());
@@ -206,7 +206,7 @@ struct BulletScene::Impl {
     const btVector3 inertia(btScalar(inertia_diagonal.x()), btScalar(inertia_diagonal.y()),
                             btScalar(inertia_diagonal.z()));
     btRigidBody::btRigidBodyConstructionInfo info(1.0, nullptr, objectShape(), inertia);
-    info.m_friction = btScalar(params.friction);
+    info.m_friction = btScalar(std::sqrt(params.friction));
     info.m_restitution = btScalar(params.restitution);
     // Bullet's surfaces stand off by both margins: start there, not pressed into them
     const double lift = 2 * params.margin;

@@ -17,7 +17,8 @@ namespace settle::physics {
 enum class ObjectShape { Tetrahedra, GImpact };
 
 struct BulletParams {
-  double friction = 0.6;      // both surfaces (Bullet multiplies them: 0.36 effective); wood or plastic on wood
+  double friction = 0.6;      // Coulomb coefficient between object and area (each body gets its square root, as
+                              // Bullet multiplies them); wood or plastic on wood
   double restitution = 0.0;   // no bouncing: resting poses are what is checked
   double margin = 0.0005;     // collision margin of each shape, metres; released 2 margins up (where Bullet's
                               // surfaces touch), so "moved" includes that 1 mm

@@ -45,6 +45,7 @@ void checkParams(const PlacementParams& p) {
   if (p.orientations < 0) throw Error("orientations must be >= 0");
   if (p.top < 1) throw Error("top must be at least 1");
   if (!(p.friction >= 0)) throw Error("friction must be >= 0");
+  if (!(p.margin >= 0 && p.margin < 0.5)) throw Error("margin must be in [0, 0.5)");
 }
 
 }  // namespace
@@ -61,6 +62,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
   StabilityParams sp;
   sp.friction = params.friction;
   sp.plane_tolerance = std::max(10 * backend.tolerance(), 2e-3 * object_size);
+  sp.margin = params.margin * object_size;
 
   const std::vector<Vec3> points = visibleAreaPoints(area, g, params.spacing);
   if (points.empty()) throw Error("the area has no point visible from above (against gravity)");

@@ -195,7 +195,7 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
   const Vec2 p2((projected - primary.point).dot(u), (projected - primary.point).dot(v));
   const Vec2 c2 = centroid(hull);
   const double tilt = std::acos(std::clamp(primary.normal.dot(-gravity), -1.0, 1.0));
-  const bool inside = hull.size() >= 3 && insideDistance(hull, p2) > 0;
+  const bool inside = hull.size() >= 3 && insideDistance(hull, p2) > params.margin;
   if (tilt > std::atan(params.friction)) {
     // Steeper than friction holds: it slides down the plane.
     const Vec3 downhill = gravity - primary.normal * gravity.dot(primary.normal);
@@ -230,7 +230,7 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
     for (const Vec3& p : primary.points) all.push_back({p.dot(gu), p.dot(gv)});
     for (const Vec3& p : side) all.push_back({p.dot(gu), p.dot(gv)});
     const std::vector<Vec2> both = convexHull2d(all);
-    if (both.size() >= 3 && insideDistance(both, Vec2(com.dot(gu), com.dot(gv))) > 0) {
+    if (both.size() >= 3 && insideDistance(both, Vec2(com.dot(gu), com.dot(gv))) > params.margin) {
       s.stable = true;
       s.leaning = true;
       s.gravity = s.failure_direction;
@@ -244,7 +244,8 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
       return s;
     }
   }
-  s.reason = hull.size() < 3 ? "the support contacts span no area" : "the centre of mass projects outside the support";
+  s.reason = hull.size() < 3 ? "the support contacts span no area"
+                             : "the centre of mass projects outside the support (or too near its edge)";
   return s;
 }
 

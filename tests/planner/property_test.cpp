@@ -32,9 +32,9 @@ using bench::FclMesh;
 constexpr size_t kObjectTriangles = 1000;
 constexpr size_t kMinQueriesPerKind = 1000;
 
-/// An area as the suite uses it. Brute force under rotation costs about 0.25 us per pair of feature edges, 0.2 s per
-/// query for a 1000-triangle object against a 1000-triangle area, so most queries go to areas simplified to about
-/// 150 triangles and a few to the areas at (nearly) full resolution.
+/// An area as the suite uses it. Brute force is what costs: about 0.1 s a start (a translation, a rotation and the
+/// contacts where they stop) for a 1000-triangle object against a 1000-triangle area, so the bus bin and the rack are
+/// simplified to 1000 triangles and the cheap counter top takes more of the starts.
 struct AreaSpec {
   const char* file;
   char up;
@@ -42,13 +42,10 @@ struct AreaSpec {
   size_t starts;     // start poses per object, each giving one translation and one rotation
 };
 constexpr AreaSpec kAreas[] = {
-    {"countertop.stl", 'z', 0, 32},            // 70 triangles, open
-    {"busbin.stl", 'z', 150, 32},
-    {"cabinetbase.stl", 'z', 150, 32},
-    {"dishwasher_rack_yup.stl", 'y', 150, 32},
-    {"busbin.stl", 'z', 1000, 2},              // closed at 1000 triangles
-    {"cabinetbase.stl", 'z', 0, 2},            // 976 triangles
-    {"dishwasher_rack_yup.stl", 'y', 1000, 2},  // 19,568 triangles in the file
+    {"countertop.stl", 'z', 0, 50},              // 70 triangles, open
+    {"busbin.stl", 'z', 1000, 26},               // 3,148 triangles in the file; closed at 1000
+    {"cabinetbase.stl", 'z', 0, 26},             // 976 triangles, open
+    {"dishwasher_rack_yup.stl", 'y', 1000, 26},  // 19,568 triangles of wire in the file, Y up
 };
 
 /// An object and an area, simplified, with their FCL models.
@@ -405,7 +402,7 @@ TEST(BaseProperty, ComparisonCatchesADroppedPrimitive) {
   uint64_t seed = 7;
   for (const auto& pp : pairs()) {
     const Pair& p = *pp;
-    if (p.area != 1) continue;  // kAreas[1], the bin at 150 triangles, is enough
+    if (p.area != 1) continue;  // kAreas[1], the bin, is enough
     BackendOptions o;
     o.tolerance = p.tol;
     auto kd = makeCpuBackend(o);

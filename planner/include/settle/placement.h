@@ -19,6 +19,7 @@ struct PlacementParams {
   int orientations = 0;         // extra initial orientations beyond the given one
   CentreOfMass com = CentreOfMass::VertexMean;
   double friction = 0.5;        // a support plane steeper than atan(friction) does not hold
+  double margin = 0.05;         // stable only with the centre of mass this share of the object's size inside the support
   int top = 10;                 // placements kept in the result
 };
 
