@@ -60,6 +60,7 @@ void checkQuery(const RotationQuery& q, size_t mesh_count) {
 
 void checkQuery(const ContactQuery& q, size_t mesh_count) {
   checkCommon(q.moving, q.fixed, q.moving_pose, q.fixed_pose, mesh_count);
+  if (!(q.tolerance >= 0) || !std::isfinite(q.tolerance)) throw Error("contact tolerance must be >= 0");
 }
 
 Contacts finishContacts(std::vector<geo::RawContact> raw, const Pose& fixed_pose, double tol) {

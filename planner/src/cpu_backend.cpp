@@ -66,9 +66,10 @@ class HostBackend final : public QueryBackend {
       const ContactQuery& q = queries[i];
       const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
       std::vector<geo::RawContact> raw;
+      const double tol = q.tolerance > 0 ? q.tolerance : options_.tolerance;
       geo::contactPairs<Search>(view(q.moving), view(q.fixed), detail::toRigid(m2f), detail::toRigid(m2f.inverse()),
-                                options_.tolerance, [&](const geo::RawContact& c) { raw.push_back(c); });
-      out[i] = detail::finishContacts(std::move(raw), q.fixed_pose, options_.tolerance);
+                                tol, [&](const geo::RawContact& c) { raw.push_back(c); });
+      out[i] = detail::finishContacts(std::move(raw), q.fixed_pose, tol);
     });
   }
 

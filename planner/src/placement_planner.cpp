@@ -46,6 +46,7 @@ void checkParams(const PlacementParams& p) {
   if (p.top < 1) throw Error("top must be at least 1");
   if (!(p.friction >= 0)) throw Error("friction must be >= 0");
   if (!(p.margin >= 0 && p.margin < 0.5)) throw Error("margin must be in [0, 0.5)");
+  if (!(p.support >= 0 && p.support < 0.1)) throw Error("support tolerance must be in [0, 0.1)");
 }
 
 }  // namespace
@@ -63,6 +64,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
   sp.friction = params.friction;
   sp.plane_tolerance = std::max(10 * backend.tolerance(), 2e-3 * object_size);
   sp.margin = params.margin * object_size;
+  const double support_tolerance = std::max(backend.tolerance(), params.support * object_size);
 
   const std::vector<Vec3> points = visibleAreaPoints(area, g, params.spacing);
   if (points.empty()) throw Error("the area has no point visible from above (against gravity)");
@@ -172,7 +174,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
         n.outcome = TraceOutcome::Rejected;
         n.note = "blocked at once: this sense drives it into the area";
       } else {
-        cq.push_back({obj_id, area_id, n.pose, Pose::Identity()});
+        cq.push_back({obj_id, area_id, n.pose, Pose::Identity(), support_tolerance});
         ci.push_back(i);
       }
     }

@@ -32,10 +32,11 @@ struct RotationQuery {
   double max_angle = 3.14159265358979323846;
 };
 
-/// All feature pairs within the backend's tolerance at the given poses.
+/// All feature pairs within the tolerance at the given poses.
 struct ContactQuery {
   MeshId moving = 0, fixed = 0;
   Pose moving_pose = Pose::Identity(), fixed_pose = Pose::Identity();
+  double tolerance = 0;  // 0: the backend's
 };
 
 /// amount: the distance or angle to first contact; equals the query's maximum when hit is false.

@@ -212,13 +212,14 @@ struct RawContact {
 };
 
 /// Every feature pair within tol: emit(RawContact) for each (a pair may come more than once from the kd-trees).
+/// The search boxes carry tol themselves, so tol may exceed the tolerance the trees were built with.
 template <class Search, class Emit>
 SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
                             const Rigid<double>& f2m, double tol, Emit&& emit) {
   const double tol2 = tol * tol;
   for (uint32_t i = 0; i < moving.vertex_count; ++i) {
     const V3<double> p = m2f.apply(moving.vertices[i]);
-    Search::box(fixed.tri_tree, fixed.tri_count, Box3<double>{p, p}, [&](const uint32_t* prims, uint32_t count) {
+    Search::box(fixed.tri_tree, fixed.tri_count, inflated(Box3<double>{p, p}, tol), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count; ++j) {
         const Tri<double>& t = fixed.tris[prims[j]];
         if (norm2(closestOnTriangle(p, t) - p) <= tol2) emit(RawContact{p, t.n, 0, i, prims[j]});
@@ -230,7 +231,7 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
     for (uint32_t j = 0; j < count; ++j) {
       const V3<double> qf = fixed.vertices[prims[j]];
       const V3<double> q = f2m.apply(qf);
-      Search::box(moving.tri_tree, moving.tri_count, Box3<double>{q, q}, [&](const uint32_t* tris, uint32_t n) {
+      Search::box(moving.tri_tree, moving.tri_count, inflated(Box3<double>{q, q}, tol), [&](const uint32_t* tris, uint32_t n) {
         for (uint32_t k = 0; k < n; ++k) {
           const Tri<double>& t = moving.tris[tris[k]];
           if (norm2(closestOnTriangle(q, t) - q) <= tol2) emit(RawContact{qf, -m2f.rotate(t.n), 1, tris[k], prims[j]});
