@@ -24,7 +24,7 @@ struct PlaceOptions {
   std::string scene, object, area, object_pose, gravity;
   std::string out, trace, snapshot;
   std::string backend = "auto", com = "vertex";
-  double spacing = 0.09, friction = 0.5, margin = 0.01, support = 0.005;
+  double spacing = 0.09, friction = 0.5, tipping = 3.0, support = 0.005;
   int depth = 5, orientations = 0, top = 10;
   int triangles = 1000, area_triangles = 0;
   double scale = 1.0;
@@ -105,7 +105,7 @@ void runPlace(PlaceOptions o) {
   p.orientations = o.orientations;
   p.top = o.top;
   p.friction = o.friction;
-  p.margin = o.margin;
+  p.tipping_angle = o.tipping;
   p.support = o.support;
   p.com = parseCom(o.com);
   auto backend = makeBackend(o.backend, object, area);
@@ -139,7 +139,7 @@ void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
   cmd->add_option("--com", o.com, "centre of mass: vertex (mean of vertices, the paper's), surface or volume");
   cmd->add_option("--friction", o.friction, "support planes steeper than atan(friction) do not hold");
   cmd->add_option("--support", o.support, "surfaces this share of the object's size apart count as supporting");
-  cmd->add_option("--margin", o.margin, "the centre of mass must project this share of the object's size inside the support");
+  cmd->add_option("--tipping-angle", o.tipping, "degrees it must tilt before it tips over its support to count as stable");
   cmd->add_option("--backend", o.backend, "auto, cpu or cuda");
   cmd->add_option("--out", o.out, "write the result (settle.placements/1)");
   cmd->add_option("--trace", o.trace, "write the trace (settle.trace/1)");

@@ -26,20 +26,40 @@ std::vector<Vec3> visibleAreaPoints(const Mesh& area, const Vec3& gravity, doubl
   const double u0 = 0.5 * (ulo + uhi - nu * spacing), v0 = 0.5 * (vlo + vhi - nv * spacing);
   std::vector<Vec3> points;
   const geo::V3<double> d{g.x(), g.y(), g.z()};
+  // The first point of the area a ray along gravity from o hits, if any.
+  auto firstHit = [&](const Vec3& o, Vec3& hit) {
+    const geo::V3<double> origin{o.x(), o.y(), o.z()};
+    double best = -1;
+    auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
+      for (uint32_t k = 0; k < count; ++k) {
+        const double s = geo::translateVertexTriangle(origin, d, view.tris[prims[k]], 0.0, kInf);
+        if (s >= 0 && (best < 0 || s < best)) best = s;
+      }
+      return best;
+    };
+    geo::traverseRay(view.tri_tree, origin, d, kInf, visit);
+    if (best >= 0) hit = o + best * g;
+    return best >= 0;
+  };
+  // Where the grid point itself sees nothing (the gaps of a wire rack), the nearest point of its cell that does.
+  constexpr int kSub = 4;
   for (int i = 0; i <= nu; ++i)
     for (int j = 0; j <= nv; ++j) {
       const Vec3 o = (u0 + i * spacing) * u + (v0 + j * spacing) * v + start * g;
-      const geo::V3<double> origin{o.x(), o.y(), o.z()};
-      double best = -1;
-      auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
-        for (uint32_t k = 0; k < count; ++k) {
-          const double s = geo::translateVertexTriangle(origin, d, view.tris[prims[k]], 0.0, kInf);
-          if (s >= 0 && (best < 0 || s < best)) best = s;
+      Vec3 hit;
+      if (firstHit(o, hit)) {
+        points.push_back(hit);
+        continue;
+      }
+      double nearest = kInf;
+      Vec3 best_hit;
+      for (int a = -kSub; a <= kSub; ++a)
+        for (int b = -kSub; b <= kSub; ++b) {
+          const double du = 0.5 * spacing * a / kSub, dv = 0.5 * spacing * b / kSub;
+          if (du * du + dv * dv >= nearest) continue;
+          if (firstHit(o + du * u + dv * v, hit)) nearest = du * du + dv * dv, best_hit = hit;
         }
-        return best;
-      };
-      geo::traverseRay(view.tri_tree, origin, d, kInf, visit);
-      if (best >= 0) points.push_back(o + best * g);
+      if (nearest < kInf) points.push_back(best_hit);
     }
   return points;
 }

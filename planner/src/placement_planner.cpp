@@ -45,7 +45,7 @@ void checkParams(const PlacementParams& p) {
   if (p.orientations < 0) throw Error("orientations must be >= 0");
   if (p.top < 1) throw Error("top must be at least 1");
   if (!(p.friction >= 0)) throw Error("friction must be >= 0");
-  if (!(p.margin >= 0 && p.margin < 0.5)) throw Error("margin must be in [0, 0.5)");
+  if (!(p.tipping_angle >= 0 && p.tipping_angle < 60)) throw Error("tipping angle must be in [0, 60) degrees");
   if (!(p.support >= 0 && p.support < 0.1)) throw Error("support tolerance must be in [0, 0.1)");
 }
 
@@ -63,7 +63,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
   StabilityParams sp;
   sp.friction = params.friction;
   sp.plane_tolerance = std::max(10 * backend.tolerance(), 2e-3 * object_size);
-  sp.margin = params.margin * object_size;
+  sp.tipping_angle = params.tipping_angle * M_PI / 180.0;
   const double support_tolerance = std::max(backend.tolerance(), params.support * object_size);
 
   const std::vector<Vec3> points = visibleAreaPoints(area, g, params.spacing);

@@ -195,7 +195,9 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
   const Vec2 p2((projected - primary.point).dot(u), (projected - primary.point).dot(v));
   const Vec2 c2 = centroid(hull);
   const double tilt = std::acos(std::clamp(primary.normal.dot(-gravity), -1.0, 1.0));
-  const bool inside = hull.size() >= 3 && insideDistance(hull, p2) > params.margin;
+  // Inside, and far enough inside that a small tilt does not tip it: the edge is atan(d / h) away.
+  const double height = std::abs((com - primary.point).dot(primary.normal));
+  const bool inside = hull.size() >= 3 && insideDistance(hull, p2) > std::tan(params.tipping_angle) * height;
   if (tilt > std::atan(params.friction)) {
     // Steeper than friction holds: it slides down the plane.
     const Vec3 downhill = gravity - primary.normal * gravity.dot(primary.normal);
@@ -230,7 +232,9 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
     for (const Vec3& p : primary.points) all.push_back({p.dot(gu), p.dot(gv)});
     for (const Vec3& p : side) all.push_back({p.dot(gu), p.dot(gv)});
     const std::vector<Vec2> both = convexHull2d(all);
-    if (both.size() >= 3 && insideDistance(both, Vec2(com.dot(gu), com.dot(gv))) > params.margin) {
+    const double lean_height = std::abs((com - primary.point).dot(gravity));
+    if (both.size() >= 3 &&
+        insideDistance(both, Vec2(com.dot(gu), com.dot(gv))) > std::tan(params.tipping_angle) * lean_height) {
       s.stable = true;
       s.leaning = true;
       s.gravity = s.failure_direction;

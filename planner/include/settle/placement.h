@@ -19,7 +19,7 @@ struct PlacementParams {
   int orientations = 0;         // extra initial orientations beyond the given one
   CentreOfMass com = CentreOfMass::VertexMean;
   double friction = 0.5;        // a support plane steeper than atan(friction) does not hold
-  double margin = 0.01;         // stable only with the centre of mass this share of the object's size inside the support
+  double tipping_angle = 3.0;   // degrees: stable only if it must tilt at least this much to tip over its support
   double support = 0.005;       // contacts for the stability analysis: surfaces this share of the object's size apart
                                 // (a scan's or a simplified mesh's flat base touches at a few vertices and hovers
                                 // a fraction of a millimetre above the rest)

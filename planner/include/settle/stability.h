@@ -17,7 +17,7 @@ namespace settle {
 struct StabilityParams {
   double friction = 0.5;        // Coulomb coefficient: planes steeper than atan(friction) do not hold
   double plane_tolerance = 1e-3;  // contacts within this of a plane lie on it (metres)
-  double margin = 0;              // the projected centre of mass must lie this far inside the support (metres)
+  double tipping_angle = 0;       // radians: the object must tilt at least this much before it tips over its support
 };
 
 /// contacts and com in world coordinates; gravity unit.
