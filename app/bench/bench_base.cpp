@@ -87,18 +87,25 @@ Motion fclSolve(const FclMesh& m, const FclMesh& f, const RotationQuery& q, cons
   return fclStepRotate(m, f, q, s.step, s.precision);
 }
 
-/// The largest |a - ref| over the first ref.size() queries where both hit, and how often the hit flags differ.
+/// The largest |a - ref| over the first ref.size() queries where both hit, split into how much earlier and how much
+/// later a stops than ref, and how often the hit flags differ.
 json compare(const std::vector<Motion>& a, const std::vector<Motion>& ref) {
-  double worst = 0;
+  double earlier = 0, later = 0;
   size_t disagree = 0;
-  for (size_t i = 0; i < ref.size() && i < a.size(); ++i) {
+  const size_t n = std::min(a.size(), ref.size());
+  for (size_t i = 0; i < n; ++i) {
     if (a[i].hit != ref[i].hit) {
       ++disagree;
-      continue;
+    } else if (a[i].hit) {
+      earlier = std::max(earlier, ref[i].amount - a[i].amount);
+      later = std::max(later, a[i].amount - ref[i].amount);
     }
-    if (a[i].hit) worst = std::max(worst, std::abs(a[i].amount - ref[i].amount));
   }
-  return {{"max_error", worst}, {"hit_disagreements", disagree}, {"queries", std::min(a.size(), ref.size())}};
+  return {{"max_error", std::max(earlier, later)},
+          {"max_earlier", earlier},
+          {"max_later", later},
+          {"hit_disagreements", disagree},
+          {"queries", n}};
 }
 
 template <class Q>
@@ -133,7 +140,10 @@ json benchKind(Scene& s, const std::vector<Q>& queries, size_t brute_n, int repe
     for (size_t i = 0; i < n; ++i) fcl[i] = fclSolve(*s.fcl_moving, *s.fcl_fixed, queries[i], steps[i]);
   });
   double precision_lo = 1e300, precision_hi = 0;
-  for (const Stepping& st : steps) precision_lo = std::min(precision_lo, st.precision), precision_hi = std::max(precision_hi, st.precision);
+  for (const Stepping& st : steps) {
+    precision_lo = std::min(precision_lo, st.precision);
+    precision_hi = std::max(precision_hi, st.precision);
+  }
 
   size_t hits = 0;
   for (const Motion& m : kd) hits += m.hit;
@@ -186,7 +196,8 @@ std::string cpuModel() {
 json runBaseBench(const BaseBenchOptions& o) {
   const fs::path data = o.data_dir;
   if (!fs::is_directory(data))
-    throw Error("bench base: test data folder not found: " + o.data_dir + " (run from the project root or pass --data DIR)");
+    throw Error("bench base: test data folder not found: " + o.data_dir +
+                " (run from the project root or pass --data DIR)");
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   json out;
   out["schema"] = "settle.bench.base/1";
@@ -265,7 +276,8 @@ void printBaseBench(const json& r) {
         char e[64] = "", d[32] = "";
         if (err) {
           std::snprintf(e, sizeof e, "%.2e %s", (*err)["max_error"].get<double>(), unit);
-          std::snprintf(d, sizeof d, "%zu/%zu", (*err)["hit_disagreements"].get<size_t>(), (*err)["queries"].get<size_t>());
+          std::snprintf(d, sizeof d, "%zu/%zu", (*err)["hit_disagreements"].get<size_t>(),
+                        (*err)["queries"].get<size_t>());
         }
         std::printf("  %-10s %-22s %8zu %12.1f %12s %12s %10s\n", kind, method, n, qps, speedup, e, d);
       };
@@ -273,7 +285,8 @@ void printBaseBench(const json& r) {
       std::snprintf(threads, sizeof threads, "kd-tree, %d threads", k["kd_all_cores"]["threads"].get<int>());
       std::snprintf(sb, sizeof sb, "%.1fx", k["brute_force"]["kd_speedup"].get<double>());
       std::snprintf(sf, sizeof sf, "%.1fx", k["fcl_stepping"]["kd_speedup"].get<double>());
-      row("kd-tree, 1 thread", k["queries"].get<size_t>(), k["kd_1_thread"]["qps"].get<double>(), "", &p["kd_vs_brute"]);
+      row("kd-tree, 1 thread", k["queries"].get<size_t>(), k["kd_1_thread"]["qps"].get<double>(), "",
+          &p["kd_vs_brute"]);
       row(threads, k["queries"].get<size_t>(), k["kd_all_cores"]["qps"].get<double>(), "", &p["kd_all_cores_vs_kd"]);
       row("brute force, 1 thread", k["brute_force"]["queries"].get<size_t>(), k["brute_force"]["qps"].get<double>(), sb,
           nullptr);

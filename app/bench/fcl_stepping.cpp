@@ -118,7 +118,8 @@ std::vector<NearContactPose> sampleNearContact(const Mesh& moving, const Mesh& f
   cumulative.reserve(fixed.triangles.size());
   double total = 0;
   for (const auto& t : fixed.triangles) {
-    total += 0.5 * (fixed.vertices[t[1]] - fixed.vertices[t[0]]).cross(fixed.vertices[t[2]] - fixed.vertices[t[0]]).norm();
+    const Vec3& a = fixed.vertices[t[0]];
+    total += 0.5 * (fixed.vertices[t[1]] - a).cross(fixed.vertices[t[2]] - a).norm();
     cumulative.push_back(total);
   }
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -184,7 +185,8 @@ RotationQuery randomRotation(const NearContactPose& start, const Mesh& moving, M
   if (pick < 0.6) {
     q.axis_point = start.lowest_point;
   } else if (pick < 0.85) {
-    const size_t v = std::min<size_t>(static_cast<size_t>(u01(rng) * moving.vertices.size()), moving.vertices.size() - 1);
+    const size_t n = moving.vertices.size();
+    const size_t v = std::min<size_t>(static_cast<size_t>(u01(rng) * n), n - 1);
     q.axis_point = start.moving_pose * moving.vertices[v];
   } else {
     q.axis_point = start.surface_point;

@@ -320,6 +320,7 @@ void finalizeMesh(Mesh& mesh, double weld_tolerance) {
     normals[f] = (verts[tris[f][1]] - a).cross(verts[tris[f][2]] - a).normalized();
   }
 
+  std::vector<uint32_t> concave;
   for (uint32_t e = 0; e < et.edges.size(); ++e) {
     MeshEdge& edge = et.edges[e];
     const uint32_t count = et.count(e);
@@ -349,9 +350,13 @@ void finalizeMesh(Mesh& mesh, double weld_tolerance) {
     for (uint32_t idx : tris[u1.face])
       if (idx != edge.v[0] && idx != edge.v[1]) opposite = idx;
     edge.feature = (verts[opposite] - verts[edge.v[0]]).dot(n0) <= 0.0;
+    if (!edge.feature) concave.push_back(e);
   }
   stats.components = countComponents(tris.size(), et);
   stats.watertight = stats.open_edges == 0 && stats.nonmanifold_edges == 0 && stats.inconsistent_edges == 0;
+  // An open sheet can be touched from its back, where a concave fold is convex: only a closed mesh may skip them.
+  if (!stats.watertight)
+    for (uint32_t e : concave) et.edges[e].feature = true;
 
   mesh.bounds.setEmpty();
   for (const Vec3& p : verts) mesh.bounds.extend(p);
