@@ -26,7 +26,7 @@ struct Outcome {
 };
 
 Outcome settle(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / "settle_cli_test";
+  const fs::path dir = fs::temp_directory_path() / ("settle_cli_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string err_file = (dir / "stderr.txt").string();
   const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " 2>" + err_file;

@@ -1,5 +1,7 @@
 // settle validate end to end: a hand-written result (a cube resting on a slab, and the same cube tilted on its edge)
 // gives a table and the share that held; bad input is one line and a non-zero exit.
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,7 +40,7 @@ CommandRun run(const std::string& args) {
 class ValidateCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "validate_cli_test";
+    dir_ = fs::path(::testing::TempDir()) / ("validate_cli_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     saveMesh(makeBox(Vec3(-0.05, -0.05, 0), Vec3(0.05, 0.05, 0.1)), (dir_ / "cube.obj").string());

@@ -1,5 +1,7 @@
 // settle.placements/1 and settle.trace/1: round trips compare equal field by field; bad files name the file and key;
 // failed writes leave nothing behind.
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -135,7 +137,7 @@ void expectSameContacts(const Contacts& a, const Contacts& b) {
 class ResultsIoTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "results_io_test";
+    dir_ = fs::path(::testing::TempDir()) / ("results_io_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -1,5 +1,7 @@
 // Scene files (settle.scene/1): every key read, defaults, paths resolved against the file, and every error naming
 // the file and the key.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -17,7 +19,7 @@ namespace fs = std::filesystem;
 class SceneFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "scene_test";
+    dir_ = fs::path(::testing::TempDir()) / ("scene_test_" + std::to_string(::getpid()));
     fs::create_directories(dir_ / "meshes");
     std::ofstream(dir_ / "meshes" / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
   }

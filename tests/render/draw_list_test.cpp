@@ -1,5 +1,7 @@
 // The scene layer without GL: which elements a scene becomes, in which colours, where; cameras; mesh preparation;
 // image comparison.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "render/test_scenes.h"
@@ -114,7 +116,7 @@ TEST(DrawList, SideGravityTiltsTheGrid) {
 }
 
 TEST(DrawList, YupCentimetreMeshStandsUpInMetres) {
-  const DrawList list = buildDrawList(test::yupCentimetreScene(std::filesystem::path(::testing::TempDir()) / "yup"));
+  const DrawList list = buildDrawList(test::yupCentimetreScene(std::filesystem::path(::testing::TempDir()) / ("yup_" + std::to_string(::getpid()))));
   const MeshItem* object = list.findMesh("object");
   ASSERT_TRUE(object);
   Eigen::AlignedBox3d box;
@@ -212,7 +214,7 @@ TEST(Image, PngRoundTripAndErrors) {
   Image a{3, 2, {}};
   for (int i = 0; i < 3 * 2 * 4; ++i) a.rgba.push_back(uint8_t(i * 10));
   for (size_t i = 3; i < a.rgba.size(); i += 4) a.rgba[i] = 255;
-  const std::string path = ::testing::TempDir() + "/roundtrip.png";
+  const std::string path = ::testing::TempDir() + "/roundtrip_" + std::to_string(::getpid()) + ".png";
   writePng(a, path);
   EXPECT_EQ(readPng(path).rgba, a.rgba);
   EXPECT_THROW(writePng(a, "/nonexistent-folder/x.png"), Error);

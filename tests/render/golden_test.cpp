@@ -3,6 +3,8 @@
 // A pixel differs when one channel moves by more than kChannelThreshold; a picture fails above kMaxDiffering pixels,
 // loose enough for llvmpipe's rasterisation to change between versions, tight enough that a missing marker fails
 // (the tests below that remove or move one element prove it).
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -80,7 +82,7 @@ TEST_F(GoldenTest, CubeOnPlaneFromAbove) {
 }
 
 TEST_F(GoldenTest, YupCentimetres) {
-  expectGolden(render(buildDrawList(test::yupCentimetreScene(fs::path(::testing::TempDir()) / "golden_yup"))),
+  expectGolden(render(buildDrawList(test::yupCentimetreScene(fs::path(::testing::TempDir()) / ("golden_yup_" + std::to_string(::getpid()))))),
                "yup_centimetres");
 }
 

@@ -1,5 +1,7 @@
 // `settle snapshot` end to end: a picture from a scene and from the quick look, and bad input that fails with a
 // one-line message naming the file or option, a non-zero exit and no PNG.
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,7 +24,7 @@ struct CliRun {
 };
 
 CliRun settle(const std::string& args) {
-  const fs::path log = fs::path(::testing::TempDir()) / "snapshot_cli.log";
+  const fs::path log = fs::path(::testing::TempDir()) / ("snapshot_cli_" + std::to_string(::getpid()) + ".log");
   const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log);
