@@ -20,6 +20,7 @@ target_compile_options(settle_core PRIVATE -Wall -Wextra)
 # settle_io: files in and out (meshes through assimp, JSON).
 add_library(settle_io
   src/io/mesh_io.cpp
+  src/io/atomic_write.cpp
   src/io/scene.cpp
   src/io/results_io.cpp
 )

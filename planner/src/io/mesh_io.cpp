@@ -1,5 +1,6 @@
 // Mesh files in (assimp) and out (OBJ, PLY).
 #include "settle/io/mesh_io.h"
+#include "settle/io/atomic_write.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -180,7 +181,7 @@ void saveMesh(const Mesh& mesh, const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext != ".obj" && ext != ".ply")
     throw Error(path + ": cannot write '" + ext + "' files; use .obj or .ply");
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporaryPath(path);
   std::FILE* out = std::fopen(tmp.c_str(), "w");
   if (out == nullptr) throw Error(path + ": cannot write: " + std::strerror(errno));
   if (ext == ".obj") {
@@ -198,17 +199,7 @@ void saveMesh(const Mesh& mesh, const std::string& path) {
   }
   const bool failed = std::ferror(out) != 0;
   const bool closed = std::fclose(out) == 0;
-  std::error_code ec;
-  if (failed || !closed) {
-    fs::remove(tmp, ec);
-    throw Error(path + ": writing failed");
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw Error(path + ": cannot write: " + ec.message());
-  }
+  commitWrite(path, !failed && closed);
 }
 
 }  // namespace settle

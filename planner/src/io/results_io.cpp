@@ -1,5 +1,6 @@
 // settle.placements/1 and settle.trace/1 in and out.
 #include "settle/io/results_io.h"
+#include "settle/io/atomic_write.h"
 
 #include <cmath>
 #include <cstdio>
@@ -90,24 +91,12 @@ json stabilityJson(const std::optional<Stability>& s, const std::string& key) {
 }
 
 void writeFile(const std::string& text, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot write (cannot create '" + tmp + "')");
-    out << text;
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      throw Error(path + ": writing failed");
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw Error(path + ": cannot write: " + ec.message());
-  }
+  const std::string tmp = temporaryPath(path);
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error(path + ": cannot write (cannot create '" + tmp + "')");
+  out << text;
+  out.close();
+  commitWrite(path, static_cast<bool>(out));
 }
 
 // ---- reading ----
