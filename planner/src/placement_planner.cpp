@@ -102,8 +102,6 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
     }
   }
   const int roots = static_cast<int>(steps.size());
-  std::vector<int> root_of_position(roots);
-  for (const Step& s : steps) root_of_position[s.root] = static_cast<int>(s.root % points.size());
 
   std::vector<TraceNode> nodes;
   std::vector<int> open(roots, 1);  // pending steps per tree
@@ -229,7 +227,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
         child.direction = g;
         child.max_distance = reach;
         next.push_back(child);
-      } else if (st.reason == "the support plane is steeper than the friction angle" &&
+      } else if (st.sliding &&
                  !(stuck && s.kind == TraceStep::Translate)) {
         child.kind = TraceStep::Translate;  // slide down the plane until something stops it
         child.direction = st.failure_direction;
@@ -277,7 +275,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
     p.rank = static_cast<int>(result.placements.size());
     p.quality = n.quality;
     p.stable = true;
-    p.initial_position = root_of_position[n.root];
+    p.initial_position = n.root % static_cast<int>(points.size());
     p.orientation = n.root / static_cast<int>(points.size());
     p.trace_node = n.id;
     p.pose = n.pose;

@@ -202,6 +202,7 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
     // Steeper than friction holds: it slides down the plane.
     const Vec3 downhill = gravity - primary.normal * gravity.dot(primary.normal);
     s.failure_direction = downhill.norm() > 1e-12 ? Vec3(downhill.normalized()) : gravity;
+    s.sliding = true;
     s.reason = "the support plane is steeper than the friction angle";
     return s;
   }

@@ -86,6 +86,7 @@ Trace someTrace() {
   s.failure_direction = Vec3(0.6, 0.8, 0);
   s.gravity = Vec3(0, 0, -1);
   s.leaning = true;
+  s.sliding = true;
   s.reason = "centre of mass outside the hull";
   root.stability = s;
   root.quality = 0.25;
@@ -245,6 +246,7 @@ TEST_F(ResultsIoTest, TraceRoundTrip) {
       EXPECT_EQ(s.failure_direction, t.failure_direction);
       EXPECT_EQ(s.gravity, t.gravity);
       EXPECT_EQ(s.leaning, t.leaning);
+      EXPECT_EQ(s.sliding, t.sliding);
       EXPECT_EQ(s.reason, t.reason);
     }
     EXPECT_EQ(n.quality, m.quality);

@@ -41,6 +41,7 @@ struct Stability {
   Vec3 failure_direction = Vec3::Zero();  // from the hull's centre toward the projected centre of mass; 0 if stable
   Vec3 gravity = Vec3::Zero();         // the gravity the analysis ended with (the failure direction when re-applied)
   bool leaning = false;                // held by a second support found along the failure direction
+  bool sliding = false;                // the support plane is steeper than friction holds
   std::string reason;                  // why unstable, for people
 };
 

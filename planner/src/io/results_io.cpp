@@ -87,6 +87,7 @@ json stabilityJson(const std::optional<Stability>& s, const std::string& key) {
           {"failure_direction", vec(s->failure_direction, key + ".failure_direction")},
           {"gravity", vec(s->gravity, key + ".gravity")},
           {"leaning", s->leaning},
+          {"sliding", s->sliding},
           {"reason", s->reason}};
 }
 
@@ -244,6 +245,7 @@ std::optional<Stability> readStability(const Reader& r, const json& j, const std
   s.failure_direction = r.vec(r.at(j, key, "failure_direction"), key + ".failure_direction");
   s.gravity = r.vec(r.at(j, key, "gravity"), key + ".gravity");
   s.leaning = r.boolean(r.at(j, key, "leaning"), key + ".leaning");
+  s.sliding = r.boolean(r.at(j, key, "sliding"), key + ".sliding");
   s.reason = r.string(r.at(j, key, "reason"), key + ".reason");
   return s;
 }

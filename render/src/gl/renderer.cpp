@@ -137,15 +137,20 @@ struct Renderer::Impl {
     gl.VertexAttribPointer(loc, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
   }
 
+  // Positions into buffers[0] and normals into buffers[1], bound to their attributes in the current vertex array.
+  void uploadSurface(const GLuint* buffers, const std::vector<float>& positions, const std::vector<float>& normals) {
+    upload(buffers[0], positions.data(), positions.size() * sizeof(float));
+    floatAttrib(buffers[0], Attribs::kPosition, 3);
+    upload(buffers[1], normals.data(), normals.size() * sizeof(float));
+    floatAttrib(buffers[1], Attribs::kNormal, 3);
+  }
+
   GpuPrimitive makePrimitive(const Primitive& prim) {
     GpuPrimitive g;
     gl.GenVertexArrays(1, &g.vao);
     gl.GenBuffers(3, g.buffers);
     gl.BindVertexArray(g.vao);
-    upload(g.buffers[0], prim.positions.data(), prim.positions.size() * sizeof(float));
-    floatAttrib(g.buffers[0], Attribs::kPosition, 3);
-    upload(g.buffers[1], prim.normals.data(), prim.normals.size() * sizeof(float));
-    floatAttrib(g.buffers[1], Attribs::kNormal, 3);
+    uploadSurface(g.buffers, prim.positions, prim.normals);
     for (GLuint i = 0; i < 5; ++i) {  // 4 model columns, then the colour
       floatAttrib(g.buffers[2], Attribs::kModel + i, 4, sizeof(Instance), i * 4 * sizeof(float));
       gl.VertexAttribDivisor(Attribs::kModel + i, 1);
@@ -231,10 +236,7 @@ struct Renderer::Impl {
     gl.GenVertexArrays(1, &g.vao);
     gl.GenBuffers(2, g.buffers);
     gl.BindVertexArray(g.vao);
-    upload(g.buffers[0], geo.positions.data(), geo.positions.size() * sizeof(float));
-    floatAttrib(g.buffers[0], Attribs::kPosition, 3);
-    upload(g.buffers[1], geo.normals.data(), geo.normals.size() * sizeof(float));
-    floatAttrib(g.buffers[1], Attribs::kNormal, 3);
+    uploadSurface(g.buffers, geo.positions, geo.normals);
     g.count = GLsizei(geo.triangleCount() * 3);
     gl.GenVertexArrays(1, &g.edge_vao);
     gl.GenBuffers(1, &g.edge_buffer);
