@@ -5,17 +5,20 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "bench/fcl_stepping.h"
+#include "commands/backend_choice.h"
 #include "settle/backend.h"
 #include "settle/error.h"
 #include "settle/io/mesh_io.h"
 #include "settle/simplify.h"
+#ifdef SETTLE_HAVE_CUDA
+#include "settle/cuda_backend.h"
+#endif
 
 namespace settle::bench {
 namespace {
@@ -38,6 +41,7 @@ constexpr const char* kArea = "areas/busbin.stl";
 constexpr double kRotationStep = M_PI / 180;  // the baseline's 1-degree steps
 constexpr double kTranslationSteps = 100;      // the baseline steps 1/100 of the object's diagonal
 constexpr double kBudgetSeconds = 20;         // a method's repeats stop once they took this long (one at least)
+constexpr int kCudaRepeatFactor = 4;          // a CUDA batch takes milliseconds: more repeats, a steadier median
 
 struct Timing {
   double seconds = 0;  // median over the runs
@@ -118,6 +122,7 @@ struct Scene {
   double tol = 0;
   std::unique_ptr<FclMesh> fcl_moving, fcl_fixed;
   std::unique_ptr<QueryBackend> kd1, kd_all, brute;
+  std::unique_ptr<QueryBackend> cuda, cuda_one;  // slices chosen per batch; one thread per query (null: no CUDA)
   int threads = 0;
 };
 
@@ -169,6 +174,20 @@ json benchKind(Scene& s, const std::vector<Q>& queries, size_t brute_n, int repe
                     {"kd_all_cores_vs_kd", compare(kd_all, kd)},
                     {"fcl_vs_brute", compare(fcl_sub, brute)},
                     {"fcl_vs_kd", compare(fcl, kd)}};
+  if (s.cuda) {
+    std::vector<Motion> gpu(n), gpu_one(n);
+    solve(*s.cuda, queries, gpu);  // warm-up: module load and first allocations stay out of the timings
+    solve(*s.cuda_one, queries, gpu_one);
+    const Timing tg = timeMedian(repeats * kCudaRepeatFactor, [&] { solve(*s.cuda, queries, gpu); });
+    const Timing tg1 = timeMedian(repeats * kCudaRepeatFactor, [&] { solve(*s.cuda_one, queries, gpu_one); });
+    j["cuda"] = {{"qps", qps(n, tg)},
+                 {"runs", tg.runs},
+                 {"vs_kd_all_cores", tg.seconds > 0 ? tn.seconds / tg.seconds : 0.0},
+                 {"one_thread_per_query", {{"qps", qps(n, tg1)}, {"runs", tg1.runs},
+                                           {"vs_kd_all_cores", tg1.seconds > 0 ? tn.seconds / tg1.seconds : 0.0}}}};
+    j["precision"]["cuda_vs_kd"] = compare(gpu, kd);
+    j["precision"]["cuda_one_thread_vs_kd"] = compare(gpu_one, kd);
+  }
   return j;
 }
 
@@ -178,17 +197,6 @@ Mesh loadData(const fs::path& data, const char* rel, size_t triangles) {
     throw Error("bench base: test data not found: " + p.string() + " (run from the project root or pass --data DIR)");
   Mesh m = loadMesh(p.string());
   return triangles > 0 ? simplifyMesh(m, triangles) : m;
-}
-
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) {
-      const size_t colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
-    }
-  return "unknown";
 }
 
 }  // namespace
@@ -201,7 +209,9 @@ json runBaseBench(const BaseBenchOptions& o) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   json out;
   out["schema"] = "settle.bench.base/1";
-  out["machine"] = {{"cpu", cpuModel()}, {"cores", cores}};
+  const bool with_cuda = app::resolveBackend(o.backend) == "cuda";
+  out["machine"] = {{"cpu", app::cpuModel()}, {"cores", cores}};
+  out["backend"] = with_cuda ? "cuda" : "cpu";
   out["seed"] = o.seed;
   out["repeats"] = o.repeats;
   out["workloads"] = json::array();
@@ -217,7 +227,15 @@ json runBaseBench(const BaseBenchOptions& o) {
     s.kd1 = makeCpuBackend(one);
     s.kd_all = makeCpuBackend(all);
     s.brute = makeBruteForceBackend(one);
-    for (QueryBackend* b : {s.kd1.get(), s.kd_all.get(), s.brute.get()}) {
+#ifdef SETTLE_HAVE_CUDA
+    if (with_cuda) {
+      s.cuda = makeCudaBackend(all);
+      s.cuda_one = makeCudaBackend(all, CudaOptions{1});
+      out["machine"]["gpu"] = app::backendDevice(*s.cuda);
+    }
+#endif
+    for (QueryBackend* b : {s.kd1.get(), s.kd_all.get(), s.brute.get(), s.cuda.get(), s.cuda_one.get()}) {
+      if (!b) continue;
       b->addMesh(s.moving);
       b->addMesh(s.fixed);
     }
@@ -258,9 +276,11 @@ json runBaseBench(const BaseBenchOptions& o) {
 }
 
 void printBaseBench(const json& r) {
-  std::printf("settle bench base: seed %llu, medians of up to %d repeats, %s, %d cores\n",
+  std::printf("settle bench base: seed %llu, medians of up to %d repeats, %s, %d cores%s%s\n",
               static_cast<unsigned long long>(r["seed"].get<uint64_t>()), r["repeats"].get<int>(),
-              r["machine"]["cpu"].get<std::string>().c_str(), r["machine"]["cores"].get<int>());
+              r["machine"]["cpu"].get<std::string>().c_str(), r["machine"]["cores"].get<int>(),
+              r["machine"].contains("gpu") ? ", GPU " : "",
+              r["machine"].contains("gpu") ? r["machine"]["gpu"].get<std::string>().c_str() : "");
   for (const json& w : r["workloads"]) {
     std::printf("\n%s: %s (%zu triangles) moving, %s (%zu triangles) fixed, tolerance %.3g m\n",
                 w["name"].get<std::string>().c_str(), w["moving"]["file"].get<std::string>().c_str(),
@@ -292,7 +312,18 @@ void printBaseBench(const json& r) {
           nullptr);
       row("FCL stepping, 1 thread", k["queries"].get<size_t>(), k["fcl_stepping"]["qps"].get<double>(), sf,
           &p["fcl_vs_brute"]);
+      if (k.contains("cuda")) {
+        const json& c = k["cuda"];
+        char sc[32], sc1[32];
+        std::snprintf(sc, sizeof sc, "%.1fx cores", c["vs_kd_all_cores"].get<double>());
+        std::snprintf(sc1, sizeof sc1, "%.1fx cores", c["one_thread_per_query"]["vs_kd_all_cores"].get<double>());
+        row("CUDA", k["queries"].get<size_t>(), c["qps"].get<double>(), sc, &p["cuda_vs_kd"]);
+        row("CUDA, 1 thread/query", k["queries"].get<size_t>(), c["one_thread_per_query"]["qps"].get<double>(), sc1,
+            &p["cuda_one_thread_vs_kd"]);
+      }
     }
+    if (w["translate"].contains("cuda"))
+      std::printf("  (CUDA rows: speed-up over the kd-tree on all cores, error against the kd-tree on 1 thread)\n");
     std::printf("  (%zu translations, %zu rotations hit; max error against brute force on its queries; FCL against "
                 "the kd-tree on all: %.2e m, %.2e rad)\n",
                 w["translate"]["hits"].get<size_t>(), w["rotate"]["hits"].get<size_t>(),

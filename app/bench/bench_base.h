@@ -1,6 +1,7 @@
 #pragma once
 // `settle bench base`: translation and rotation queries per second for the kd-tree backend (one thread and all
-// cores), brute force and the FCL stepping baseline, all in one run on the same seeded queries near contact.
+// cores), brute force and the FCL stepping baseline, all in one run on the same seeded queries near contact; with
+// the CUDA backend, that too, against the kd-tree on all cores.
 #include <cstdint>
 #include <string>
 
@@ -15,6 +16,7 @@ struct BaseBenchOptions {
   int threads = 0;       // the multi-threaded run; 0 = all cores
   int repeats = 5;       // timings are medians over this many repeats (fewer where a repeat is slow)
   uint64_t seed = 1;
+  std::string backend = "auto";  // cuda (or auto with a device) also times the CUDA backend on the same queries
 };
 
 /// Runs the benchmark and returns its figures (schema settle.bench.base/1). Throws settle::Error when the test data

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "commands/backend_choice.h"
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "settle/backend.h"
@@ -22,6 +23,7 @@ struct QueryOptions {
   double tolerance = 0;  // 0: 1e-5 of the larger bounding-box diagonal
   double moving_scale = 1, fixed_scale = 1;
   std::string moving_up = "z", fixed_up = "z";
+  std::string backend = "auto";
 };
 
 void addCommon(CLI::App* cmd, QueryOptions& o) {
@@ -36,6 +38,7 @@ void addCommon(CLI::App* cmd, QueryOptions& o) {
   cmd->add_option("--fixed-scale", o.fixed_scale, "units of the fixed mesh file")->check(CLI::PositiveNumber);
   cmd->add_option("--moving-up", o.moving_up, "up axis of the moving mesh file")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->add_option("--fixed-up", o.fixed_up, "up axis of the fixed mesh file")->check(CLI::IsMember({"x", "y", "z"}));
+  cmd->add_option("--backend", o.backend, "auto (cuda where a device is present, else cpu), cpu or cuda");
 }
 
 Vec3 unitVector(const std::string& text, const std::string& option) {
@@ -44,14 +47,14 @@ Vec3 unitVector(const std::string& text, const std::string& option) {
   return v.normalized();
 }
 
-// Loads both meshes, sets up a CPU backend, and answers the query kind.
+// Loads both meshes, sets up the backend, and answers the query kind.
 void run(const std::string& kind, const QueryOptions& o) {
   const Mesh moving = loadMesh(o.moving, {o.moving_scale, o.moving_up[0]});
   const Mesh fixed = loadMesh(o.fixed, {o.fixed_scale, o.fixed_up[0]});
   BackendOptions bo;
   bo.tolerance = o.tolerance > 0 ? o.tolerance : defaultTolerance(moving, fixed);
   bo.threads = 1;
-  auto backend = makeCpuBackend(bo);
+  auto backend = makeBackend(o.backend, bo);
   const MeshId m = backend->addMesh(moving), f = backend->addMesh(fixed);
   const Pose mp = o.moving_pose.empty() ? Pose::Identity() : parsePose(o.moving_pose, "--moving-pose");
   const Pose fp = o.fixed_pose.empty() ? Pose::Identity() : parsePose(o.fixed_pose, "--fixed-pose");
@@ -77,6 +80,7 @@ void run(const std::string& kind, const QueryOptions& o) {
             Eigen::Translation3d(-q.axis_point) * mp;
   }
   out["tolerance"] = bo.tolerance;
+  out["backend"] = backend->name();
   Contacts contacts;
   if (kind == "contacts" || out["hit"].get<bool>()) {
     ContactQuery cq{m, f, after, fp};

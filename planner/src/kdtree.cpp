@@ -124,3 +124,133 @@ geo::KdTreeView KdTree::view() const {
 }
 
 }  // namespace settle
+
+// ---- bounding-volume hierarchy ----------------------------------------------------------------------------------
+
+namespace settle {
+namespace {
+
+struct BvhBuilder {
+  std::span<const geo::Box3<double>> boxes;  // inflated
+  std::vector<geo::V3<double>> centres;
+  std::vector<geo::BvhNode>& nodes;
+  std::vector<uint32_t>& prims;
+  int max_depth_seen = 0;
+
+  static constexpr int kBvhBins = 12;
+  static constexpr int kSahDepth = 32;  // below this only median splits, so the depth stays bounded
+
+  // ids[begin, end) become the subtree at nodes.size().
+  void build(std::vector<uint32_t>& ids, size_t begin, size_t end, int depth) {
+    max_depth_seen = std::max(max_depth_seen, depth);
+    const uint32_t self = static_cast<uint32_t>(nodes.size());
+    nodes.push_back({});
+    Box box = boxes[ids[begin]];
+    Box cbox{centres[ids[begin]], centres[ids[begin]]};
+    for (size_t i = begin; i < end; ++i) {
+      geo::growBox(box, boxes[ids[i]]);
+      geo::growBox(cbox, centres[ids[i]]);
+    }
+    const size_t n = end - begin;
+    size_t mid = begin;
+    if (n > 1) mid = chooseSplit(ids, begin, end, box, cbox, depth);
+    if (mid == begin) {
+      nodes[self] = {box, static_cast<uint32_t>(prims.size()), static_cast<uint32_t>(n)};
+      prims.insert(prims.end(), ids.begin() + static_cast<std::ptrdiff_t>(begin),
+                   ids.begin() + static_cast<std::ptrdiff_t>(end));
+      return;
+    }
+    build(ids, begin, mid, depth + 1);
+    const uint32_t right = static_cast<uint32_t>(nodes.size());
+    build(ids, mid, end, depth + 1);
+    nodes[self] = {box, right, 0};
+  }
+
+  // Partitions ids and returns the split point, or begin for a leaf.
+  size_t chooseSplit(std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box, const Box& cbox,
+                     int depth) {
+    const size_t n = end - begin;
+    int best_axis = -1;
+    int best_bin = 0;
+    double best_cost = static_cast<double>(n);  // a leaf: one test per primitive
+    if (depth < kSahDepth) {
+      for (int k = 0; k < 3; ++k) {
+        const double a = lo(cbox, k), b = hi(cbox, k);
+        if (!(b > a)) continue;
+        std::array<int, kBvhBins> count{};
+        std::array<Box, kBvhBins> bbox;
+        for (size_t i = begin; i < end; ++i) {
+          const int bin = std::clamp(static_cast<int>((centres[ids[i]][k] - a) / (b - a) * kBvhBins), 0, kBvhBins - 1);
+          bbox[bin] = count[bin]++ ? unionOf(bbox[bin], boxes[ids[i]]) : boxes[ids[i]];
+        }
+        // Sweep: right sides first, then left.
+        std::array<double, kBvhBins> right_cost{};
+        Box acc{};
+        int acc_n = 0;
+        for (int bin = kBvhBins - 1; bin > 0; --bin) {
+          if (count[bin]) acc = acc_n ? unionOf(acc, bbox[bin]) : bbox[bin], acc_n += count[bin];
+          right_cost[bin] = acc_n ? area(acc) * acc_n : 0.0;
+        }
+        acc_n = 0;
+        for (int bin = 0; bin + 1 < kBvhBins; ++bin) {
+          if (count[bin]) acc = acc_n ? unionOf(acc, bbox[bin]) : bbox[bin], acc_n += count[bin];
+          if (acc_n == 0 || acc_n == static_cast<int>(n)) continue;
+          const double cost = 1.0 + (area(acc) * acc_n + right_cost[bin + 1]) / area(box);
+          if (cost < best_cost) best_cost = cost, best_axis = k, best_bin = bin + 1;
+        }
+      }
+    }
+    auto first = ids.begin() + static_cast<std::ptrdiff_t>(begin);
+    auto last = ids.begin() + static_cast<std::ptrdiff_t>(end);
+    if (best_axis >= 0) {
+      const int k = best_axis;
+      const double a = lo(cbox, k), b = hi(cbox, k);
+      auto it = std::partition(first, last, [&](uint32_t id) {
+        return std::clamp(static_cast<int>((centres[id][k] - a) / (b - a) * kBvhBins), 0, kBvhBins - 1) < best_bin;
+      });
+      return begin + static_cast<size_t>(it - first);
+    }
+    if (n <= static_cast<size_t>(geo::kBvhMaxLeaf)) return begin;
+    // Too many for a leaf and no useful plane: halve along the longest axis of the centres (or in any order).
+    int k = 0;
+    for (int j = 1; j < 3; ++j)
+      if (hi(cbox, j) - lo(cbox, j) > hi(cbox, k) - lo(cbox, k)) k = j;
+    auto middle = first + static_cast<std::ptrdiff_t>(n / 2);
+    std::nth_element(first, middle, last, [&](uint32_t x, uint32_t y) { return centres[x][k] < centres[y][k]; });
+    return begin + n / 2;
+  }
+
+  static Box unionOf(Box a, const Box& b) {
+    geo::growBox(a, b);
+    return a;
+  }
+};
+
+}  // namespace
+
+Bvh Bvh::build(std::span<const geo::Box3<double>> boxes, double inflate) {
+  Bvh bvh;
+  if (boxes.empty()) return bvh;
+  std::vector<Box> grown(boxes.size());
+  std::vector<geo::V3<double>> centres(boxes.size());
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    grown[i] = geo::inflated(boxes[i], inflate);
+    centres[i] = 0.5 * (boxes[i].lo + boxes[i].hi);
+  }
+  std::vector<uint32_t> ids(boxes.size());
+  for (uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
+  BvhBuilder builder{grown, std::move(centres), bvh.nodes_, bvh.prims_};
+  builder.build(ids, 0, ids.size(), 0);
+  bvh.depth_ = builder.max_depth_seen;
+  return bvh;
+}
+
+geo::BvhView Bvh::view() const {
+  geo::BvhView v;
+  v.nodes = nodes_.data();
+  v.prims = prims_.data();
+  v.node_count = static_cast<uint32_t>(nodes_.size());
+  return v;
+}
+
+}  // namespace settle

@@ -3,6 +3,7 @@
 #include <span>
 #include <vector>
 
+#include "settle/geometry/bvh_view.h"
 #include "settle/geometry/kdtree_view.h"
 
 namespace settle {
@@ -22,6 +23,27 @@ class KdTree {
   std::vector<uint32_t> prims_;
   geo::Box3<double> bounds_{};
   uint32_t prim_count_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace settle
+
+namespace settle {
+
+/// Builds the flat bounding-volume hierarchy (geometry/bvh_view.h) of the rotation search over primitive boxes:
+/// binned SAH over the boxes' centres, each primitive in one leaf of at most geo::kBvhMaxLeaf. Kept beside the kd-tree
+/// builder, the other hierarchy over the same boxes.
+class Bvh {
+ public:
+  static Bvh build(std::span<const geo::Box3<double>> boxes, double inflate);
+
+  geo::BvhView view() const;
+  size_t nodeCount() const { return nodes_.size(); }
+  int depth() const { return depth_; }
+
+ private:
+  std::vector<geo::BvhNode> nodes_;
+  std::vector<uint32_t> prims_;
   int depth_ = 0;
 };
 

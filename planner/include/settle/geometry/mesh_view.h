@@ -1,5 +1,8 @@
 #pragma once
-// A mesh as the base algorithms read it: flat arrays in the mesh's own frame, and three kd-trees over them.
+// A mesh as the base algorithms read it: flat arrays in the mesh's own frame, three kd-trees over them, and two
+// bounding-volume hierarchies over the same boxes.
+#include "settle/geometry/bvh_view.h"
+#include "settle/geometry/cylinder_bounds.h"
 #include "settle/geometry/kdtree_view.h"
 
 namespace settle::geo {
@@ -10,27 +13,31 @@ struct MeshView {
   const EdgeSeg<double>* edges = nullptr;  // feature edges only (see MeshEdge::feature)
   uint32_t vertex_count = 0, tri_count = 0, edge_count = 0;
   KdTreeView tri_tree, edge_tree, vertex_tree;
+  // The same boxes again, for the rotation search of fixed vertices (rotate_dual.h). A device copy of the view must
+  // carry these too, or set their node_count to 0 (the search then takes the per-arc kd-tree path).
+  BvhView tri_bvh, vertex_bvh;
   Box3<double> bounds;  // of the vertices
 };
 
-/// The box of the points c.at(t), t in [0, limit].
-template <class T>
-SETTLE_HD Box3<T> arcBox(const Circle<T>& c, T limit) {
-  Box3<T> b{c.at(T(0)), c.at(T(0))};
-  T lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
-  auto include = [&](V3<T> p) {
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = minT(lo[k], p[k]);
-      hi[k] = maxT(hi[k], p[k]);
-    }
+/// A box holding the points c.at(t), t in [0, limit]: the ends, and each coordinate's extreme (centre +- its
+/// amplitude) where the angle of that extreme lies in the range. The angles come from atan2Fast; an extreme within its
+/// slack of the range is taken in as well, which only grows the box.
+SETTLE_HD Box3<double> arcBox(const Circle<double>& c, double limit) {
+  const V3<double> p0 = c.center + c.u, p1 = c.at(limit);
+  double lo[3] = {minT(p0.x, p1.x), minT(p0.y, p1.y), minT(p0.z, p1.z)};
+  double hi[3] = {maxT(p0.x, p1.x), maxT(p0.y, p1.y), maxT(p0.z, p1.z)};
+  const double two_pi = 2.0 * kPi<double>();
+  auto reached = [&](double t) {  // t in [0, 2 pi)
+    return t <= limit + kAngleSlack || t >= two_pi - kAngleSlack;
   };
-  include(c.at(limit));
   for (int k = 0; k < 3; ++k) {
-    const T t0 = std::atan2(c.w[k], c.u[k]);  // where coordinate k is extreme
-    for (int j = 0; j < 2; ++j) {
-      const T t = wrapAngle(t0 + T(j) * kPi<T>());
-      if (t <= limit) include(c.at(t));
-    }
+    const double amp = std::sqrt(c.u[k] * c.u[k] + c.w[k] * c.w[k]);
+    if (!(amp > 0.0)) continue;
+    double t_max = atan2Fast(c.w[k], c.u[k]);  // coordinate k is centre + amp cos(t - t_max)
+    if (t_max < 0.0) t_max += two_pi;
+    const double t_min = t_max >= kPi<double>() ? t_max - kPi<double>() : t_max + kPi<double>();
+    if (reached(t_max)) hi[k] = maxT(hi[k], c.center[k] + amp);
+    if (reached(t_min)) lo[k] = minT(lo[k], c.center[k] - amp);
   }
   return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
 }

@@ -32,8 +32,17 @@ SETTLE_HD bool edgeCanLead(const EdgeSeg<T>& e, V3<T> vp, V3<T> vq) {
 }
 
 /// True when q (on or near the triangle's plane) lies inside the triangle or within tol of its edges.
+/// Also within tol of the triangle's box: at a sharp corner the edge margins alone reach up to tol / sin(angle / 2)
+/// from it, beyond the tol-inflated boxes the kd-trees hold it in, so the search would miss what brute force accepts.
+/// The box gets a relative 1e-9 more, so that a point computed on an axis-aligned face is not lost to rounding when
+/// tol is 0 (initial_poses casts rays so).
 template <class T>
 SETTLE_HD bool insideTriangle(const Tri<T>& t, V3<T> q, T tol) {
+  for (int k = 0; k < 3; ++k) {
+    const T v = q[k], lo = minT(minT(t.a[k], t.b[k]), t.c[k]), hi = maxT(maxT(t.a[k], t.b[k]), t.c[k]);
+    const T slack = tol + T(1e-9) * (absT(v) + (hi - lo));
+    if (v < lo - slack || v > hi + slack) return false;
+  }
   const V3<T> e0 = t.b - t.a, e1 = t.c - t.b, e2 = t.a - t.c;
   // Signed distance from each edge line, positive inside.
   const T d0 = dot(cross(e0, q - t.a), t.n), d1 = dot(cross(e1, q - t.b), t.n), d2 = dot(cross(e2, q - t.c), t.n);
@@ -121,28 +130,50 @@ SETTLE_HD Circle<T> circleOf(V3<T> p, V3<T> c, V3<T> a) {
   return {c + par, perp, cross(a, perp)};
 }
 
+/// Vertex p on circle k (k = circleOf(p, c, a), rho2 = |k.u|^2) against triangle t: the angle in [0, limit] at which
+/// it meets the triangle. The circle's crossings of the plane are found as cos/sin pairs, without trigonometry; the
+/// angle (one atan2) is computed only for a crossing inside the triangle.
+template <class T>
+SETTLE_HD T rotateCircleTriangle(const Circle<T>& k, T rho2, V3<T> p, const Tri<T>& t, T tol, T limit) {
+  if (!(rho2 > tol * tol)) return T(-1);  // on the axis: it does not move
+  // Height above the plane along the circle: k0 + k1 cos t + k2 sin t.
+  const T k0 = dot(t.n, k.center - t.a), k1 = dot(t.n, k.u), k2 = dot(t.n, k.w);
+  const T h = k0 + k1;
+  const T rr = k1 * k1 + k2 * k2;
+  T skip = T(-1);
+  if (absT(h) <= tol) {
+    if (insideTriangle(t, p - h * t.n, tol)) {
+      if (k2 < T(0) || (k2 == T(0) && k1 > T(0))) return T(0);
+      skip = T(2) * tol / std::sqrt(rho2);  // the root at the contact it leaves
+    }
+  } else if (k0 * k0 > rr) {
+    return T(-1);  // the circle never reaches the plane
+  }
+  const T r = std::sqrt(rr);
+  if (!(r > T(0))) return T(-1);
+  const T cs = -k0 / r;  // cos of the crossings' angles from the phase (k1, k2) / r
+  if (cs > T(1) || cs < T(-1)) return T(-1);
+  const T sn = std::sqrt(maxT(T(0), T(1) - cs * cs));
+  const T cp = k1 / r, sp = k2 / r;
+  T found = T(-1);
+  for (int i = 0; i < 2; ++i) {
+    const T sg = i == 0 ? T(-1) : T(1);  // phase - alpha, phase + alpha
+    const T ct = cs * cp - sg * sn * sp, st = cs * sp + sg * sn * cp;
+    if (!insideTriangle(t, k.center + ct * k.u + st * k.w, tol)) continue;
+    T ang = std::atan2(st, ct);
+    if (ang < T(0)) ang += T(2) * kPi<T>();
+    if (ang > limit || ang <= skip || ang == T(0)) continue;
+    if (found < T(0) || ang < found) found = ang;
+    if (sn == T(0)) break;  // a touch: one crossing
+  }
+  return found;
+}
+
 /// Vertex p rotating about (c, a) against triangle t: the angle in [0, limit] at which it meets the triangle.
 template <class T>
 SETTLE_HD T rotateVertexTriangle(V3<T> p, V3<T> c, V3<T> a, const Tri<T>& t, T tol, T limit) {
   const Circle<T> k = circleOf(p, c, a);
-  const T rho = norm(k.u);
-  if (!(rho > tol)) return T(-1);  // on the axis: it does not move
-  const T k0 = dot(t.n, k.center - t.a), k1 = dot(t.n, k.u), k2 = dot(t.n, k.w);
-  const T h = k0 + k1;
-  T skip = T(-1);
-  if (absT(h) <= tol && insideTriangle(t, p - h * t.n, tol)) {
-    if (k2 < T(0) || (k2 == T(0) && k1 > T(0))) return T(0);
-    skip = T(2) * tol / rho;  // the root at the contact it leaves
-  }
-  T roots[2];
-  const int n = trig1Roots(k0, k1, k2, roots);
-  for (int i = 0; i < n; ++i) {
-    const T ang = roots[i];
-    if (ang > limit) break;
-    if (ang <= skip || ang == T(0)) continue;
-    if (insideTriangle(t, k.at(ang), tol)) return ang;
-  }
-  return T(-1);
+  return rotateCircleTriangle(k, norm2(k.u), p, t, tol, limit);
 }
 
 /// Moving edge e rotating about (c, a) against fixed edge f: the angle in [0, limit] at which they cross.

@@ -6,10 +6,12 @@
 // Frames: m2f maps the moving mesh's frame into the fixed mesh's frame, f2m back. Features of the moving mesh are
 // tested in the fixed frame, fixed vertices against moving faces in the moving frame.
 #include "settle/geometry/mesh_view.h"
+#include "settle/geometry/rotate_dual.h"
 
 namespace settle::geo {
 
 struct KdSearch {
+  static constexpr bool kDualTree = true;  // a rotation's fixed vertices take the dual-tree search (rotate_dual.h)
   template <class V>
   SETTLE_HD static bool ray(const KdTreeView& t, uint32_t, V3<double> o, V3<double> d, double limit, V&& visit) {
     return traverseRay(t, o, d, limit, visit);
@@ -22,6 +24,14 @@ struct KdSearch {
   SETTLE_HD static void box(const KdTreeView& t, uint32_t, const Box3<double>& b, V&& visit) {
     queryBox(t, b, visit);
   }
+};
+
+/// Whether a Search policy asks for the dual-tree rotation search; policies without kDualTree (wrappers offering
+/// only ray, arc and box) keep the per-arc search below.
+template <class...> struct VoidOf { using type = void; };
+template <class S, class = void> struct UsesDualTree { static constexpr bool value = false; };
+template <class S> struct UsesDualTree<S, typename VoidOf<decltype(S::kDualTree)>::type> {
+  static constexpr bool value = S::kDualTree;
 };
 
 struct BruteSearch {
@@ -40,25 +50,6 @@ struct BruteSearch {
     for (uint32_t i = 0; i < n; ++i) visit(&i, 1u);
   }
 };
-
-/// The heights along a rotation axis and the distances from it that a segment covers; a rotation keeps both.
-struct CylinderSpan {
-  double h_lo, h_hi, r_lo, r_hi;
-  SETTLE_HD bool overlaps(const CylinderSpan& o, double tol) const {
-    return h_lo <= o.h_hi + tol && o.h_lo <= h_hi + tol && r_lo <= o.r_hi + tol && o.r_lo <= r_hi + tol;
-  }
-};
-
-SETTLE_HD CylinderSpan cylinderSpan(V3<double> p, V3<double> q, V3<double> c, V3<double> a) {
-  const double hp = dot(p - c, a), hq = dot(q - c, a);
-  const V3<double> rp = (p - c) - hp * a, rq = (q - c) - hq * a;
-  // The radius is convex along the segment: its minimum is at the closest point of the radial part to the axis.
-  const V3<double> dr = rq - rp;
-  const double dd = norm2(dr);
-  const double t = dd > 0.0 ? minT(maxT(-dot(rp, dr) / dd, 0.0), 1.0) : 0.0;
-  const double np = norm(rp), nq = norm(rq);
-  return {minT(hp, hq), maxT(hp, hq), norm(rp + t * dr), maxT(np, nq)};
-}
 
 /// Result of a first-contact search: the amount (distance or angle) and whether anything was hit before the limit.
 struct FirstContact {
@@ -160,8 +151,18 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     if (!Search::arc(fixed.tri_tree, fixed.tri_count, circle, best, visit))
       BruteSearch::arc(fixed.tri_tree, fixed.tri_count, circle, best, visit);
   }
-  // Fixed vertices in the region the moving box sweeps, on circles the other way round, against the moving triangles.
-  if (best > 0.0) {
+  // Fixed vertices on circles the other way round, against the moving triangles. The kd-tree backend finds them by a
+  // dual traversal of the two hierarchies (rotate_dual.h): most fixed vertices are far from the moving mesh's heights
+  // and distances from the axis, and a whole cluster of them is dropped at once (on W0 of `settle bench base` 80 node
+  // pairs and 7 pair tests a query, where the swept box held 69 vertex arcs and 2,500 pair tests).
+  bool fixed_done = false;
+  if constexpr (UsesDualTree<Search>::value) {
+    if (best > 0.0 && canRotateDual(fixed, moving)) {
+      rotateVerticesDual(fixed, moving, f2m, c_m, -a_m, tol, best, hit);
+      fixed_done = true;
+    }
+  }
+  if (best > 0.0 && !fixed_done) {
     const Box3<double> box_f = movingBoxInFixed(moving, m2f);
     Box3<double> swept = arcBox(circleOf(boxCorner(box_f, 0), c_f, a_f), best);
     for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_f, k), c_f, a_f), best));

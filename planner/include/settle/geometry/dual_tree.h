@@ -1,0 +1,75 @@
+#pragma once
+// Dual-tree traversal for a rotation: a hierarchy (BvhView) whose primitives turn about an axis (carried into the
+// static one's frame by CylFrame::to_target) against one that stays. A pair of nodes is dropped when their heights or
+// distances from the axis never meet, or when the turning node would have to turn further than the best angle found
+// so far to reach the static one; so a whole cluster of arcs is culled at once, where the restart traversal walks
+// each arc on its own. Depth-first with a fixed stack (about 11 KB: 98 entries of two bounds), the nearer child
+// (least turn) first, so that the best angle shrinks early.
+#include "settle/geometry/cylinder_bounds.h"
+#include "settle/geometry/bvh_view.h"
+
+namespace settle::geo {
+
+/// Calls leaf(turning prims, count, turning bound, static prims, count, static bound) for every pair of leaves that
+/// may meet within `best` (read again after every call: leaf lowers it as it finds contacts). pad grows every node
+/// box (on top of the hierarchies' own inflation) to cover contacts the primitives accept a little off their features.
+template <class Leaf>
+SETTLE_HD void dualTraverse(const BvhView& turning, const BvhView& fixed, const CylFrame& f, double pad,
+                            const double& best, Leaf&& leaf) {
+  if (turning.node_count == 0 || fixed.node_count == 0) return;
+  struct Entry {
+    uint32_t a, b;  // turning and static node
+    double least;   // the least turn at which they can meet
+    CylBound ba, bb;
+  };
+  auto size2 = [](const BvhNode& n) { return norm2(n.box.hi - n.box.lo); };
+  // Each pop pushes at most two entries one level deeper: the stack never holds more than the two depths together.
+  Entry stack[2 * kMaxBvhDepth + 2];
+  int top = 0;
+  {
+    const CylBound ba = cylBoundOfBox(f, turning.nodes[0].box, pad, true);
+    const CylBound bb = cylBoundOfBox(f, fixed.nodes[0].box, pad, false);
+    if (!cylOverlap(ba, bb)) return;
+    const double least = cylLeastTurn(ba, bb);
+    if (least > best) return;
+    stack[top++] = {0u, 0u, least, ba, bb};
+  }
+  while (top > 0 && best > 0.0) {
+    const Entry e = stack[--top];
+    if (e.least > best) continue;
+    const BvhNode& na = turning.nodes[e.a];
+    const BvhNode& nb = fixed.nodes[e.b];
+    const bool leaf_a = na.count > 0, leaf_b = nb.count > 0;
+    if (leaf_a && leaf_b) {
+      leaf(turning.prims + na.index, na.count, e.ba, fixed.prims + nb.index, nb.count, e.bb);
+      continue;
+    }
+    // Split the larger node (or the one that is not a leaf).
+    const bool split_a = !leaf_a && (leaf_b || size2(na) >= size2(nb));
+    Entry kids[2];
+    int n = 0;
+    for (int side = 0; side < 2; ++side) {
+      Entry k = e;
+      if (split_a) {
+        k.a = side == 0 ? e.a + 1 : na.index;
+        k.ba = cylBoundOfBox(f, turning.nodes[k.a].box, pad, true);
+      } else {
+        k.b = side == 0 ? e.b + 1 : nb.index;
+        k.bb = cylBoundOfBox(f, fixed.nodes[k.b].box, pad, false);
+      }
+      if (!cylOverlap(k.ba, k.bb)) continue;
+      k.least = cylLeastTurn(k.ba, k.bb);
+      if (k.least > best) continue;
+      kids[n++] = k;
+    }
+    // The one that can meet sooner is popped first.
+    if (n == 2 && kids[1].least > kids[0].least) {
+      stack[top++] = kids[1];
+      stack[top++] = kids[0];
+    } else {
+      for (int i = 0; i < n; ++i) stack[top++] = kids[i];
+    }
+  }
+}
+
+}  // namespace settle::geo

@@ -1,0 +1,265 @@
+// The dual-tree rotation search (geometry/rotate_dual.h) against brute force on cases chosen to break its culls:
+// vertices exactly on the axis, arcs that wrap past 2 pi, starts in contact, axes through both meshes; and its
+// cylindrical bounds against sampled points.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "settle/geometry/queries.h"
+#include "settle/mesh_data.h"
+#include "settle/shapes.h"
+
+namespace settle {
+namespace {
+
+using geo::V3;
+constexpr double kTol = 1e-6;
+
+geo::Rigid<double> rigid(const Pose& pose) {
+  geo::Rigid<double> r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.r[3 * i + j] = pose.linear()(i, j);
+  r.t = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
+  return r;
+}
+V3<double> v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+/// Both searches on one rotation of `moving` at pose m2f (fixed frame = world) about (point, axis).
+struct Both {
+  geo::FirstContact kd, brute;
+};
+Both rotateBoth(const MeshData& moving, const MeshData& fixed, const Pose& m2f, const Vec3& point, const Vec3& axis,
+                double limit) {
+  const Pose f2m = m2f.inverse();
+  const Vec3 a = axis.normalized();
+  auto run = [&](auto search) {
+    using S = decltype(search);
+    return geo::rotateFirstContact<S>(moving.view(), fixed.view(), rigid(m2f), rigid(f2m), v3(point), v3(a),
+                                      v3(f2m * point), v3(f2m.linear() * a), limit, kTol);
+  };
+  return {run(geo::KdSearch{}), run(geo::BruteSearch{})};
+}
+
+void expectSame(const Both& b, const std::string& what) {
+  EXPECT_EQ(b.kd.hit, b.brute.hit) << what;
+  if (b.kd.hit && b.brute.hit) EXPECT_NEAR(b.kd.amount, b.brute.amount, 1e-9) << what;
+}
+
+Pose randomPose(std::mt19937_64& rng, double spread) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+  p.translation() = spread * Vec3(u(rng), u(rng), u(rng));
+  return p;
+}
+
+TEST(RotateDual, HierarchiesHoldEveryPrimitiveOnce) {
+  const MeshData m(makeSphere(0.1), kTol);
+  ASSERT_TRUE(geo::canRotateDual(m.view(), m.view()));
+  // Each leaf's box holds its triangles' corners (inflated), each inner node's its children's, and every triangle is
+  // in exactly one leaf.
+  const geo::BvhView& b = m.view().tri_bvh;
+  std::vector<int> seen(m.tris().size(), 0);
+  auto holds = [](const geo::Box3<double>& outer, V3<double> p) {
+    return outer.lo.x <= p.x && outer.lo.y <= p.y && outer.lo.z <= p.z && outer.hi.x >= p.x && outer.hi.y >= p.y &&
+           outer.hi.z >= p.z;
+  };
+  for (uint32_t n = 0; n < b.node_count; ++n) {
+    const geo::BvhNode& node = b.nodes[n];
+    if (node.count > 0) {
+      EXPECT_LE(node.count, static_cast<uint32_t>(geo::kBvhMaxLeaf));
+      for (uint32_t i = 0; i < node.count; ++i) {
+        const auto& t = m.tris()[b.prims[node.index + i]];
+        ++seen[b.prims[node.index + i]];
+        for (const V3<double>& p : {t.a, t.b, t.c}) {
+          EXPECT_TRUE(holds(node.box, p + V3<double>{kTol, kTol, kTol} * 0.999));
+          EXPECT_TRUE(holds(node.box, p - V3<double>{kTol, kTol, kTol} * 0.999));
+        }
+      }
+    } else {
+      for (uint32_t child : {n + 1, node.index}) {
+        EXPECT_TRUE(holds(node.box, b.nodes[child].box.lo));
+        EXPECT_TRUE(holds(node.box, b.nodes[child].box.hi));
+      }
+    }
+  }
+  for (int s : seen) EXPECT_EQ(s, 1);
+}
+
+// Random sphere / box / cylinder pairs at random poses and axes, through or beside the meshes, limits up to 2 pi.
+TEST(RotateDual, MatchesBruteForceOnRandomRotations) {
+  std::mt19937_64 rng(11);
+  const MeshData sphere(makeSphere(0.05, 8, 12), kTol), box(makeBox({-0.03, -0.02, -0.01}, {0.03, 0.02, 0.01}), kTol);
+  const MeshData cyl(makeCylinder(0.02, 0.08, 10), kTol), floor(makePlane(0.3, 0.0, 6), kTol);
+  const MeshData* movers[] = {&sphere, &box, &cyl};
+  const MeshData* fixeds[] = {&floor, &box, &sphere};
+  std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.1, 2 * M_PI);
+  int hits = 0;
+  for (int i = 0; i < 600; ++i) {
+    const MeshData& m = *movers[i % 3];
+    const MeshData& f = *fixeds[(i / 3) % 3];
+    const Pose pose = randomPose(rng, 0.08);
+    const Vec3 point = 0.08 * Vec3(u(rng), u(rng), u(rng));
+    const Vec3 axis(u(rng), u(rng), u(rng));
+    const Both b = rotateBoth(m, f, pose, point, axis, lim(rng));
+    hits += b.brute.hit;
+    expectSame(b, "random case " + std::to_string(i));
+  }
+  EXPECT_GT(hits, 100);
+}
+
+// A finely meshed ball swinging down onto the highest corner of a small tilted box: a fixed vertex against a moving
+// face stops it, the pair kind the dual traversal finds, in leaves small enough for the angle cull to matter.
+TEST(RotateDual, FixedCornerStopsASwingingBall) {
+  const MeshData plate(makeSphere(0.1, 24, 48), kTol);
+  const MeshData cube(makeBox({-0.02, -0.02, -0.02}, {0.02, 0.02, 0.02}), kTol);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int hits = 0;
+  for (int i = 0; i < 300; ++i) {
+    // The cube is fixed: the world is its frame, so the plate's pose carries the cube's tilt inverted.
+    const Pose tilt = randomPose(rng, 0.0);
+    const Pose plate_pose = tilt.inverse() * Pose(Eigen::Translation3d(0.02 * u(rng), 0.02 * u(rng), 0.16));
+    const Vec3 point = tilt.inverse() * Vec3(0.0, 0.25, 0.16);
+    const Vec3 axis = tilt.inverse().linear() * Vec3(i % 2 ? 1.0 : -1.0, 0.05 * u(rng), 0.0);
+    const Both b = rotateBoth(plate, cube, plate_pose, point, axis, 2 * M_PI);
+    hits += b.brute.hit;
+    expectSame(b, "ball case " + std::to_string(i));
+  }
+  EXPECT_GT(hits, 100);
+}
+
+// Axes through vertices of the moving mesh (they do not move), of the fixed mesh, and along a box edge.
+TEST(RotateDual, AxisThroughVertices) {
+  const MeshData box(makeBox({0, 0, 0}, {0.1, 0.1, 0.1}), kTol), floor(makePlane(0.5, 0.0, 4), kTol);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    Pose pose = Pose(Eigen::AngleAxisd(0.3 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()));
+    pose.translation() = Vec3(0.1 * u(rng), 0.1 * u(rng), 0.02 + 0.05 * std::abs(u(rng)));
+    // the axis passes through a corner of the box (in the world), sometimes along an edge of it
+    const Vec3 corner = pose * Vec3((i & 1) * 0.1, (i & 2) * 0.05, (i & 4) * 0.025);
+    const Vec3 axis = i % 5 == 0 ? Vec3(pose.linear() * Vec3(1, 0, 0)) : Vec3(u(rng), u(rng), u(rng));
+    const Both b = rotateBoth(box, floor, pose, corner, axis, i % 2 ? M_PI : 2 * M_PI);
+    hits += b.brute.hit;
+    expectSame(b, "corner axis " + std::to_string(i));
+    // an axis through a vertex of the floor (the plane's grid point at the origin)
+    const Both c = rotateBoth(box, floor, pose, Vec3(0, 0, 0), axis, 2 * M_PI);
+    expectSame(c, "floor vertex axis " + std::to_string(i));
+  }
+  EXPECT_GT(hits, 50);
+}
+
+// Contacts just behind the start: the turn must wrap almost all the way round (arcs crossing 2 pi and the angle wrap
+// of the node culls), and resting starts where the first contact is at 0 or just after leaving one.
+TEST(RotateDual, WrapPastTwoPiAndStartsInContact) {
+  const MeshData cube(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.1}), kTol), floor(makePlane(1.0, 0.0, 3), kTol);
+  for (int i = 0; i < 72; ++i) {
+    const double tilt = (i - 36) * (M_PI / 72);  // the cube turned about the pivot edge by tilt
+    const Vec3 pivot(0, 0.05, 0);
+    Pose pose = Pose(Eigen::Translation3d(pivot)) * Pose(Eigen::AngleAxisd(tilt, Vec3(1, 0, 0))) *
+                Pose(Eigen::Translation3d(-pivot));
+    for (const Vec3 axis : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(1, 0.001, 0), Vec3(0, 0, 1)}) {
+      expectSame(rotateBoth(cube, floor, pose, pivot, axis, 2 * M_PI), "tilt " + std::to_string(tilt));
+      // lifted by less than the tolerance: a start in contact
+      Pose lifted = Pose(Eigen::Translation3d(0, 0, 0.5 * kTol)) * pose;
+      expectSame(rotateBoth(cube, floor, lifted, pivot, axis, 2 * M_PI), "lifted tilt " + std::to_string(tilt));
+    }
+  }
+  // A contact a hair short of a full turn: the floor is met at 2 pi - 0.01.
+  const Vec3 pivot(0, 0.05, 0);
+  const Pose pose = Pose(Eigen::Translation3d(pivot)) * Pose(Eigen::AngleAxisd(0.01, Vec3(1, 0, 0))) *
+                    Pose(Eigen::Translation3d(-pivot));
+  const Both b = rotateBoth(cube, floor, pose, pivot, Vec3(1, 0, 0), 2 * M_PI);
+  expectSame(b, "just short of a full turn");
+  EXPECT_TRUE(b.kd.hit);
+}
+
+// The bound of a box holds every point of it, turned or not; the least turn never exceeds a turn that brings a point
+// of one bound into the other's angles.
+TEST(RotateDual, CylindricalBoundsHoldTheirPoints) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), w(0.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Vec3 c = 0.2 * Vec3(u(rng), u(rng), u(rng));
+    const Pose xf = randomPose(rng, 0.2);
+    const geo::CylFrame f = geo::cylFrame(v3(c), v3(axis), rigid(xf));
+    geo::Box3<double> boxes[2];
+    for (auto& b : boxes) {
+      const Vec3 lo = 0.3 * Vec3(u(rng), u(rng), u(rng));
+      const Vec3 size = i % 7 == 0 ? Vec3(0, 0, 0) : 0.2 * Vec3(w(rng), w(rng), w(rng));  // points as well
+      b = {v3(lo), v3(lo + size)};
+    }
+    const geo::CylBound bs = geo::cylBoundOfBox(f, boxes[0], 0.0, true);   // turned: in the source frame
+    const geo::CylBound bt = geo::cylBoundOfBox(f, boxes[1], 0.0, false);  // static: in the target frame
+    auto coords = [&](const Vec3& p, double& h, double& r, double& th) {
+      const Vec3 d = p - c;
+      h = d.dot(axis);
+      const Vec3 perp = d - h * axis;
+      r = perp.norm();
+      th = std::atan2(perp.dot(Vec3(f.e2.x, f.e2.y, f.e2.z)), perp.dot(Vec3(f.e1.x, f.e1.y, f.e1.z)));
+    };
+    auto inside = [](const geo::CylBound& b, double h, double r, double th) {
+      const double e = 1e-12;
+      double d = std::remainder(th - b.theta, 2 * M_PI);
+      return h >= b.h_lo - e && h <= b.h_hi + e && r >= b.r_lo - e && r <= b.r_hi + e &&
+             (b.half >= M_PI || std::abs(d) <= b.half + e);
+    };
+    for (int s = 0; s < 20; ++s) {
+      const auto sample = [&](const geo::Box3<double>& b) {
+        return Vec3(b.lo.x + w(rng) * (b.hi.x - b.lo.x), b.lo.y + w(rng) * (b.hi.y - b.lo.y),
+                    b.lo.z + w(rng) * (b.hi.z - b.lo.z));
+      };
+      double h, r, th, h2, r2, th2;
+      coords(xf * sample(boxes[0]), h, r, th);
+      ASSERT_TRUE(inside(bs, h, r, th)) << "turned box, case " << i;
+      coords(sample(boxes[1]), h2, r2, th2);
+      ASSERT_TRUE(inside(bt, h2, r2, th2)) << "static box, case " << i;
+      // the turn that carries the first point to the second's angle
+      double turn = std::fmod(th2 - th + 4 * M_PI, 2 * M_PI);
+      EXPECT_LE(geo::cylLeastTurn(bs, bt), turn + 1e-12) << "case " << i;
+    }
+  }
+}
+
+// The fast arctangent stays within its declared slack, which the angular bounds and arcBox add.
+TEST(RotateDual, FastAtan2WithinItsSlack) {
+  double worst = 0;
+  for (int i = 0; i <= 400000; ++i) {
+    const double t = -M_PI + 2 * M_PI * i / 400000.0;
+    for (double r : {1e-9, 1.0, 1e6}) {
+      const double fast = geo::atan2Fast(r * std::sin(t), r * std::cos(t));
+      const double e = std::remainder(fast - std::atan2(std::sin(t), std::cos(t)), 2 * M_PI);
+      worst = std::max(worst, std::abs(e));
+    }
+  }
+  EXPECT_LT(worst, 0.5 * geo::kAngleSlack);
+}
+
+// arcBox holds every point of the arc, for limits up to and past a full turn and circles in any orientation.
+TEST(RotateDual, ArcBoxHoldsTheArc) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.0, 7.0);
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 axis = i % 10 == 0 ? Vec3(0, 0, 1) : Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Vec3 p(u(rng), u(rng), u(rng)), centre = 0.3 * Vec3(u(rng), u(rng), u(rng));
+    const geo::Circle<double> c = geo::circleOf(v3(p), v3(centre), v3(axis));
+    const double limit = i % 7 == 0 ? 0.0 : lim(rng);
+    const geo::Box3<double> b = geo::arcBox(c, limit);
+    for (int s = 0; s <= 2000; ++s) {
+      const V3<double> p = c.at(limit * s / 2000.0);
+      const double e = 1e-12;
+      ASSERT_TRUE(p.x >= b.lo.x - e && p.y >= b.lo.y - e && p.z >= b.lo.z - e && p.x <= b.hi.x + e &&
+                  p.y <= b.hi.y + e && p.z <= b.hi.z + e)
+          << "case " << i << " at " << limit * s / 2000.0 << " of " << limit;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace settle
