@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "commands/backend_choice.h"
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "commands/placement_pictures.h"
@@ -24,7 +25,7 @@ struct PlaceOptions {
   std::string scene, object, area, object_pose, gravity;
   std::string out, trace, snapshot;
   std::string backend = "auto", com = "vertex";
-  double spacing = 0.09, friction = 0.5, tipping = 3.0, support = 0.005;
+  double spacing = 0.09, friction = 0.5, tipping = 3.0, support = 0.0005;
   int depth = 5, orientations = 0, top = 10;
   int triangles = 1000, area_triangles = 0;
   double scale = 1.0;
@@ -49,9 +50,7 @@ void progressBar(int done, int all) {
 std::unique_ptr<QueryBackend> makeBackend(const std::string& name, const Mesh& a, const Mesh& b) {
   BackendOptions o;
   o.tolerance = defaultTolerance(a, b);
-  if (name == "cuda") throw Error("--backend cuda: this build has no CUDA backend; use --backend cpu");
-  if (name != "auto" && name != "cpu") throw Error("--backend: expected auto, cpu or cuda, got '" + name + "'");
-  return makeCpuBackend(o);
+  return app::makeBackend(name, o);
 }
 
 void printSummary(const PlacementResult& r) {
@@ -113,6 +112,7 @@ void runPlace(PlaceOptions o) {
   PlacementResult r = planPlacements(object, area, p, *backend, &trace, object_pose, progressBar);
   r.object = o.object;
   r.area = o.area;
+  r.device = backendDevice(*backend);
   printSummary(r);
   if (r.placements.empty()) throw Error("no stable placement found (" + std::to_string(r.timing.nodes) + " nodes tried)");
   if (!o.out.empty()) writePlacements(r, o.out), std::printf("  wrote %s\n", o.out.c_str());
@@ -140,7 +140,7 @@ void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
   cmd->add_option("--friction", o.friction, "support planes steeper than atan(friction) do not hold");
   cmd->add_option("--support", o.support, "surfaces this share of the object's size apart count as supporting");
   cmd->add_option("--tipping-angle", o.tipping, "degrees it must tilt before it tips over its support to count as stable");
-  cmd->add_option("--backend", o.backend, "auto, cpu or cuda");
+  cmd->add_option("--backend", o.backend, "auto (cuda where a device is present, else cpu), cpu or cuda");
   cmd->add_option("--out", o.out, "write the result (settle.placements/1)");
   cmd->add_option("--trace", o.trace, "write the trace (settle.trace/1)");
   cmd->add_option("--snapshot", o.snapshot, "render the top placements and the best one's tree into this folder");

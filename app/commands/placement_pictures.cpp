@@ -41,6 +41,20 @@ render::SceneContent nodeContent(render::SceneContent c, const TraceNode& n) {
   return c;
 }
 
+struct Job {
+  std::string file;
+  render::DrawList list;
+  Eigen::AlignedBox3d frame;  // what the camera frames
+};
+
+// The object where it was placed and as much around it again on each side: what a contact or an edge looks like.
+Eigen::AlignedBox3d closeUp(const Mesh& object, const Pose& pose) {
+  Eigen::AlignedBox3d box;
+  for (const Vec3& v : object.vertices) box.extend(pose * v);
+  const Vec3 margin = Vec3::Constant(box.diagonal().norm() * 0.5);
+  return {box.min() - margin, box.max() + margin};
+}
+
 }  // namespace
 
 std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& area, const PlacementResult& result,
@@ -52,12 +66,15 @@ std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& 
   const auto obj = std::make_shared<const Mesh>(object);
   const auto ar = std::make_shared<const Mesh>(area);
   const render::SceneContent base = content(obj, ar, result.gravity);
-  std::vector<std::pair<std::string, render::DrawList>> jobs;
+  std::vector<Job> jobs;
   for (int k = 0; k < top && k < static_cast<int>(result.placements.size()); ++k) {
     const Placement& p = result.placements[k];
     render::SceneContent c = nodeContent(base, trace.nodes.at(p.trace_node));
     c.title = "placement " + std::to_string(k) + "  quality " + std::to_string(p.quality).substr(0, 5);
-    jobs.emplace_back((fs::path(dir) / ("placement_" + std::to_string(k) + ".png")).string(), render::buildDrawList(c));
+    const render::DrawList list = render::buildDrawList(c);
+    const std::string name = "placement_" + std::to_string(k);
+    jobs.push_back({(fs::path(dir) / (name + ".png")).string(), list, list.bounds()});
+    jobs.push_back({(fs::path(dir) / (name + "_close.png")).string(), list, closeUp(object, p.pose)});
   }
   if (!result.placements.empty()) {
     std::vector<int> path;
@@ -67,21 +84,20 @@ std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& 
       render::SceneContent c = nodeContent(base, n);
       c.title = "best, step " + std::to_string(d) + ": " + std::string(traceStepName(n.step)) + " -> " +
                 std::string(traceOutcomeName(n.outcome));
-      jobs.emplace_back((fs::path(dir) / ("best_step_" + std::to_string(d) + ".png")).string(),
-                        render::buildDrawList(c));
+      const render::DrawList list = render::buildDrawList(c);
+      jobs.push_back({(fs::path(dir) / ("best_step_" + std::to_string(d) + ".png")).string(), list, list.bounds()});
     }
   }
   const auto context = render::createContext("osmesa", {width, height, false, "settle"});
   render::Renderer renderer(*context);
   std::vector<render::Image> images;
-  for (const auto& [file, list] : jobs)
-    images.push_back(renderer.render(list, render::frameCamera(list.bounds(), render::CameraView::Iso,
-                                                               double(width) / height),
-                                     {width, height, 4}));
+  for (const Job& job : jobs)
+    images.push_back(renderer.render(
+        job.list, render::frameCamera(job.frame, render::CameraView::Iso, double(width) / height), {width, height, 4}));
   std::vector<std::string> written;
   for (size_t i = 0; i < jobs.size(); ++i) {
-    render::writePng(images[i], jobs[i].first);
-    written.push_back(jobs[i].first);
+    render::writePng(images[i], jobs[i].file);
+    written.push_back(jobs[i].file);
   }
   return written;
 }

@@ -22,6 +22,8 @@ struct ValidateOptions {
   int top = 10;          // 0: all
   double seconds = 1.0;
   double friction = physics::BulletParams{}.friction;
+  double hz = physics::BulletParams{}.hz;
+  std::string shape = "tetrahedra";
 };
 
 void runValidate(const ValidateOptions& o) {
@@ -42,6 +44,8 @@ void runValidate(const ValidateOptions& o) {
 
   physics::BulletParams params;
   params.friction = o.friction;
+  params.hz = o.hz;
+  params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
   physics::BulletScene bullet(object, area, params);
   const size_t n = o.top == 0 ? result.placements.size() : std::min<size_t>(o.top, result.placements.size());
   std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, friction %g, 1 kg, hold = moved < %g cm "
@@ -74,6 +78,10 @@ void addValidateCommand(CLI::App& root) {
   cmd->add_option("--top", o->top, "check the first K placements (0: all)")->capture_default_str();
   cmd->add_option("--seconds", o->seconds, "simulated time after release")->capture_default_str();
   cmd->add_option("--friction", o->friction, "friction coefficient of both surfaces")->capture_default_str();
+  cmd->add_option("--hz", o->hz, "simulation steps a second")->check(CLI::Range(30.0, 10000.0))->capture_default_str();
+  cmd->add_option("--shape", o->shape, "the object's collision shape: tetrahedra (one per triangle) or gimpact")
+      ->check(CLI::IsMember({"tetrahedra", "gimpact"}))
+      ->capture_default_str();
   cmd->callback([o] { runValidate(*o); });
 }
 

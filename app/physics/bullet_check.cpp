@@ -4,6 +4,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
 #include <BulletCollision/Gimpact/btCompoundFromGimpact.h>
 #include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
 #include <BulletCollision/Gimpact/btGImpactShape.h>
@@ -62,6 +63,16 @@ Pose fromBullet(const btTransform& t) {
 
 double angleBetween(const Mat3& a, const Mat3& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+// Bullet collides a shape with each triangle of a mesh on its own, so a contact next to the shared edge of two
+// coplanar triangles can get the edge's normal and push sideways: a can standing across a shelf's diagonal walks
+// off it. Bullet's own remedy: snap such normals to the triangle's face, by the internal-edge map of the area.
+bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int part_a, int index_a,
+                         const btCollisionObjectWrapper* b, int part_b, int index_b) {
+  btAdjustInternalEdgeContacts(cp, b, a, part_b, index_b);
+  btAdjustInternalEdgeContacts(cp, a, b, part_a, index_a);
+  return true;
 }
 
 }  // namespace
@@ -148,6 +159,7 @@ struct BulletScene::Impl {
   std::unique_ptr<btBvhTriangleMeshShape> area_shape;
   std::unique_ptr<btGImpactMeshShape> gimpact;
   std::unique_ptr<btCompoundShape> tetrahedra;
+  btTriangleInfoMap area_edges;  // before area_body: the shape points to it
   std::unique_ptr<btRigidBody> area_body;
 
   btCollisionShape* objectShape() const {
@@ -166,10 +178,13 @@ struct BulletScene::Impl {
     area_arrays = std::make_unique<MeshArrays>(area, Pose::Identity());
     area_shape = std::make_unique<btBvhTriangleMeshShape>(area_arrays->array.get(), true, true);
     area_shape->setMargin(btScalar(p.margin));
+    btGenerateInternalEdgeInfo(area_shape.get(), &area_edges);
     btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, area_shape.get());
     info.m_friction = btScalar(std::sqrt(p.friction));  // Bullet multiplies the two bodies' frictions
     info.m_restitution = btScalar(p.restitution);
     area_body = std::make_unique<btRigidBody>(info);
+    area_body->setCollisionFlags(area_body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    gContactAddedCallback = adjustInternalEdges;
     world.addRigidBody(area_body.get());
 
     mass = massProperties(object);

@@ -20,7 +20,7 @@ struct PlacementParams {
   CentreOfMass com = CentreOfMass::VertexMean;
   double friction = 0.5;        // a support plane steeper than atan(friction) does not hold
   double tipping_angle = 3.0;   // degrees: stable only if it must tilt at least this much to tip over its support
-  double support = 0.005;       // contacts for the stability analysis: surfaces this share of the object's size apart
+  double support = 0.0005;      // contacts for the stability analysis: surfaces this share of the object's size apart
                                 // (a scan's or a simplified mesh's flat base touches at a few vertices and hovers
                                 // a fraction of a millimetre above the rest)
   int top = 10;                 // placements kept in the result
