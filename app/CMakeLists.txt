@@ -19,11 +19,23 @@ add_executable(settle
   commands/assets_command.cpp
   commands/validate_command.cpp
   commands/place_command.cpp
+  commands/grasp_command.cpp
+  commands/grasp_pictures.cpp
+  commands/gripper_command.cpp
   commands/placement_pictures.cpp
   bench/bench_base.cpp
+  bench/bench_place.cpp
+  bench/bench_grasp.cpp
   bench/fcl_stepping.cpp
 )
 target_include_directories(settle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(settle PRIVATE settle_core settle_io settle_physics settle_render CLI11::CLI11 nlohmann_json::nlohmann_json fcl)
 target_compile_definitions(settle PRIVATE SETTLE_VERSION="${PROJECT_VERSION}" SETTLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_compile_options(settle PRIVATE -Wall -Wextra)
+
+# --backend auto|cpu|cuda (commands/backend_choice.cpp); the CUDA backend where nvcc was found.
+target_sources(settle PRIVATE commands/backend_choice.cpp)
+if(TARGET settle_cuda)
+  target_link_libraries(settle PRIVATE settle_cuda)
+  target_compile_definitions(settle PRIVATE SETTLE_HAVE_CUDA)
+endif()

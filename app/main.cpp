@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   settle::app::addAssetsCommand(app);
   settle::app::addValidateCommand(app);
   settle::app::addPlaceCommand(app);
+  settle::app::addGraspCommand(app);
+  settle::app::addPlanCommand(app);
+  settle::app::addGripperCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/commands.h"
+#include "settle/asset_gripper.h"
 #include "settle/asset_shapes.h"
 #include "settle/error.h"
+#include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/io/scene.h"
 
@@ -51,6 +53,18 @@ void report(const Mesh& m, const fs::path& path) {
               m.bounds.sizes().x(), m.bounds.sizes().y(), m.bounds.sizes().z(), m.stats.watertight ? ", watertight" : "");
 }
 
+/// The project's own gripper: URDF, link meshes and hand file, loaded back to check them.
+void writeGripper(const fs::path& root) {
+  const fs::path urdf = root / "grippers" / "settle_hand" / "settle_hand.urdf";
+  makeFolder(urdf.parent_path());
+  saveGripper(makeSettleHand(), urdf);
+  const Gripper g = loadGripper(urdf);
+  size_t triangles = 0;
+  for (const GripperLink& l : g.links) triangles += l.mesh.triangles.size();
+  std::printf("%-32s %zu links, %zu joints, %zu fingers, %zu triangles\n", urdf.string().c_str(), g.links.size(),
+              g.joints.size(), g.hand.fingers.size(), triangles);
+}
+
 void runAssets(const std::string& out) {
   const fs::path root(out);
   makeFolder(root / "objects");
@@ -74,6 +88,7 @@ void runAssets(const std::string& out) {
   report(bin, bin_path);
   report(shelf, shelf_path);
   std::printf("%-32s the mug in the bin, gravity 0 0 -1\n", scene_path.string().c_str());
+  writeGripper(root);
 }
 
 }  // namespace
@@ -81,7 +96,7 @@ void runAssets(const std::string& out) {
 void addAssetsCommand(CLI::App& root) {
   auto* cmd = root.add_subcommand("assets", "write the bundled default scene and the meshes it uses (made by settle)");
   auto out = std::make_shared<std::string>("assets");
-  cmd->add_option("--out", *out, "folder to write objects/, areas/ and scenes/ into")->capture_default_str();
+  cmd->add_option("--out", *out, "folder to write objects/, areas/, scenes/ and grippers/ into")->capture_default_str();
   cmd->callback([out] { runAssets(*out); });
 }
 

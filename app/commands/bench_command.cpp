@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/bench_base.h"
+#include "bench/bench_place.h"
+#include "bench/bench_grasp.h"
 #include "commands/bench_render.h"
 #include "commands/commands.h"
 
@@ -45,7 +47,47 @@ void addBenchCommand(CLI::App& root) {
       ->check(CLI::PositiveNumber);
   base->add_option("--seed", o->bench.seed, "Seed of the random poses near contact");
   base->add_option("--data", o->bench.data_dir, "The test data folder (../shared/data from the project root)");
+  base->add_option("--backend", o->bench.backend, "auto, cpu or cuda: cuda (auto where a device is present) also times the CUDA backend");
   base->callback([o] { runBase(*o); });
+
+  auto po = std::make_shared<bench::PlaceBenchOptions>();
+  auto pjson = std::make_shared<bool>(false);
+  CLI::App* place = bench->add_subcommand(
+      "place", "The placement planner on W0 (about 1218 initial positions), against settling in Bullet");
+  place->add_flag("--json", *pjson, "Print one JSON object instead of a table");
+  place->add_option("--data", po->data_dir, "The test data folder (../shared/data from the project root)");
+  place->add_option("--positions", po->positions, "Initial positions wanted")->check(CLI::PositiveNumber);
+  place->add_option("--depth", po->depth, "Largest tree depth")->check(CLI::PositiveNumber);
+  place->add_option("--threads", po->threads, "Threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  place->add_option("--repeats", po->repeats, "Planner runs (the median is reported)")->check(CLI::PositiveNumber);
+  place->add_option("--bullet-positions", po->bullet_positions, "Initial positions Bullet settles (spread evenly)")
+      ->check(CLI::NonNegativeNumber);
+  place->add_option("--backend", po->backend, "auto, cpu or cuda");
+  place->callback([po, pjson] {
+    const nlohmann::json r = bench::runPlaceBench(*po);
+    if (*pjson)
+      std::printf("%s\n", r.dump(2).c_str());
+    else
+      bench::printPlaceBench(r);
+  });
+
+  auto go = std::make_shared<bench::GraspBenchOptions>();
+  auto gjson = std::make_shared<bool>(false);
+  CLI::App* grasp = bench->add_subcommand(
+      "grasp", "The grasp planner, Schunk SDH on the MustardBottle, against 1-degree stepping of the finger closing");
+  grasp->add_flag("--json", *gjson, "Print one JSON object instead of a table");
+  grasp->add_option("--data", go->data_dir, "The test data folder (../shared/data from the project root)");
+  grasp->add_option("--hand", go->hand, "The SDH's hand file (default: the bundled one)");
+  grasp->add_option("--threads", go->threads, "Threads of the planner (0: all cores)")->check(CLI::NonNegativeNumber);
+  grasp->add_option("--turns", go->turns, "Approaches per surface patch")->check(CLI::PositiveNumber);
+  grasp->add_option("--backend", go->backend, "auto, cpu or cuda");
+  grasp->callback([go, gjson] {
+    const nlohmann::json r = bench::runGraspBench(*go);
+    if (*gjson)
+      std::printf("%s\n", r.dump(2).c_str());
+    else
+      bench::printGraspBench(r);
+  });
 
   addBenchRenderCommand(*bench);
 }

@@ -11,5 +11,8 @@ void addSnapshotCommand(CLI::App& root);
 void addAssetsCommand(CLI::App& root);
 void addValidateCommand(CLI::App& root);
 void addPlaceCommand(CLI::App& root);
+void addGripperCommand(CLI::App& root);
+void addGraspCommand(CLI::App& root);
+void addPlanCommand(CLI::App& root);
 
 }  // namespace settle::app

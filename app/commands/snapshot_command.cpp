@@ -1,6 +1,7 @@
 // settle snapshot: headless pictures (OSMesa). Every picture is rendered to memory first and written only when all
 // succeeded, each through a temporary file, so bad input leaves no PNG behind.
-// Later issues add pictures (--placement K, --node N, --grasp K) by appending SnapshotJobs in collectJobs().
+// With --grasps R.json --grasp K the quick look draws grasp K of a grasp result: the gripper at its base pose and
+// joint angles around the object, with its contacts.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,6 +11,8 @@
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "settle/error.h"
+#include "settle/io/grasps_io.h"
+#include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/io/scene.h"
 #include "settle/render/gl/renderer.h"
@@ -22,6 +25,8 @@ namespace fs = std::filesystem;
 
 struct SnapshotOptions {
   std::string scene, out, object, area, pose, up = "z", camera = "iso", context = "osmesa";
+  std::string grasps, gripper, hand;
+  int grasp = -1;
   double scale = 1.0;
   int width = 1280, height = 720, samples = 4;
 };
@@ -41,6 +46,23 @@ render::SceneContent sceneContent(const Scene& scene) {
   if (scene.area) content.area = render::PlacedMesh{shareMesh(loadSceneMesh(scene, *scene.area, "area")), scene.area->pose};
   content.gravity = scene.gravity;
   return content;
+}
+
+// Grasp K of a settle.grasps/1 file: the gripper (the result's, unless --gripper names one) posed around the object.
+void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
+  const GraspResult r = readGrasps(o.grasps);
+  if (o.grasp < 0 || o.grasp >= static_cast<int>(r.grasps.size()))
+    throw Error(o.grasps + ": --grasp " + std::to_string(o.grasp) + ": the file has " +
+                std::to_string(r.grasps.size()) + " grasps (0 to " + std::to_string(int(r.grasps.size()) - 1) + ")");
+  const Grasp& g = r.grasps[o.grasp];
+  const Gripper gripper = loadGripper(o.gripper.empty() ? r.gripper : o.gripper, o.hand);
+  const JointValues q = jointValues(gripper, g.joints, zeroValues(gripper));
+  const std::vector<Pose> poses = linkPoses(gripper, q, g.base_pose);
+  for (size_t l = 0; l < gripper.links.size(); ++l)
+    if (!gripper.links[l].mesh.triangles.empty()) content.gripper.push_back({shareMesh(gripper.links[l].mesh), poses[l]});
+  for (const GraspContactPoint& c : g.contacts) content.contacts.push_back({c.point, c.normal, ContactKind::VertexFace});
+  content.title += "  grasp " + std::to_string(o.grasp) + "  epsilon " + std::to_string(g.quality.epsilon).substr(0, 6);
+  content.show_gravity = false;
 }
 
 std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
@@ -65,6 +87,7 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
     content.area = render::PlacedMesh{shareMesh(loadMesh(o.area, load)), Pose::Identity()};
     content.title += " in " + fs::path(o.area).filename().string();
   }
+  if (!o.grasps.empty()) addGrasp(o, content);
   const fs::path parent = fs::path(o.out).parent_path();
   std::error_code ec;
   if (!parent.empty() && !fs::is_directory(parent, ec)) throw Error(o.out + ": folder " + parent.string() + " does not exist");
@@ -74,6 +97,8 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
 
 void runSnapshot(const SnapshotOptions& o) {
   if (o.scene.empty() == o.object.empty()) throw Error("snapshot: give either --scene or --object");
+  if (o.grasps.empty() != (o.grasp < 0)) throw Error("snapshot: --grasps and --grasp go together");
+  if (!o.grasps.empty() && o.object.empty()) throw Error("snapshot: --grasps draws around --object (the object planned for)");
   if (!o.scene.empty() && (!o.area.empty() || !o.pose.empty()))
     throw Error("snapshot: --area and --pose go with --object; a scene file names its own");
   const render::CameraView view = render::parseCameraView(o.camera, "--camera");
@@ -104,6 +129,10 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->add_option("--pose", options->pose, "quick look: the object's pose, 16 comma-separated numbers, row-major");
   cmd->add_option("--scale", options->scale, "quick look: multiply file coordinates by this (0.01 for cm)");
   cmd->add_option("--up", options->up, "quick look: the files' up axis, x, y or z");
+  cmd->add_option("--grasps", options->grasps, "quick look: a grasp result (settle.grasps/1) to draw from");
+  cmd->add_option("--grasp", options->grasp, "quick look: which grasp of --grasps (rank, from 0)");
+  cmd->add_option("--gripper", options->gripper, "quick look: the gripper URDF (default: the one the result names)");
+  cmd->add_option("--hand", options->hand, "quick look: the gripper's hand file (default: beside the URDF)");
   cmd->add_option("--width", options->width, "image width in pixels")->check(CLI::Range(1, 8192));
   cmd->add_option("--height", options->height, "image height in pixels")->check(CLI::Range(1, 8192));
   cmd->add_option("--camera", options->camera, "iso, front, side, top or fit");

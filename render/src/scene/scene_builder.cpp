@@ -82,6 +82,11 @@ void addArea(DrawList& list, const PlacedMesh& area) {
   list.addLegend("area", palette::kArea);
 }
 
+void addGripper(DrawList& list, const std::vector<PlacedMesh>& links) {
+  for (const PlacedMesh& l : links) list.meshes.push_back({"gripper", l.mesh, l.pose, palette::kGripper, true, false, false});
+  if (!links.empty()) list.addLegend("gripper", palette::kGripper);
+}
+
 void addContacts(DrawList& list, const Contacts& contacts, double size) {
   for (const Contact& c : contacts) {
     const Color color = contactColor(c.kind);
@@ -196,6 +201,7 @@ DrawList buildDrawList(const SceneContent& content) {
   const double size = markerSize(content);
   if (content.object) addObject(list, *content.object);
   if (content.area) addArea(list, *content.area);
+  addGripper(list, content.gripper);
   addContacts(list, content.contacts, size);
   addSupportPolygon(list, content.support_polygon);
   if (content.com) addCentreOfMass(list, *content.com, content.com_projection, size);

@@ -12,6 +12,7 @@ struct Color {
 namespace palette {
 inline constexpr Color kBackground{0.97f, 0.97f, 0.98f, 1};
 inline constexpr Color kObject{0.40f, 0.74f, 0.42f, 1};          // green
+inline constexpr Color kGripper{0.78f, 0.66f, 0.52f, 1};         // tan, apart from object and area
 inline constexpr Color kArea{0.62f, 0.68f, 0.76f, 1};            // blue-grey; the object shows through where hidden
 inline constexpr Color kEdge{0.12f, 0.14f, 0.16f, 1};            // outlines and creases
 inline constexpr Color kVertexFace{0.90f, 0.10f, 0.10f, 1};      // red

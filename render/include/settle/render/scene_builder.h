@@ -30,6 +30,7 @@ struct SceneContent {
   std::string title;
   std::optional<PlacedMesh> object;
   std::optional<PlacedMesh> area;
+  std::vector<PlacedMesh> gripper;     // the gripper's links at their poses (grasps)
   Contacts contacts;                   // world coordinates, normals from the area toward the object
   std::vector<Vec3> support_polygon;   // convex, in order, world coordinates
   std::optional<Vec3> com;             // centre of mass, world
@@ -52,6 +53,7 @@ DrawList buildDrawList(const SceneContent& content);
 // The pieces buildDrawList is made of, for callers that compose their own pictures. `size` is markerSize().
 void addObject(DrawList& list, const PlacedMesh& object);
 void addArea(DrawList& list, const PlacedMesh& area);
+void addGripper(DrawList& list, const std::vector<PlacedMesh>& links);
 void addContacts(DrawList& list, const Contacts& contacts, double size);
 void addSupportPolygon(DrawList& list, const std::vector<Vec3>& polygon);
 void addCentreOfMass(DrawList& list, const Vec3& com, const std::optional<Vec3>& projection, double size);

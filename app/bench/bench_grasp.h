@@ -1,0 +1,23 @@
+#pragma once
+// `settle bench grasp`: the grasp planner with the Schunk SDH on the MustardBottle simplified to 1000 triangles, all
+// approach candidates, on the CPU backend; and in the same run the stepping alternative for the finger closing:
+// each closing joint turned in 1-degree steps with a collision check (FCL) per step, as GraspIt!'s auto-grasp does,
+// from the same start states, against the exact rotations of those same steps.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace settle::bench {
+
+struct GraspBenchOptions {
+  std::string data_dir = "../shared/data";
+  std::string hand;          // the SDH's hand file (default: assets/grippers/hands/schunk_sdh.hand.json)
+  int threads = 0;           // 0: all cores
+  int turns = 1;
+  std::string backend = "cpu";
+};
+
+nlohmann::json runGraspBench(const GraspBenchOptions& options);
+void printGraspBench(const nlohmann::json& result);
+
+}  // namespace settle::bench

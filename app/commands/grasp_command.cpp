@@ -1,0 +1,254 @@
+// settle grasp: plan power grasps of an object with a multi-finger gripper, alone or standing in a scene.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands/backend_choice.h"
+#include "commands/commands.h"
+#include "commands/grasp_pictures.h"
+#include "commands/common.h"
+#include "settle/error.h"
+#include "settle/grasp.h"
+#include "settle/io/gripper_io.h"
+#include "settle/io/grasps_io.h"
+#include "settle/io/mesh_io.h"
+#include "settle/io/results_io.h"
+#include "settle/io/scene.h"
+#include "settle/placement.h"
+#include "settle/simplify.h"
+
+namespace settle::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GraspOptions {
+  std::string scene, object, gripper, hand, area, object_pose;
+  std::string out, trace, snapshot, backend = "auto", presets, com = "volume";
+  double scale = 1.0;
+  std::string up = "z";
+  int triangles = 1000, turns = 1, top = 10, max_candidates = 0, base_steps = 4;
+  double friction = 0.2;
+};
+
+std::string defaultGripper() { return std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf"; }
+
+void progressBar(int done, int all) {
+  if (!isatty(STDERR_FILENO) || all <= 0) return;
+  const int width = 40, filled = width * done / all;
+  std::fprintf(stderr, "\r  grasping [%s%s] step %d/%d", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, all);
+  if (done == all) std::fprintf(stderr, "\n");
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+CentreOfMass parseCom(const std::string& s) {
+  if (s == "vertex") return CentreOfMass::VertexMean;
+  if (s == "surface") return CentreOfMass::SurfaceCentroid;
+  if (s == "volume") return CentreOfMass::VolumeCentroid;
+  throw Error("--com: expected vertex, surface or volume, got '" + s + "'");
+}
+
+// The scene's "gripper": {"urdf": PATH, "hand": PATH}, paths relative to the scene file.
+void gripperFromScene(const Scene& scene, GraspOptions& o) {
+  if (scene.gripper_json.empty()) return;
+  const nlohmann::json j = nlohmann::json::parse(scene.gripper_json);
+  const fs::path dir = fs::path(scene.file).parent_path();
+  auto path = [&](const char* key) -> std::string {
+    if (!j.contains(key)) return "";
+    if (!j[key].is_string()) throw Error(scene.file + ": gripper." + key + ": expected a path");
+    const fs::path p = j[key].get<std::string>();
+    return (p.is_absolute() ? p : dir / p).string();
+  };
+  if (o.gripper.empty()) o.gripper = path("urdf");
+  if (o.hand.empty()) o.hand = path("hand");
+}
+
+void printSummary(const GraspResult& r) {
+  std::printf("\n  %-28s %s\n", "object", r.object.c_str());
+  std::printf("  %-28s %s\n", "gripper", r.gripper.c_str());
+  std::printf("  %-28s %d\n", "approach candidates", r.candidates);
+  std::printf("  %-28s %d\n", "base on the object", r.base_reached);
+  std::printf("  %-28s %zu hand translations, %zu hand and finger rotations (%zu, %zu link queries)\n", "motions",
+              r.timing.hand_translations, r.timing.hand_rotations, r.timing.translations, r.timing.rotations);
+  std::printf("  %-28s %d\n", "force-closure grasps", r.force_closure);
+  std::printf("  %-28s %.1f ms (quality %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.quality_ms);
+  if (r.grasps.empty()) return;
+  std::printf("  %4s  %9s  %9s  %8s  %9s  %5s  %s\n", "rank", "epsilon", "volume", "contacts", "candidate", "node",
+              "preset");
+  for (const Grasp& g : r.grasps)
+    std::printf("  %4d  %9.5f  %9.3g  %8zu  %9d  %5d  %s\n", g.rank, g.quality.epsilon, g.quality.volume,
+                g.contacts.size(), g.candidate, g.trace_node, g.preset.c_str());
+}
+
+void runGrasp(GraspOptions o) {
+  Mesh object;
+  std::optional<Mesh> obstacle;
+  if (!o.scene.empty()) {
+    if (!o.object.empty() || !o.area.empty()) throw Error("grasp: give --scene or --object [--area], not both");
+    const Scene scene = loadScene(o.scene);
+    object = loadSceneMesh(scene, scene.object, "object");
+    o.object = scene.object.resolved;
+    // the object stands where the scene puts it; plan in its frame, the area an obstacle there
+    if (scene.area)
+      obstacle = transformed(loadSceneMesh(scene, *scene.area, "area"),
+                             scene.object.pose.inverse() * scene.area->pose);
+    gripperFromScene(scene, o);
+  } else {
+    if (o.object.empty()) throw Error("grasp: give --object (or --scene)");
+    object = loadMesh(o.object, {o.scale, o.up[0]});
+    if (!o.area.empty()) {
+      const Pose object_pose = o.object_pose.empty() ? Pose::Identity() : parsePose(o.object_pose, "--object-pose");
+      obstacle = transformed(loadMesh(o.area, {o.scale, o.up[0]}), object_pose.inverse());
+    } else if (!o.object_pose.empty()) {
+      throw Error("--object-pose: only with --area (where the object stands on it)");
+    }
+  }
+  if (o.gripper.empty()) o.gripper = defaultGripper();
+  const Gripper gripper = loadGripper(o.gripper, o.hand);
+  if (o.triangles < 0) throw Error("--triangles must be >= 0");
+  if (o.triangles > 0) object = simplifyMesh(object, o.triangles);
+  if (!object.stats.watertight)
+    std::fprintf(stderr, "settle: warning: %s is not watertight (%zu open edges): a scan; planning goes on\n",
+                 o.object.c_str(), object.stats.open_edges);
+
+  GraspParams p;
+  p.turns = o.turns;
+  p.top = o.top;
+  p.max_candidates = o.max_candidates;
+  p.base_steps = o.base_steps;
+  p.friction = o.friction;
+  p.presets = splitList(o.presets);
+  p.com = parseCom(o.com);
+  BackendOptions bo;
+  bo.tolerance = defaultTolerance(object, object);
+  auto backend = makeBackend(o.backend, bo);
+  Trace trace;
+  GraspResult r = planGrasps(object, gripper, p, *backend, &trace, {obstacle ? &*obstacle : nullptr}, progressBar);
+  r.object = o.object;
+  r.gripper = o.gripper;
+  r.device = backendDevice(*backend);
+  printSummary(r);
+  if (r.grasps.empty()) {
+    // the trace says why every tree failed: keep it for debugging, but write no result
+    if (!o.trace.empty()) writeTrace(trace, o.trace), std::printf("  wrote %s\n", o.trace.c_str());
+    throw Error("no force-closure grasp found (" + std::to_string(r.candidates) + " approach candidates tried)");
+  }
+  if (!o.out.empty()) writeGrasps(r, o.out), std::printf("  wrote %s\n", o.out.c_str());
+  if (!o.trace.empty()) writeTrace(trace, o.trace), std::printf("  wrote %s\n", o.trace.c_str());
+  if (!o.snapshot.empty()) {
+    const auto files = writeGraspPictures(object, obstacle ? &*obstacle : nullptr, gripper, r, &trace, o.snapshot, o.top);
+    std::printf("  wrote %zu pictures to %s\n", files.size(), o.snapshot.c_str());
+  }
+}
+
+struct PlanOptions {
+  std::string scene, out_dir = "settle-out", backend = "auto";
+  int orientations = 6;
+};
+
+// settle plan: place the object, then grasp it where it stands (the best placement), the area an obstacle.
+void runPlan(const PlanOptions& o) {
+  const Scene scene = loadScene(o.scene);
+  if (!scene.area) throw Error(o.scene + ": area: plan needs an area to place the object on");
+  const Mesh full = loadSceneMesh(scene, scene.object, "object");
+  const Mesh object = simplifyMesh(full, 1000);
+  const Mesh area = transformed(loadSceneMesh(scene, *scene.area, "area"), scene.area->pose);
+  GraspOptions go;
+  gripperFromScene(scene, go);
+  const Gripper gripper = loadGripper(go.gripper.empty() ? defaultGripper() : go.gripper, go.hand);
+
+  PlacementParams pp;
+  pp.gravity = scene.gravity;
+  pp.orientations = o.orientations;
+  pp.com = CentreOfMass::VolumeCentroid;
+  BackendOptions bo;
+  bo.tolerance = defaultTolerance(object, area);
+  auto backend = makeBackend(o.backend, bo);
+  PlacementResult placed = planPlacements(object, area, pp, *backend, nullptr, scene.object.pose);
+  placed.object = scene.object.resolved;
+  placed.area = scene.area->resolved;
+  placed.device = backendDevice(*backend);
+  if (placed.placements.empty()) throw Error(o.scene + ": no stable placement found");
+  const Placement& best = placed.placements[0];
+  std::printf("  placed: %d stable poses, best quality %.3f at %.3f %.3f %.3f (%.0f ms)\n", placed.stable_count,
+              best.quality, best.pose.translation().x(), best.pose.translation().y(), best.pose.translation().z(),
+              placed.timing.total_ms);
+
+  // the object stands at the best placement: grasp it there, in its frame, the area an obstacle
+  const Mesh obstacle = transformed(area, best.pose.inverse());
+  auto grasp_backend = makeBackend(o.backend, {defaultTolerance(object, object), 0});
+  Trace trace;
+  GraspResult grasped = planGrasps(object, gripper, GraspParams{}, *grasp_backend, &trace, {&obstacle}, progressBar);
+  grasped.object = scene.object.resolved;
+  grasped.gripper = go.gripper.empty() ? defaultGripper() : go.gripper;
+  grasped.device = backendDevice(*grasp_backend);
+  printSummary(grasped);
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (!fs::is_directory(o.out_dir)) throw Error(o.out_dir + ": cannot create the output folder");
+  writePlacements(placed, (fs::path(o.out_dir) / "placements.json").string());
+  writeTrace(trace, (fs::path(o.out_dir) / "grasp_trace.json").string());
+  if (grasped.grasps.empty()) throw Error("no force-closure grasp of the placed object found");
+  writeGrasps(grasped, (fs::path(o.out_dir) / "grasps.json").string());
+  const auto files = writeGraspPictures(object, &obstacle, gripper, grasped, &trace,
+                                        (fs::path(o.out_dir) / "grasp_pictures").string(), 5);
+  std::printf("  wrote placements.json, grasps.json, grasp_trace.json and %zu pictures to %s\n", files.size(),
+              o.out_dir.c_str());
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& root) {
+  auto o = std::make_shared<PlanOptions>();
+  auto* cmd = root.add_subcommand("plan", "place the object, then grasp it where it stands (the area an obstacle)");
+  cmd->add_option("--scene", o->scene, "scene file (settle.scene/1) with an object, an area and optionally a gripper")
+      ->required();
+  cmd->add_option("--out-dir", o->out_dir, "where results and pictures go");
+  cmd->add_option("--orientations", o->orientations, "extra initial orientations of the placement planner");
+  cmd->add_option("--backend", o->backend, "auto, cpu or cuda");
+  cmd->callback([o] { runPlan(*o); });
+}
+
+void addGraspCommand(CLI::App& root) {
+  auto o = std::make_shared<GraspOptions>();
+  auto* cmd = root.add_subcommand("grasp", "plan power grasps of an object with a multi-finger gripper");
+  cmd->add_option("--scene", o->scene, "scene file (settle.scene/1): the object where it stands, the area an obstacle");
+  cmd->add_option("--object", o->object, "object mesh");
+  cmd->add_option("--gripper", o->gripper, "gripper URDF (default: the bundled settle_hand)");
+  cmd->add_option("--hand", o->hand, "hand file (settle.hand/1; default: beside the URDF, NAME.hand.json)");
+  cmd->add_option("--area", o->area, "an area the object stands on: an obstacle for the hand");
+  cmd->add_option("--object-pose", o->object_pose, "with --area: the object's pose on it, 16 numbers row-major");
+  cmd->add_option("--scale", o->scale, "units of the mesh files (0.01 for cm)")->check(CLI::PositiveNumber);
+  cmd->add_option("--up", o->up, "up axis of the mesh files")->check(CLI::IsMember({"x", "y", "z"}));
+  cmd->add_option("--triangles", o->triangles, "simplify the object to this many triangles first (0: as it is)");
+  cmd->add_option("--presets", o->presets, "positioning presets to try, comma-separated (default: all the hand's)");
+  cmd->add_option("--turns", o->turns, "approaches per surface patch, turned about the approach axis")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--base-steps", o->base_steps, "base rotations after the approach, at most")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-candidates", o->max_candidates, "approach candidates, largest patches first (0: all)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--friction", o->friction, "Coulomb friction of the grasp quality")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--com", o->com, "torque origin: volume (default), surface or vertex centroid");
+  cmd->add_option("--top", o->top, "grasps to keep")->check(CLI::PositiveNumber);
+  cmd->add_option("--backend", o->backend, "auto, cpu or cuda");
+  cmd->add_option("--out", o->out, "write the result (settle.grasps/1)");
+  cmd->add_option("--trace", o->trace, "write the trace (settle.trace/1)");
+  cmd->add_option("--snapshot", o->snapshot, "render the top grasps and the best one's steps into this folder");
+  cmd->callback([o] { runGrasp(*o); });
+}
+
+}  // namespace settle::app

@@ -1,0 +1,101 @@
+#include "commands/grasp_pictures.h"
+
+#include <filesystem>
+#include <memory>
+
+#include "settle/error.h"
+#include "settle/render/gl/renderer.h"
+#include "settle/render/scene_builder.h"
+
+namespace settle::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Job {
+  std::string file;
+  render::DrawList list;
+};
+
+class GraspScene {
+ public:
+  GraspScene(const Mesh& object, const Mesh* obstacle, const Gripper& gripper) : gripper_(gripper) {
+    base_.object = render::PlacedMesh{std::make_shared<const Mesh>(object), Pose::Identity()};
+    if (obstacle) base_.area = render::PlacedMesh{std::make_shared<const Mesh>(*obstacle), Pose::Identity()};
+    for (const GripperLink& l : gripper.links)
+      links_.push_back(l.mesh.triangles.empty() ? nullptr : std::make_shared<const Mesh>(l.mesh));
+    base_.show_gravity = false;
+  }
+
+  // The hand at a base pose and joint values (by name), with contacts and the motion that led there.
+  render::SceneContent at(const Pose& base, const std::map<std::string, double>& joints, const Contacts& contacts,
+                          const std::optional<TraceMotion>& motion, std::string title) const {
+    render::SceneContent c = base_;
+    const JointValues q = jointValues(gripper_, joints, zeroValues(gripper_));
+    const std::vector<Pose> poses = linkPoses(gripper_, q, base);
+    for (size_t l = 0; l < links_.size(); ++l)
+      if (links_[l]) c.gripper.push_back({links_[l], poses[l]});
+    c.contacts = contacts;
+    if (motion && motion->rotation) c.rotation_axis = render::DirectionMarker{motion->axis_point, motion->axis};
+    if (motion && !motion->rotation)
+      c.translation_direction = render::DirectionMarker{(base * gripper_.hand.palm).translation(), motion->direction};
+    c.title = std::move(title);
+    return c;
+  }
+
+ private:
+  const Gripper& gripper_;
+  render::SceneContent base_;
+  std::vector<std::shared_ptr<const Mesh>> links_;
+};
+
+Contacts asContacts(const std::vector<GraspContactPoint>& points) {
+  Contacts out;
+  for (const GraspContactPoint& p : points) out.push_back({p.point, p.normal, ContactKind::VertexFace});
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obstacle, const Gripper& gripper,
+                                            const GraspResult& result, const Trace* trace, const std::string& dir,
+                                            int top, int width, int height) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) throw Error(dir + ": cannot create the snapshot folder");
+  const GraspScene scene(object, obstacle, gripper);
+  std::vector<Job> jobs;
+  for (int k = 0; k < top && k < static_cast<int>(result.grasps.size()); ++k) {
+    const Grasp& g = result.grasps[k];
+    const std::string title = "grasp " + std::to_string(k) + "  epsilon " + std::to_string(g.quality.epsilon).substr(0, 6) +
+                              (g.preset.empty() ? "" : "  " + g.preset);
+    jobs.push_back({(fs::path(dir) / ("grasp_" + std::to_string(k) + ".png")).string(),
+                    render::buildDrawList(scene.at(g.base_pose, g.joints, asContacts(g.contacts), {}, title))});
+  }
+  if (trace && !result.grasps.empty() && result.grasps[0].trace_node >= 0) {
+    std::vector<int> path;
+    for (int id = result.grasps[0].trace_node; id >= 0; id = trace->nodes.at(id).parent) path.insert(path.begin(), id);
+    for (size_t d = 0; d < path.size(); ++d) {
+      const TraceNode& n = trace->nodes[path[d]];
+      const std::string title = "best, step " + std::to_string(d) + ": " + std::string(traceStepName(n.step)) +
+                                (n.note.empty() ? "" : " (" + n.note + ")");
+      jobs.push_back({(fs::path(dir) / ("best_step_" + std::to_string(d) + ".png")).string(),
+                      render::buildDrawList(scene.at(n.pose, n.joints, n.contacts, n.motion, title))});
+    }
+  }
+  const auto context = render::createContext("osmesa", {width, height, false, "settle"});
+  render::Renderer renderer(*context);
+  std::vector<render::Image> images;
+  for (const Job& job : jobs)
+    images.push_back(renderer.render(
+        job.list, render::frameCamera(job.list.bounds(), render::CameraView::Iso, double(width) / height),
+        {width, height, 4}));
+  std::vector<std::string> written;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    render::writePng(images[i], jobs[i].file);
+    written.push_back(jobs[i].file);
+  }
+  return written;
+}
+
+}  // namespace settle::app

@@ -1,0 +1,110 @@
+#include "hand_motion.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace settle::detail {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+HandBodies::HandBodies(const Gripper& gripper, const Mesh& object, const Mesh* obstacle, QueryBackend& backend)
+    : backend_(backend), link_ids_(gripper.links.size(), -1) {
+  for (size_t i = 0; i < gripper.links.size(); ++i)
+    if (!gripper.links[i].mesh.triangles.empty()) {
+      link_ids_[i] = backend.addMesh(gripper.links[i].mesh);
+      links_.push_back(static_cast<int>(i));
+    }
+  object_ = backend.addMesh(object);
+  if (obstacle) obstacle_ = backend.addMesh(*obstacle);
+}
+
+std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& motions, size_t& queries, double& ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Slot {
+    size_t motion;
+    double scale;
+    bool obstacle;
+  };
+  std::vector<Slot> slots;
+  std::vector<TranslationQuery> tq;
+  std::vector<RotationQuery> rq;
+  const int fixed_count = obstacle_ >= 0 ? 2 : 1;
+  for (size_t m = 0; m < motions.size(); ++m) {
+    const HandMotion& h = motions[m];
+    for (const MovingLink& l : h.links) {
+      if (link_ids_[l.link] < 0) continue;
+      for (int f = 0; f < fixed_count; ++f) {
+        const MeshId fixed = f == 0 ? object_ : static_cast<MeshId>(obstacle_);
+        if (h.rotation) {
+          RotationQuery q;
+          q.moving = static_cast<MeshId>(link_ids_[l.link]);
+          q.fixed = fixed;
+          q.moving_pose = l.pose;
+          q.axis_point = l.axis_point;
+          q.axis = l.scale >= 0 ? l.axis : Vec3(-l.axis);
+          q.max_angle = std::abs(l.scale) * h.limit;
+          if (!(q.max_angle > 0)) continue;
+          rq.push_back(q);
+        } else {
+          TranslationQuery q;
+          q.moving = static_cast<MeshId>(link_ids_[l.link]);
+          q.fixed = fixed;
+          q.moving_pose = l.pose;
+          q.direction = h.direction;
+          q.max_distance = h.limit;
+          tq.push_back(q);
+        }
+        slots.push_back({m, std::abs(l.scale), f == 1});
+      }
+    }
+  }
+  std::vector<Motion> out(tq.size() + rq.size());
+  if (!tq.empty()) backend_.translate(tq, std::span<Motion>(out.data(), tq.size()));
+  if (!rq.empty()) backend_.rotate(rq, std::span<Motion>(out.data() + tq.size(), rq.size()));
+  queries += tq.size() + rq.size();
+
+  std::vector<HandMotionResult> result(motions.size());
+  for (size_t m = 0; m < motions.size(); ++m) result[m].amount = motions[m].limit;
+  for (size_t s = 0; s < slots.size(); ++s) {
+    const Motion& mo = out[s];
+    if (!mo.hit) continue;
+    HandMotionResult& r = result[slots[s].motion];
+    const double amount = motions[slots[s].motion].rotation ? mo.amount / slots[s].scale : mo.amount;
+    if (!r.hit || amount < r.amount) r = {amount, true, slots[s].obstacle};
+  }
+  ms += msSince(t0);
+  return result;
+}
+
+std::vector<std::vector<LinkContact>> HandBodies::contacts(const std::vector<std::vector<MovingLink>>& sets,
+                                                           bool obstacle, size_t& queries, double& ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::vector<LinkContact>> result(sets.size());
+  if (obstacle && obstacle_ < 0) return result;
+  std::vector<ContactQuery> cq;
+  std::vector<std::pair<size_t, int>> owner;
+  for (size_t s = 0; s < sets.size(); ++s)
+    for (const MovingLink& l : sets[s]) {
+      if (link_ids_[l.link] < 0) continue;
+      ContactQuery q;
+      q.moving = static_cast<MeshId>(link_ids_[l.link]);
+      q.fixed = obstacle ? static_cast<MeshId>(obstacle_) : object_;
+      q.moving_pose = l.pose;
+      cq.push_back(q);
+      owner.emplace_back(s, l.link);
+    }
+  std::vector<Contacts> out(cq.size());
+  if (!cq.empty()) backend_.contacts(cq, out);
+  queries += cq.size();
+  for (size_t i = 0; i < cq.size(); ++i)
+    for (const Contact& c : out[i]) result[owner[i].first].push_back({c, owner[i].second});
+  ms += msSince(t0);
+  return result;
+}
+
+}  // namespace settle::detail

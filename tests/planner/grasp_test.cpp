@@ -1,0 +1,224 @@
+// The grasp planner: surface patches, approach candidates, base positioning and finger closing with the project's
+// own hand, checked against brute force and against analytic boxes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "settle/asset_gripper.h"
+#include "settle/backend.h"
+#include "settle/error.h"
+#include "settle/grasp.h"
+#include "settle/grasp_approach.h"
+#include "settle/shapes.h"
+
+namespace settle {
+namespace {
+
+// Whether segment pq enters the box shrunk by tol on every side (slab test).
+bool segmentEntersBox(const Vec3& p, const Vec3& q, const Vec3& lo, const Vec3& hi, double tol) {
+  double t0 = 0, t1 = 1;
+  const Vec3 d = q - p;
+  for (int k = 0; k < 3; ++k) {
+    const double a = lo[k] + tol, b = hi[k] - tol;
+    if (std::abs(d[k]) < 1e-15) {
+      if (p[k] <= a || p[k] >= b) return false;
+      continue;
+    }
+    double s0 = (a - p[k]) / d[k], s1 = (b - p[k]) / d[k];
+    if (s0 > s1) std::swap(s0, s1);
+    t0 = std::max(t0, s0), t1 = std::min(t1, s1);
+    if (t0 >= t1) return false;
+  }
+  return true;
+}
+
+// How far the gripper's geometry enters the box: true if any link edge passes through its inside shrunk by tol.
+bool handEntersBox(const Gripper& g, const Grasp& grasp, const Vec3& lo, const Vec3& hi, double tol) {
+  const JointValues q = jointValues(g, grasp.joints, zeroValues(g));
+  const std::vector<Pose> poses = linkPoses(g, q, grasp.base_pose);
+  for (size_t l = 0; l < g.links.size(); ++l)
+    for (const MeshEdge& e : g.links[l].mesh.edges)
+      if (segmentEntersBox(poses[l] * g.links[l].mesh.vertices[e.v[0]], poses[l] * g.links[l].mesh.vertices[e.v[1]],
+                           lo, hi, tol))
+        return true;
+  return false;
+}
+
+TEST(SurfacePatches, ABoxHasSixFlatPatches) {
+  const Mesh box = makeBox({-0.03, -0.02, 0}, {0.03, 0.02, 0.1});
+  const auto patches = surfacePatches(box, 0.35);
+  ASSERT_EQ(patches.size(), 6u);
+  double area = 0;
+  for (const SurfacePatch& p : patches) {
+    area += p.area;
+    EXPECT_NEAR(p.normal.cwiseAbs().maxCoeff(), 1.0, 1e-12);  // axis-aligned
+    // the centre lies on the face the normal names
+    const int k = p.normal.cwiseAbs().maxCoeff() == std::abs(p.normal.x()) ? 0 : (std::abs(p.normal.y()) > 0.5 ? 1 : 2);
+    EXPECT_NEAR(p.centre[k], p.normal[k] > 0 ? box.bounds.max()[k] : box.bounds.min()[k], 1e-12);
+  }
+  EXPECT_NEAR(area, 2 * (0.06 * 0.04 + 0.06 * 0.1 + 0.04 * 0.1), 1e-12);
+  EXPECT_NEAR(patches[0].area, 0.06 * 0.1, 1e-12);  // largest first
+}
+
+TEST(SurfacePatches, ASphereSplitsIntoManyPatchesThatCoverIt) {
+  const Mesh sphere = makeSphere(0.05, 12, 24);
+  const auto patches = surfacePatches(sphere, 0.35);
+  EXPECT_GT(patches.size(), 6u);
+  size_t triangles = 0;
+  for (const SurfacePatch& p : patches) {
+    triangles += p.triangles.size();
+    EXPECT_GT(p.normal.dot(p.centre.normalized()), 0.9);  // outward, at its own place on the sphere
+  }
+  EXPECT_EQ(triangles, sphere.triangles.size());
+}
+
+TEST(ApproachCandidates, PalmOnTheNormalRayAndFixedFingerAlongTheMainAxis) {
+  const Gripper hand = makeSettleHand();
+  const Mesh box = makeBox({-0.02, -0.03, -0.08}, {0.02, 0.03, 0.08});  // main axis z
+  const Vec3 axis = mainAxis(box);
+  EXPECT_NEAR(std::abs(axis.z()), 1.0, 1e-9);
+  const auto patches = surfacePatches(box, 0.35);
+  const auto cands = approachCandidates(hand, patches, axis, box.bounds.center(), 0.5 * box.diagonal(), 0.2, 3);
+  ASSERT_EQ(cands.size(), 3 * patches.size());
+  const Finger& thumb = hand.hand.fingers[0];
+  ASSERT_TRUE(thumb.fixed);
+  for (const ApproachCandidate& c : cands) {
+    const SurfacePatch& p = patches[c.patch];
+    const Pose palm = c.base * hand.hand.palm;
+    EXPECT_NEAR((palm.linear().col(2) + p.normal).norm(), 0, 1e-9);  // approach = -normal
+    const Vec3 off = palm.translation() - p.centre;
+    EXPECT_NEAR(off.cross(p.normal).norm(), 0, 1e-9);  // on the normal ray
+    EXPECT_GT(off.dot(p.normal), 0.2);                 // outside the sphere plus the hand
+    if (c.turn != 0 || std::abs(p.normal.z()) > 0.5) continue;
+    // the thumb's first closing axis, in the object frame, lies along the main axis
+    const GripperJoint& j = hand.joints[thumb.closing_joints[0]];
+    const std::vector<Pose> poses = linkPoses(hand, openValues(hand), c.base);
+    const Vec3 a = (poses[j.parent_link] * j.origin).linear() * j.axis;
+    EXPECT_NEAR(std::abs(a.normalized().dot(axis)), 1.0, 1e-9);
+  }
+}
+
+class GraspBox : public ::testing::Test {
+ protected:
+  const Gripper hand_ = makeSettleHand();
+  const Vec3 lo_{-0.025, -0.03, -0.06}, hi_{0.025, 0.03, 0.06};
+  const Mesh box_ = makeBox(lo_, hi_);
+};
+
+TEST_F(GraspBox, FindsForceClosureGraspsWithoutPenetration) {
+  GraspParams p;
+  p.top = 50;
+  auto backend = makeCpuBackend({1e-6, 0});
+  Trace trace;
+  const GraspResult r = planGrasps(box_, hand_, p, *backend, &trace);
+  EXPECT_EQ(r.candidates, 6 * 3);  // six faces, three presets
+  ASSERT_GE(r.grasps.size(), 1u);
+  EXPECT_EQ(r.force_closure >= static_cast<int>(r.grasps.size()), true);
+  for (const Grasp& g : r.grasps) {
+    EXPECT_TRUE(g.quality.force_closure);
+    EXPECT_GT(g.quality.epsilon, 0);
+    EXPECT_FALSE(handEntersBox(hand_, g, lo_, hi_, 1e-5)) << "grasp " << g.rank;
+    // the two turning fingers move together (finger_2's knuckle mimics finger_1's)
+    EXPECT_NEAR(g.joints.at("finger_2_knuckle_joint"), g.joints.at("finger_1_knuckle_joint"), 1e-12);
+    // every contact lies on the box's surface, on two links at least
+    std::vector<std::string> links;
+    for (const GraspContactPoint& c : g.contacts) {
+      const Vec3 d = (c.point - lo_).cwiseMin(hi_ - c.point);
+      EXPECT_LT(d.minCoeff(), 1e-5);
+      EXPECT_GT(d.minCoeff(), -1e-5);
+      links.push_back(c.link);
+    }
+    std::sort(links.begin(), links.end());
+    EXPECT_GE(std::unique(links.begin(), links.end()) - links.begin(), 2);
+    // scores are ranked
+    if (g.rank > 0) EXPECT_LE(g.quality.score, r.grasps[g.rank - 1].quality.score);
+  }
+}
+
+TEST_F(GraspBox, FingersStopWhereBruteForceStopsThem) {
+  GraspParams p;
+  p.top = 50;
+  auto kd = makeCpuBackend({1e-6, 0});
+  auto brute = makeBruteForceBackend({1e-6, 0});
+  const GraspResult a = planGrasps(box_, hand_, p, *kd);
+  const GraspResult b = planGrasps(box_, hand_, p, *brute);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  EXPECT_EQ(a.base_reached, b.base_reached);
+  for (size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_EQ(a.grasps[i].candidate, b.grasps[i].candidate);
+    for (const auto& [name, angle] : a.grasps[i].joints) EXPECT_NEAR(angle, b.grasps[i].joints.at(name), 1e-9) << name;
+    EXPECT_LT((a.grasps[i].base_pose.matrix() - b.grasps[i].base_pose.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+TEST_F(GraspBox, TraceRecordsEveryStepOfEveryTree) {
+  auto backend = makeCpuBackend({1e-6, 0});
+  Trace trace;
+  const GraspResult r = planGrasps(box_, hand_, {}, *backend, &trace);
+  EXPECT_EQ(trace.planner, "grasp");
+  int roots = 0;
+  for (const TraceNode& n : trace.nodes) {
+    if (n.parent < 0) {
+      ++roots;
+      EXPECT_EQ(n.step, TraceStep::BaseTranslate);
+      continue;
+    }
+    const TraceNode& parent = trace.nodes.at(n.parent);
+    EXPECT_EQ(parent.root, n.root);
+    EXPECT_EQ(parent.depth + 1, n.depth);
+    EXPECT_EQ(parent.outcome, TraceOutcome::Expanded);
+    // finger steps come after every base step of their tree
+    if (parent.step == TraceStep::FingerClose) EXPECT_EQ(n.step, TraceStep::FingerClose);
+    ASSERT_TRUE(n.motion.has_value());
+    EXPECT_TRUE(n.motion->rotation);
+  }
+  EXPECT_EQ(roots, r.candidates);
+  for (const Grasp& g : r.grasps) {
+    const TraceNode& leaf = trace.nodes.at(g.trace_node);
+    EXPECT_EQ(leaf.outcome, TraceOutcome::Stable);
+    EXPECT_EQ(leaf.joints, g.joints);
+  }
+}
+
+TEST_F(GraspBox, AFloorUnderTheBoxKeepsTheHandAbove) {
+  // the box standing on a floor: approaches from below are dropped, and at no step of any other tree does a link go
+  // under the floor (starts that reach through it are dropped before they move)
+  const Mesh floor = makePlane(0.5, lo_.z(), 1);
+  auto backend = makeCpuBackend({1e-6, 0});
+  Trace trace;
+  const GraspResult r = planGrasps(box_, hand_, {}, *backend, &trace, {&floor});
+  int below = 0, closing = 0, checked = 0;
+  for (const TraceNode& n : trace.nodes) {
+    if (n.note.find("blocks the approach") != std::string::npos) {
+      ++below;  // started under the floor and stopped by it: dropped
+      continue;
+    }
+    if (n.note.find("starts inside the area") != std::string::npos) continue;
+    closing += n.step == TraceStep::FingerClose;
+    const JointValues q = jointValues(hand_, n.joints, zeroValues(hand_));
+    const std::vector<Pose> poses = linkPoses(hand_, q, n.pose);
+    double lowest = 1e9;
+    for (size_t l = 0; l < hand_.links.size(); ++l)
+      for (const Vec3& v : hand_.links[l].mesh.vertices) lowest = std::min(lowest, (poses[l] * v).z());
+    EXPECT_GT(lowest, lo_.z() - 1e-5) << "node " << n.id << " (" << n.note << ")";
+    ++checked;
+  }
+  EXPECT_GE(below, 3);     // the bottom face, once per preset
+  EXPECT_GT(closing, 0);   // some trees got as far as closing their fingers
+  EXPECT_GT(checked, r.candidates);
+}
+
+TEST(GraspPlanner, RejectsAGripperWithoutAHand) {
+  Gripper g = makeSettleHand();
+  g.hand = Hand{};
+  auto backend = makeCpuBackend();
+  EXPECT_THROW(planGrasps(makeBox({0, 0, 0}, {0.05, 0.05, 0.05}), g, {}, *backend), Error);
+  GraspParams bad;
+  bad.turns = 0;
+  EXPECT_THROW(planGrasps(makeBox({0, 0, 0}, {0.05, 0.05, 0.05}), makeSettleHand(), bad, *backend), Error);
+}
+
+}  // namespace
+}  // namespace settle
