@@ -45,3 +45,5 @@ endif()
 
 # Integration: every YCB object on every area, checked in Bullet (minutes; label integration)
 settle_add_test(placement_integration_test SOURCES integration/placement_integration_test.cpp LIBS settle_physics settle_core settle_io LABELS integration)
+settle_add_test(placement_rack_test SOURCES integration/placement_integration_test.cpp LIBS settle_physics settle_core settle_io LABELS integration slow)
+target_compile_definitions(placement_rack_test PRIVATE SETTLE_INTEGRATION_RACK)

@@ -65,10 +65,15 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   EXPECT_GE(share, c.min_share) << c.file;
 }
 
-INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
-                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.70}, AreaCase{"busbin.stl", 'z', 0.70},
-                                           AreaCase{"dishwasher_rack_yup.stl", 'y', 0.20}),
+// The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
+#ifdef SETTLE_INTEGRATION_RACK
+INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration, ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.20}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
+#else
+INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
+                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.70}, AreaCase{"busbin.stl", 'z', 0.70}),
+                         [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
+#endif
 
 }  // namespace
 }  // namespace settle
