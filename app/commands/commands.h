@@ -1,5 +1,7 @@
 #pragma once
 // Each subcommand registers itself on the root CLI11 app; one file per command.
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace settle::app {
@@ -14,5 +16,8 @@ void addPlaceCommand(CLI::App& root);
 void addGripperCommand(CLI::App& root);
 void addGraspCommand(CLI::App& root);
 void addPlanCommand(CLI::App& root);
+
+/// settle demo's second half: grasps of the scene's object (alone, as a robot picks it up) into OUT_DIR.
+void runDemoGrasps(const std::string& scene, const std::string& out_dir);
 
 }  // namespace settle::app

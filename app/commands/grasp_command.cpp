@@ -211,6 +211,20 @@ void runPlan(const PlanOptions& o) {
 
 }  // namespace
 
+void runDemoGrasps(const std::string& scene_path, const std::string& out_dir) {
+  const Scene scene = loadScene(scene_path);
+  GraspOptions o;
+  o.object = scene.object.resolved;
+  o.scale = scene.object.load.scale;
+  o.up = std::string(1, scene.object.load.up);
+  gripperFromScene(scene, o);
+  o.top = 5;
+  o.out = (fs::path(out_dir) / "grasps.json").string();
+  o.trace = (fs::path(out_dir) / "grasp_trace.json").string();
+  o.snapshot = (fs::path(out_dir) / "grasp_pictures").string();
+  runGrasp(o);
+}
+
 void addPlanCommand(CLI::App& root) {
   auto o = std::make_shared<PlanOptions>();
   auto* cmd = root.add_subcommand("plan", "place the object, then grasp it where it stands (the area an obstacle)");

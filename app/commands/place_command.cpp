@@ -160,7 +160,8 @@ void addPlaceCommand(CLI::App& root) {
   cmd->callback([o] { runPlace(*o); });
 
   auto d = std::make_shared<DemoOptions>();
-  auto* demo = root.add_subcommand("demo", "plan the bundled default scene; results and pictures go to ./settle-out/");
+  auto* demo = root.add_subcommand(
+      "demo", "plan placements and grasps on the bundled default scene; results and pictures go to ./settle-out/");
   demo->add_option("--out-dir", d->out_dir, "where results and pictures go");
   demo->add_option("--scene", d->scene, "scene to plan (default: the bundled one)");
   demo->callback([d] {
@@ -177,6 +178,8 @@ void addPlaceCommand(CLI::App& root) {
     o.snapshot = (fs::path(d->out_dir) / "pictures").string();
     o.top = 5;
     runPlace(o);
+    std::printf("\n  grasps of the object with the bundled hand:\n");
+    runDemoGrasps(o.scene, d->out_dir);
   });
 }
 

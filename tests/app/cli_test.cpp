@@ -12,7 +12,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "settle/io/grasps_io.h"
 #include "settle/io/mesh_io.h"
+#include "settle/io/results_io.h"
 #include "settle/shapes.h"
 
 namespace settle::test {
@@ -128,6 +130,51 @@ TEST_F(Cli, MeshInfoReportsTheCube) {
   EXPECT_EQ(j["vertices"], 8);
   EXPECT_EQ(j["watertight"], true);
 }
+
+TEST_F(Cli, DemoPlansPlacementsAndGraspsOfTheBundledScene) {
+  const fs::path out = dir_ / "demo";
+  const Outcome r = settle("demo --out-dir " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const PlacementResult placed = readPlacements((out / "placements.json").string());
+  EXPECT_GE(placed.placements.size(), 1u);
+  EXPECT_TRUE(placed.placements[0].stable);
+  const GraspResult grasped = readGrasps((out / "grasps.json").string());
+  ASSERT_GE(grasped.grasps.size(), 1u);
+  EXPECT_TRUE(grasped.grasps[0].quality.force_closure);
+  EXPECT_GT(grasped.grasps[0].quality.epsilon, 0);
+  EXPECT_TRUE(fs::exists(out / "pictures" / "placement_0.png"));
+  EXPECT_TRUE(fs::exists(out / "grasp_pictures" / "grasp_0.png"));
+  EXPECT_EQ(readTrace((out / "grasp_trace.json").string()).planner, "grasp");
+}
+
+TEST_F(Cli, GraspOfABoxWritesRankedForceClosureGrasps) {
+  const std::string box = (dir_ / "box.obj").string();
+  saveMesh(makeBox({-0.025, -0.03, -0.06}, {0.025, 0.03, 0.06}), box);
+  const fs::path out = dir_ / "grasps.json";
+  const Outcome r = settle("grasp --object " + box + " --triangles 0 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("force-closure grasps"), std::string::npos);
+  const GraspResult g = readGrasps(out.string());
+  ASSERT_GE(g.grasps.size(), 1u);
+  for (size_t i = 1; i < g.grasps.size(); ++i) EXPECT_LE(g.grasps[i].quality.score, g.grasps[i - 1].quality.score);
+  EXPECT_EQ(g.grasps[0].joints.size(), 8u);  // the bundled hand's moving joints, by name
+  // and the picture of one of them
+  const fs::path png = dir_ / "grasp.png";
+  const Outcome s = settle("snapshot --object " + box + " --grasps " + out.string() + " --grasp 0 --out " + png.string());
+  EXPECT_EQ(s.code, 0) << s.err;
+  EXPECT_TRUE(fs::exists(png));
+}
+
+TEST_F(Cli, GraspBadInputIsAOneLineError) {
+  const Outcome missing = settle("grasp --object " + cube_ + " --gripper " + (dir_ / "none.urdf").string());
+  EXPECT_NE(missing.code, 0);
+  EXPECT_NE(missing.err.find("none.urdf"), std::string::npos) << missing.err;
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+  const Outcome out_of_range = settle("snapshot --object " + cube_ + " --grasps " + cube_ + " --grasp 0 --out x.png");
+  EXPECT_NE(out_of_range.code, 0);
+  EXPECT_FALSE(fs::exists("x.png"));
+}
+
 
 }  // namespace
 }  // namespace settle::test
