@@ -14,6 +14,7 @@ function(settle_add_test name)
     SETTLE_DATA_DIR="${SETTLE_DATA_DIR}"
     SETTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SETTLE_BINARY="$<TARGET_FILE:settle>")
+  # one label each: gtest_discover_tests passes properties through a generated script that splits lists
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
@@ -45,5 +46,5 @@ endif()
 
 # Integration: every YCB object on every area, checked in Bullet (minutes; label integration)
 settle_add_test(placement_integration_test SOURCES integration/placement_integration_test.cpp LIBS settle_physics settle_core settle_io LABELS integration)
-settle_add_test(placement_rack_test SOURCES integration/placement_integration_test.cpp LIBS settle_physics settle_core settle_io LABELS integration slow)
+settle_add_test(placement_rack_test SOURCES integration/placement_integration_test.cpp LIBS settle_physics settle_core settle_io LABELS slow)
 target_compile_definitions(placement_rack_test PRIVATE SETTLE_INTEGRATION_RACK)
