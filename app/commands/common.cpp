@@ -1,5 +1,9 @@
 #include "commands/common.h"
 
+#include <unistd.h>
+
+#include <cstdio>
+
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -65,6 +69,21 @@ nlohmann::json toJson(const Contacts& contacts) {
   nlohmann::json out = nlohmann::json::array();
   for (const Contact& c : contacts) out.push_back(toJson(c));
   return out;
+}
+
+CentreOfMass parseCentreOfMass(const std::string& s) {
+  if (s == "vertex") return CentreOfMass::VertexMean;
+  if (s == "surface") return CentreOfMass::SurfaceCentroid;
+  if (s == "volume") return CentreOfMass::VolumeCentroid;
+  throw Error("--com: expected vertex, surface or volume, got '" + s + "'");
+}
+
+void progressBar(const char* label, const char* unit, int done, int all) {
+  if (!isatty(STDERR_FILENO) || all <= 0) return;
+  const int width = 40, filled = width * done / all;
+  std::fprintf(stderr, "\r  %s [%s%s] %d/%d %s", label, std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, all, unit);
+  if (done == all) std::fprintf(stderr, "\n");
 }
 
 }  // namespace settle::app

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "settle/contact.h"
+#include "settle/placement.h"
 #include "settle/types.h"
 
 namespace settle::app {
@@ -13,6 +14,11 @@ namespace settle::app {
 Vec3 parseVec3(const std::string& text, const std::string& option);
 /// 16 comma-separated numbers, row-major -> rigid pose; throws for a non-rigid or malformed matrix.
 Pose parsePose(const std::string& text, const std::string& option);
+
+/// --com: vertex, surface or volume; throws settle::Error otherwise.
+CentreOfMass parseCentreOfMass(const std::string& text);
+/// A progress bar on standard error (only where it is a terminal): "  LABEL [####....] done/all UNIT".
+void progressBar(const char* label, const char* unit, int done, int all);
 
 nlohmann::json toJson(const Vec3& v);
 nlohmann::json toJson(const Contact& c);

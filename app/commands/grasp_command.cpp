@@ -1,6 +1,4 @@
 // settle grasp: plan power grasps of an object with a multi-finger gripper, alone or standing in a scene.
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -27,6 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+void graspProgress(int done, int all) { progressBar("grasping", "steps", done, all); }
+
 struct GraspOptions {
   std::string scene, object, gripper, hand, area, object_pose;
   std::string out, trace, snapshot, backend = "auto", presets, com = "volume";
@@ -38,27 +38,12 @@ struct GraspOptions {
 
 std::string defaultGripper() { return std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf"; }
 
-void progressBar(int done, int all) {
-  if (!isatty(STDERR_FILENO) || all <= 0) return;
-  const int width = 40, filled = width * done / all;
-  std::fprintf(stderr, "\r  grasping [%s%s] step %d/%d", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, all);
-  if (done == all) std::fprintf(stderr, "\n");
-}
-
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream in(s);
   for (std::string item; std::getline(in, item, ',');)
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-CentreOfMass parseCom(const std::string& s) {
-  if (s == "vertex") return CentreOfMass::VertexMean;
-  if (s == "surface") return CentreOfMass::SurfaceCentroid;
-  if (s == "volume") return CentreOfMass::VolumeCentroid;
-  throw Error("--com: expected vertex, surface or volume, got '" + s + "'");
 }
 
 // The scene's "gripper": {"urdf": PATH, "hand": PATH}, paths relative to the scene file.
@@ -131,12 +116,13 @@ void runGrasp(GraspOptions o) {
   p.base_steps = o.base_steps;
   p.friction = o.friction;
   p.presets = splitList(o.presets);
-  p.com = parseCom(o.com);
+  p.com = parseCentreOfMass(o.com);
   BackendOptions bo;
   bo.tolerance = defaultTolerance(object, object);
   auto backend = makeBackend(o.backend, bo);
   Trace trace;
-  GraspResult r = planGrasps(object, gripper, p, *backend, &trace, {obstacle ? &*obstacle : nullptr}, progressBar);
+  GraspResult r =
+      planGrasps(object, gripper, p, *backend, &trace, {obstacle ? &*obstacle : nullptr}, graspProgress);
   r.object = o.object;
   r.gripper = o.gripper;
   r.device = backendDevice(*backend);
@@ -191,7 +177,8 @@ void runPlan(const PlanOptions& o) {
   const Mesh obstacle = transformed(area, best.pose.inverse());
   auto grasp_backend = makeBackend(o.backend, {defaultTolerance(object, object), 0});
   Trace trace;
-  GraspResult grasped = planGrasps(object, gripper, GraspParams{}, *grasp_backend, &trace, {&obstacle}, progressBar);
+  GraspResult grasped =
+      planGrasps(object, gripper, GraspParams{}, *grasp_backend, &trace, {&obstacle}, graspProgress);
   grasped.object = scene.object.resolved;
   grasped.gripper = go.gripper.empty() ? defaultGripper() : go.gripper;
   grasped.device = backendDevice(*grasp_backend);

@@ -1,6 +1,4 @@
 // settle place: plan placements of an object on an area; settle demo: the same on the bundled default scene.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+void placeProgress(int done, int all) { progressBar("planning", "trees", done, all); }
+
 struct PlaceOptions {
   std::string scene, object, area, object_pose, gravity;
   std::string out, trace, snapshot;
@@ -31,21 +31,6 @@ struct PlaceOptions {
   double scale = 1.0;
   std::string up = "z";
 };
-
-CentreOfMass parseCom(const std::string& s) {
-  if (s == "vertex") return CentreOfMass::VertexMean;
-  if (s == "surface") return CentreOfMass::SurfaceCentroid;
-  if (s == "volume") return CentreOfMass::VolumeCentroid;
-  throw Error("--com: expected vertex, surface or volume, got '" + s + "'");
-}
-
-void progressBar(int done, int all) {
-  if (!isatty(STDERR_FILENO) || all <= 0) return;
-  const int width = 40, filled = width * done / all;
-  std::fprintf(stderr, "\r  planning [%s%s] %d/%d trees", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, all);
-  if (done == all) std::fprintf(stderr, "\n");
-}
 
 std::unique_ptr<QueryBackend> makeBackend(const std::string& name, const Mesh& a, const Mesh& b) {
   BackendOptions o;
@@ -106,10 +91,10 @@ void runPlace(PlaceOptions o) {
   p.friction = o.friction;
   p.tipping_angle = o.tipping;
   p.support = o.support;
-  p.com = parseCom(o.com);
+  p.com = parseCentreOfMass(o.com);
   auto backend = makeBackend(o.backend, object, area);
   Trace trace;
-  PlacementResult r = planPlacements(object, area, p, *backend, &trace, object_pose, progressBar);
+  PlacementResult r = planPlacements(object, area, p, *backend, &trace, object_pose, placeProgress);
   r.object = o.object;
   r.area = o.area;
   r.device = backendDevice(*backend);
