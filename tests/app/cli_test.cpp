@@ -1,15 +1,15 @@
 // The settle executable as users and scripts call it: exit codes, JSON on stdout, one-line errors on stderr.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "cli_support.h"
 #include <nlohmann/json.hpp>
 
 #include "settle/io/grasps_io.h"
@@ -22,28 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-
-Outcome settle(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("settle_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string err_file = (dir / "stderr.txt").string();
-  const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " 2>" + err_file;
-  Outcome r{-1, "", ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
+using Outcome = CliOutcome;
+Outcome settle(const std::string& args) { return runSettle(args); }
 
 class Cli : public ::testing::Test {
  protected:

@@ -1,8 +1,6 @@
 // settle gripper info as users call it: the listing, and one-line errors.
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,33 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_support.h"
+
 namespace settle::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-
-Outcome settle(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("settle_gripper_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string err_file = (dir / "stderr.txt").string();
-  Outcome r{-1, "", ""};
-  FILE* pipe = popen((std::string(SETTLE_BINARY) + " " + args + " 2>" + err_file).c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  fs::remove_all(dir);
-  return r;
-}
+using Outcome = CliOutcome;
+Outcome settle(const std::string& args) { return runSettle(args); }
 
 TEST(GripperCli, InfoListsJointsAndFingers) {
   const fs::path urdf = fs::path(SETTLE_SOURCE_DIR) / "assets" / "grippers" / "settle_hand" / "settle_hand.urdf";

@@ -1,17 +1,17 @@
 // Without a CUDA device (CI, and the development machine) the CUDA build still behaves: cudaAvailable() answers false
 // without crashing, and asking for the CUDA backend is a one-line error with a non-zero exit. Skips where a device is
 // present (the gpu tests cover that case).
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "cli_support.h"
 
 #include "settle/cuda_backend.h"
 #include "settle/error.h"
@@ -28,26 +28,9 @@ namespace fs = std::filesystem;
     if (cudaAvailable()) GTEST_SKIP() << "a CUDA device is present: the no-device paths are not reachable"; \
   } while (0)
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-Outcome runSettle(const std::string& args, const fs::path& dir) {
-  const std::string err_file = (dir / "stderr.txt").string();
-  const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " 2>" + err_file;
-  Outcome r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
+using test::CliOutcome;
+using test::runSettle;
+using Outcome = CliOutcome;
 
 TEST(CudaAbsent, AvailableIsFalseAndBackendRefuses) {
   REQUIRE_NO_CUDA();
@@ -81,7 +64,7 @@ TEST_F(CudaAbsentCli, BackendCudaIsAOneLineError) {
   for (const std::string args : {"query translate --backend cuda --moving " + cube_ + " --fixed " + plane_ +
                                      " --moving-pose 1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1",
                                  "place --backend cuda --object " + cube_ + " --area " + plane_}) {
-    const Outcome r = runSettle(args, dir_);
+    const Outcome r = runSettle(args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_NE(r.err.find("settle: error: --backend cuda: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("no CUDA device found"), std::string::npos) << r.err;
@@ -90,8 +73,7 @@ TEST_F(CudaAbsentCli, BackendCudaIsAOneLineError) {
   }
   // auto falls back to the CPU
   const Outcome a = runSettle("query translate --backend auto --moving " + cube_ + " --fixed " + plane_ +
-                                  " --moving-pose 1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1",
-                              dir_);
+                              " --moving-pose 1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1");
   EXPECT_EQ(a.code, 0) << a.err;
   EXPECT_NE(a.out.find("\"backend\": \"cpu\""), std::string::npos) << a.out;
 }
