@@ -34,6 +34,7 @@ constexpr size_t kThreadsPerSm = 1024;
 /// (arrays, kd-trees, hierarchies) must point here, or a kernel reads host memory.
 struct DeviceMesh {
   DeviceBuffer<geo::V3<double>> vertices;
+  DeviceBuffer<geo::VertexCone> vertex_cones;
   DeviceBuffer<geo::Tri<double>> tris;
   DeviceBuffer<geo::EdgeSeg<double>> edges;
   DeviceBuffer<geo::KdNode> nodes[3];
@@ -107,6 +108,10 @@ class CudaBackend final : public QueryBackend {
     d.tris = uploaded(data.tris().data(), data.tris().size());
     d.edges = uploaded(data.edges().data(), data.edges().size());
     d.view.vertices = d.vertices.data();
+    if (!data.vertexCones().empty()) {
+      d.vertex_cones = uploaded(data.vertexCones().data(), data.vertexCones().size());
+      d.view.vertex_cones = d.vertex_cones.data();
+    }
     d.view.tris = d.tris.data();
     d.view.edges = d.edges.data();
     d.view.tri_tree = uploadTree(data.triTree(), d.nodes[0], d.prims[0]);

@@ -1,5 +1,8 @@
 #include "settle/mesh_data.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace settle {
 namespace {
 
@@ -11,11 +14,34 @@ geo::Box3<double> boxOf(std::initializer_list<geo::V3<double>> points) {
   return b;
 }
 
+/// The cone of face normals around each vertex of a watertight mesh (geo::VertexCone); none for any other mesh, whose
+/// surface need not bound a solid.
+std::vector<geo::VertexCone> buildVertexCones(const Mesh& mesh) {
+  if (!mesh.stats.watertight) return {};
+  std::vector<Vec3> sum(mesh.vertices.size(), Vec3::Zero());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (uint32_t v : mesh.triangles[f]) sum[v] += mesh.face_normals[f];
+  std::vector<double> least_cos(mesh.vertices.size(), 1.0);
+  for (Vec3& s : sum)
+    if (s.norm() > 1e-9) s.normalize(); else s.setZero();
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (uint32_t v : mesh.triangles[f]) least_cos[v] = std::min(least_cos[v], sum[v].dot(mesh.face_normals[f]));
+  std::vector<geo::VertexCone> cones(mesh.vertices.size());
+  for (size_t v = 0; v < cones.size(); ++v) {
+    const double c = least_cos[v];
+    // a margin of 1e-6 over the rounding of the normals: a velocity grazing a face is never dropped
+    const double sin_half = c > 1e-3 ? std::sqrt(std::max(0.0, 1.0 - c * c)) + 1e-6 : 2.0;
+    cones[v] = {toV3(sum[v]), sin_half};
+  }
+  return cones;
+}
+
 }  // namespace
 
 MeshData::MeshData(const Mesh& mesh, double tolerance) {
   vertices_.reserve(mesh.vertices.size());
   for (const Vec3& v : mesh.vertices) vertices_.push_back(toV3(v));
+  vertex_cones_ = buildVertexCones(mesh);
   tris_.reserve(mesh.triangles.size());
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
@@ -47,6 +73,7 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
   vertex_bvh_ = Bvh::build(boxes, tolerance);
 
   view_.vertices = vertices_.data();
+  view_.vertex_cones = vertex_cones_.empty() ? nullptr : vertex_cones_.data();
   view_.tris = tris_.data();
   view_.edges = edges_.data();
   view_.vertex_count = static_cast<uint32_t>(vertices_.size());

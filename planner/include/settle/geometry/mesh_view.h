@@ -7,8 +7,20 @@
 
 namespace settle::geo {
 
+/// The normals of the faces around a vertex, bounded by a cone (unit axis, sine of the half-angle). A vertex of a
+/// closed surface whose velocity points into its own solid, against every face around it, cannot make a first
+/// contact: the point it would touch lay inside the solid just before, so another pair touched earlier (the same
+/// argument that drops flat and concave edges, MeshEdge::feature). The velocity is fixed in the mesh's frame along a
+/// translation and a rotation alike, so the test holds for the whole motion. sin_half > 1: never dropped (a vertex
+/// of an open or non-manifold surface, or one whose faces spread over a half-space).
+struct VertexCone {
+  V3<double> axis;
+  double sin_half;
+};
+
 struct MeshView {
   const V3<double>* vertices = nullptr;
+  const VertexCone* vertex_cones = nullptr;  // per vertex, or nullptr: no vertex is dropped
   const Tri<double>* tris = nullptr;       // corners and outward normal, per triangle
   const EdgeSeg<double>* edges = nullptr;  // feature edges only (see MeshEdge::feature)
   uint32_t vertex_count = 0, tri_count = 0, edge_count = 0;
@@ -18,6 +30,13 @@ struct MeshView {
   BvhView tri_bvh, vertex_bvh;
   Box3<double> bounds;  // of the vertices
 };
+
+/// Whether vertex i, moving with velocity v (in the mesh's frame), can lead into a contact (VertexCone).
+SETTLE_HD bool vertexCanLead(const MeshView& m, uint32_t i, V3<double> v) {
+  if (m.vertex_cones == nullptr) return true;
+  const VertexCone& k = m.vertex_cones[i];
+  return dot(v, k.axis) >= -k.sin_half * norm(v);
+}
 
 /// A box holding the points c.at(t), t in [0, limit]: the ends, and each coordinate's extreme (centre +- its
 /// amplitude) where the angle of that extreme lies in the range. The angles come from atan2Fast; an extreme within its

@@ -74,6 +74,7 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
   bool hit = false;
   // Vertices of the moving mesh cast along d against the fixed triangles.
   for (uint32_t i = 0; i < moving.vertex_count && best > 0.0; ++i) {
+    if (!vertexCanLead(moving, i, d_m)) continue;  // it moves into its own solid
     const V3<double> p = m2f.apply(moving.vertices[i]);
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
       for (uint32_t j = 0; j < count; ++j) {
@@ -94,6 +95,7 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
     const V3<double> back = -d_m;
     Search::box(fixed.vertex_tree, fixed.vertex_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count && best > 0.0; ++j) {
+        if (!vertexCanLead(fixed, prims[j], -d_f)) continue;
         const V3<double> q = f2m.apply(fixed.vertices[prims[j]]);
         auto visit = [&](const uint32_t* tris, uint32_t n, double, double) {
           for (uint32_t k = 0; k < n; ++k) {
@@ -139,6 +141,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
   bool hit = false;
   // Vertex circles of the moving mesh against the fixed triangles.
   for (uint32_t i = 0; i < moving.vertex_count && best > 0.0; ++i) {
+    if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) continue;  // it turns into its own solid
     const V3<double> p = m2f.apply(moving.vertices[i]);
     const Circle<double> circle = circleOf(p, c_f, a_f);
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
@@ -169,7 +172,9 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     const V3<double> back = -a_m;
     Search::box(fixed.vertex_tree, fixed.vertex_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count && best > 0.0; ++j) {
-        const V3<double> q = f2m.apply(fixed.vertices[prims[j]]);
+        const V3<double> qf = fixed.vertices[prims[j]];
+        if (!vertexCanLead(fixed, prims[j], cross(qf - c_f, a_f))) continue;  // -(a x r): its turn seen from the mesh
+        const V3<double> q = f2m.apply(qf);
         const Circle<double> circle = circleOf(q, c_m, back);
         auto visit = [&](const uint32_t* tris, uint32_t n, double, double) {
           for (uint32_t k = 0; k < n; ++k) {

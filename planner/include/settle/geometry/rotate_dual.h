@@ -41,6 +41,7 @@ SETTLE_HD void rotateVerticesDual(const MeshView& turning, const MeshView& still
                    const CylBound& bt) {
                  for (uint32_t i = 0; i < nv && best > 0.0; ++i) {
                    const V3<double> p = xf.apply(turning.vertices[verts[i]]);
+                   if (!vertexCanLead(turning, verts[i], xf.rotateInverse(cross(a, p - c)))) continue;
                    // This vertex's height, distance and angle against the static leaf's.
                    const CylBound bp = cylBoundOfPoint(f, p);
                    if (!cylOverlap(bp, bt) || cylLeastTurn(bp, bt) > best) continue;
