@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <tbb/parallel_for.h>
@@ -35,6 +36,8 @@ struct Tree {
   int depth = 0;
   bool alive = true;
   bool base_blocked = false;  // a base turn was stopped by the obstacle
+  double slide = 0;           // how far the start moved toward the object to clear the obstacle
+  double opening = 1;         // share of the hand's opening the fingers start at
 };
 
 class Planner {
@@ -71,6 +74,8 @@ class Planner {
   void reject(Tree& t, const std::string& why);
   void contactsOf(std::vector<Tree*>& trees);
   void approach(std::vector<Tree>& trees);
+  void approachFrom(const std::vector<Tree*>& trees, std::vector<Tree*>* retry, std::vector<Tree*>& touched);
+  bool slideStart(Tree& t, double from, double reach);
   void positionBase(std::vector<Tree>& trees);
   void closeJoint(std::vector<Tree>& trees, int joint);
   Grasp rate(const Tree& t) const;
@@ -147,23 +152,60 @@ TraceMotion rotation(const Vec3& point, const Vec3& axis, double angle, bool hit
   return m;
 }
 
-// The open hand along the approach until it first touches: the object, else the tree is done.
+// The open hand along the approach until it first touches: the object, else the tree is done. A start that the
+// obstacle is in the way of (the hand reaching through a bin's wall, or outside it with the object inside) slides
+// along the approach toward the object, to the first of a few starts on its free way to the object that are clear
+// of the obstacle (the hand between the wall and the object), and approaches again from there.
 void Planner::approach(std::vector<Tree>& trees) {
+  std::vector<Tree*> all;
+  for (Tree& t : trees) all.push_back(&t);
+  std::vector<Tree*> touched, slid;
+  approachFrom(all, obstacle_ ? &slid : nullptr, touched);
+  if (!slid.empty()) approachFrom(slid, nullptr, touched);
+  contactsOf(touched);
+  if (trace_)
+    for (Tree* t : touched)
+      for (const LinkContact& c : t->contacts) trace_->nodes[t->node].contacts.push_back(c.contact);
+}
+
+// One approach of each tree; trees the obstacle is in the way of go to `retry` with a new start where one slides
+// clear (retry null: they are rejected).
+void Planner::approachFrom(const std::vector<Tree*>& trees, std::vector<Tree*>* retry, std::vector<Tree*>& touched) {
   std::vector<HandMotion> motions;
-  for (Tree& t : trees) motions.push_back({false, t.start.approach, t.start.standoff + 2 * radius_, handLinks(t)});
+  for (Tree* t : trees) motions.push_back({false, t->start.approach, t->start.standoff + 2 * radius_, handLinks(*t)});
   // a start inside the obstacle (the hand beside an object on a table, reaching through it) is no start
   std::vector<char> inside(trees.size(), 0);
   if (obstacle_)
-    tbb::parallel_for(size_t(0), trees.size(), [&](size_t i) { inside[i] = handCrosses(trees[i], *obstacle_); });
+    tbb::parallel_for(size_t(0), trees.size(), [&](size_t i) { inside[i] = handCrosses(*trees[i], *obstacle_); });
   const auto r = bodies_.run(motions, timing_.translations, timing_.translations_ms);
   timing_.hand_translations += motions.size();
-  std::vector<Tree*> touched;
+  std::vector<char> moved(trees.size(), 0);
+  if (retry) {
+    tbb::parallel_for(size_t(0), trees.size(), [&](size_t i) {
+      // past where the obstacle stopped it (the hand on the near side of a wall would only be stopped again)
+      if (inside[i] && r[i].object_hit)
+        moved[i] = slideStart(*trees[i], 0, r[i].object_amount);
+      else if (r[i].hit && r[i].by_obstacle && r[i].object_hit)
+        moved[i] = slideStart(*trees[i], r[i].amount, r[i].object_amount);
+    });
+  }
   for (size_t i = 0; i < trees.size(); ++i) {
-    Tree& t = trees[i];
+    Tree& t = *trees[i];
+    if (moved[i]) {
+      retry->push_back(&t);
+      continue;
+    }
+    std::string note = t.preset.empty() ? "" : "preset " + t.preset;
+    if (t.slide > 0 || t.opening < 1) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "started %.1f cm nearer, fingers opened %.0f%% (the area was in the way)",
+                    100 * t.slide, 100 * t.opening);
+      note += (note.empty() ? "" : "; ") + std::string(buf);
+    }
     t.base = Eigen::Translation3d(r[i].amount * t.start.approach) * t.base;
     setPose(t);
     record(t, TraceStep::BaseTranslate, translation(t.start.approach, r[i].amount, r[i].hit),
-           TraceOutcome::Expanded, t.preset.empty() ? "" : "preset " + t.preset);
+           TraceOutcome::Expanded, note);
     if (inside[i])
       reject(t, "the open hand starts inside the area");
     else if (!r[i].hit)
@@ -173,10 +215,38 @@ void Planner::approach(std::vector<Tree>& trees) {
     else
       touched.push_back(&t);
   }
-  contactsOf(touched);
-  if (trace_)
-    for (Tree* t : touched)
-      for (const LinkContact& c : t->contacts) trace_->nodes[t->node].contacts.push_back(c.contact);
+}
+
+// Moves the tree's start along the approach, to the first of a few positions between `from` and the free way
+// `reach` to the object where the open hand is clear of the obstacle. On the way the hand cannot touch the object
+// (the approach found none before `reach`), so any of them is a start. Where none is clear, the fingers open less (a
+// hand opened wide does not fit between a bin's wall and the object), checked clear of the object as well.
+bool Planner::slideStart(Tree& t, double from, double reach) {
+  constexpr int kSlides = 8;
+  constexpr double kOpenings[] = {1.0, 0.6, 0.3};
+  const Pose start = t.base;
+  const JointValues open = t.q;
+  for (double opening : kOpenings) {
+    t.q = open;
+    for (const Finger& f : gripper_.hand.fingers)
+      for (int j : f.closing_joints) setJoint(gripper_, t.q, j, opening * open[j]);
+    applyMimic(gripper_, t.q);
+    for (int k = opening < 1 ? 0 : 1; k < kSlides; ++k) {
+      const double d = from + (reach - from) * k / kSlides;
+      t.base = Eigen::Translation3d(d * t.start.approach) * start;
+      setPose(t);
+      if (!handCrosses(t, *obstacle_) && (opening == 1 || !handCrosses(t, object_))) {
+        t.slide = d;
+        t.opening = opening;
+        t.start.standoff -= d;
+        return true;
+      }
+    }
+  }
+  t.q = open;
+  t.base = start;
+  setPose(t);
+  return false;
 }
 
 // The base's case analysis (paper): three or more contacts not on a line rest it; all on a line, turn about that

@@ -69,13 +69,14 @@ std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& mot
   queries += tq.size() + rq.size();
 
   std::vector<HandMotionResult> result(motions.size());
-  for (size_t m = 0; m < motions.size(); ++m) result[m].amount = motions[m].limit;
+  for (size_t m = 0; m < motions.size(); ++m) result[m].amount = result[m].object_amount = motions[m].limit;
   for (size_t s = 0; s < slots.size(); ++s) {
     const Motion& mo = out[s];
     if (!mo.hit) continue;
     HandMotionResult& r = result[slots[s].motion];
     const double amount = motions[slots[s].motion].rotation ? mo.amount / slots[s].scale : mo.amount;
-    if (!r.hit || amount < r.amount) r = {amount, true, slots[s].obstacle};
+    if (!r.hit || amount < r.amount) r.amount = amount, r.hit = true, r.by_obstacle = slots[s].obstacle;
+    if (!slots[s].obstacle && (!r.object_hit || amount < r.object_amount)) r.object_amount = amount, r.object_hit = true;
   }
   ms += msSince(t0);
   return result;

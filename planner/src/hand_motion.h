@@ -30,6 +30,8 @@ struct HandMotionResult {
   double amount = 0;  // limit when nothing was hit
   bool hit = false;
   bool by_obstacle = false;  // the first contact is with the obstacle, not the object
+  double object_amount = 0;  // the first contact with the object alone (limit when none)
+  bool object_hit = false;
 };
 
 struct LinkContact {

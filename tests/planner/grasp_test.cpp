@@ -7,11 +7,13 @@
 #include <numbers>
 
 #include "settle/asset_gripper.h"
+#include "settle/asset_shapes.h"
 #include "settle/backend.h"
 #include "settle/error.h"
 #include "settle/grasp.h"
 #include "settle/grasp_approach.h"
 #include "settle/shapes.h"
+#include "settle/trace.h"
 
 namespace settle {
 namespace {
@@ -208,6 +210,37 @@ TEST_F(GraspBox, AFloorUnderTheBoxKeepsTheHandAbove) {
   EXPECT_GE(below, 3);     // the bottom face, once per preset
   EXPECT_GT(closing, 0);   // some trees got as far as closing their fingers
   EXPECT_GT(checked, r.candidates);
+}
+
+TEST(GraspPlanner, InATightBinTheHandStartsNearerAndOpensLess) {
+  // a tall box standing in a bin narrower than the open hand: from the bounding-sphere standoff every start reaches
+  // through a wall or is stopped by one, so without sliding the start and opening less no base is reached; no grasp
+  // may reach into the bin
+  const Gripper hand = makeSettleHand();
+  const Mesh box = makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.24});
+  const Mesh bin = transformed(makeBin(0.30, 0.30, 0.10, 0.01), Pose(Eigen::Translation3d(0, 0, -0.01)));
+  auto backend = makeCpuBackend({1e-6, 0});
+  Trace trace;
+  const GraspResult r = planGrasps(box, hand, {}, *backend, &trace, {&bin});
+  int nearer = 0, narrower = 0;
+  for (const TraceNode& n : trace.nodes) {
+    nearer += n.note.find("nearer") != std::string::npos;
+    narrower += n.note.find("opened 60%") != std::string::npos || n.note.find("opened 30%") != std::string::npos;
+  }
+  EXPECT_GT(nearer, 0);
+  EXPECT_GT(narrower, 0);
+  ASSERT_GE(r.grasps.size(), 1u);
+  for (const Grasp& g : r.grasps) {
+    const JointValues q = jointValues(hand, g.joints, zeroValues(hand));
+    const std::vector<Pose> poses = linkPoses(hand, q, g.base_pose);
+    for (size_t l = 0; l < hand.links.size(); ++l)
+      for (const Vec3& v : hand.links[l].mesh.vertices) {
+        const Vec3 w = poses[l] * v;
+        if (w.z() > 0.09 + 1e-5) continue;  // above the walls
+        EXPECT_GT(w.z(), -1e-5) << "grasp " << g.rank << " reaches under the bin's floor";
+        EXPECT_LT(w.cwiseAbs().head<2>().maxCoeff(), 0.14 + 1e-5) << "grasp " << g.rank << " reaches into a wall";
+      }
+  }
 }
 
 TEST(GraspPlanner, RejectsAGripperWithoutAHand) {
