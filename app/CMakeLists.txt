@@ -1,8 +1,8 @@
-# settle_physics: Bullet as an independent check of planned poses (settle validate, the placement benchmark).
+# settle_physics: Bullet as an independent check of planned poses and grasps (settle validate, the placement benchmark).
 # Debian's BulletConfig.cmake gives paths relative to BULLET_ROOT_DIR and lists libraries it does not ship
 # (BulletInverseDynamics), so name the three we use.
 find_package(Bullet REQUIRED)
-add_library(settle_physics STATIC physics/bullet_check.cpp)
+add_library(settle_physics STATIC physics/bullet_shapes.cpp physics/bullet_check.cpp physics/bullet_grasp.cpp)
 target_include_directories(settle_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(settle_physics SYSTEM PUBLIC ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_link_libraries(settle_physics PUBLIC settle_core BulletDynamics BulletCollision LinearMath)

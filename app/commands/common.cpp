@@ -8,6 +8,8 @@
 #include <sstream>
 #include <vector>
 
+#include <filesystem>
+
 #include "settle/error.h"
 
 namespace settle::app {
@@ -84,6 +86,21 @@ void progressBar(const char* label, const char* unit, int done, int all) {
   std::fprintf(stderr, "\r  %s [%s%s] %d/%d %s", label, std::string(filled, '#').c_str(),
                std::string(width - filled, '.').c_str(), done, all, unit);
   if (done == all) std::fprintf(stderr, "\n");
+}
+
+void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand) {
+  namespace fs = std::filesystem;
+  if (scene.gripper_json.empty()) return;
+  const nlohmann::json j = nlohmann::json::parse(scene.gripper_json);
+  const fs::path dir = fs::path(scene.file).parent_path();
+  auto path = [&](const char* key) -> std::string {
+    if (!j.contains(key)) return "";
+    if (!j[key].is_string()) throw Error(scene.file + ": gripper." + key + ": expected a path");
+    const fs::path p = j[key].get<std::string>();
+    return (p.is_absolute() ? p : dir / p).string();
+  };
+  if (urdf.empty()) urdf = path("urdf");
+  if (hand.empty()) hand = path("hand");
 }
 
 }  // namespace settle::app

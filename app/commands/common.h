@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "settle/contact.h"
+#include "settle/io/scene.h"
 #include "settle/placement.h"
 #include "settle/types.h"
 
@@ -19,6 +20,10 @@ Pose parsePose(const std::string& text, const std::string& option);
 CentreOfMass parseCentreOfMass(const std::string& text);
 /// A progress bar on standard error (only where it is a terminal): "  LABEL [####....] done/all UNIT".
 void progressBar(const char* label, const char* unit, int done, int all);
+
+/// The scene's "gripper": {"urdf": PATH, "hand": PATH}, paths relative to the scene file; fills urdf and hand
+/// where they are still empty (options given on the command line win).
+void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand);
 
 nlohmann::json toJson(const Vec3& v);
 nlohmann::json toJson(const Contact& c);

@@ -46,21 +46,6 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
-// The scene's "gripper": {"urdf": PATH, "hand": PATH}, paths relative to the scene file.
-void gripperFromScene(const Scene& scene, GraspOptions& o) {
-  if (scene.gripper_json.empty()) return;
-  const nlohmann::json j = nlohmann::json::parse(scene.gripper_json);
-  const fs::path dir = fs::path(scene.file).parent_path();
-  auto path = [&](const char* key) -> std::string {
-    if (!j.contains(key)) return "";
-    if (!j[key].is_string()) throw Error(scene.file + ": gripper." + key + ": expected a path");
-    const fs::path p = j[key].get<std::string>();
-    return (p.is_absolute() ? p : dir / p).string();
-  };
-  if (o.gripper.empty()) o.gripper = path("urdf");
-  if (o.hand.empty()) o.hand = path("hand");
-}
-
 void printSummary(const GraspResult& r) {
   std::printf("\n  %-28s %s\n", "object", r.object.c_str());
   std::printf("  %-28s %s\n", "gripper", r.gripper.c_str());
@@ -90,7 +75,7 @@ void runGrasp(GraspOptions o) {
     if (scene.area)
       obstacle = transformed(loadSceneMesh(scene, *scene.area, "area"),
                              scene.object.pose.inverse() * scene.area->pose);
-    gripperFromScene(scene, o);
+    gripperFromScene(scene, o.gripper, o.hand);
   } else {
     if (o.object.empty()) throw Error("grasp: give --object (or --scene)");
     object = loadMesh(o.object, {o.scale, o.up[0]});
@@ -153,7 +138,7 @@ void runPlan(const PlanOptions& o) {
   const Mesh object = simplifyMesh(full, 1000);
   const Mesh area = transformed(loadSceneMesh(scene, *scene.area, "area"), scene.area->pose);
   GraspOptions go;
-  gripperFromScene(scene, go);
+  gripperFromScene(scene, go.gripper, go.hand);
   const Gripper gripper = loadGripper(go.gripper.empty() ? defaultGripper() : go.gripper, go.hand);
 
   PlacementParams pp;
@@ -204,7 +189,7 @@ void runDemoGrasps(const std::string& scene_path, const std::string& out_dir) {
   o.object = scene.object.resolved;
   o.scale = scene.object.load.scale;
   o.up = std::string(1, scene.object.load.up);
-  gripperFromScene(scene, o);
+  gripperFromScene(scene, o.gripper, o.hand);
   o.top = 5;
   o.out = (fs::path(out_dir) / "grasps.json").string();
   o.trace = (fs::path(out_dir) / "grasp_trace.json").string();

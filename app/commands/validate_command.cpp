@@ -1,35 +1,63 @@
-// settle validate: an independent physics check of planned placements. Each placement's object is released at its
-// planned pose in Bullet (physics/bullet_check.h) and simulated under the scene's gravity; it held when it moved less
-// than 1 cm and turned less than 5 degrees. Prints a table and the share that held; exits 0 whenever it ran.
+// settle validate: an independent physics check of planned placements and grasps in Bullet. A placement's object is
+// released at its planned pose (physics/bullet_check.h) and simulated under the scene's gravity; it held when it
+// moved less than 1 cm and turned less than 5 degrees. A grasp's hand is held still at the planned joint angles and
+// the object shaken by gravity in six directions in turn (physics/bullet_grasp.h); it held when the object moved
+// less than 1 cm in all six. Prints a table and the share that held; exits 0 whenever it ran.
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "commands/commands.h"
+#include "commands/common.h"
 #include "physics/bullet_check.h"
+#include "physics/bullet_grasp.h"
+#include "settle/asset_gripper.h"
 #include "settle/error.h"
+#include "settle/io/grasps_io.h"
+#include "settle/io/gripper_io.h"
+#include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
 #include "settle/io/scene.h"
+#include "settle/simplify.h"
 
 namespace settle::app {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct ValidateOptions {
-  std::string scene, result;
+  std::string scene, result, grasps;
+  std::string object, gripper, hand, up = "z";
+  double scale = 1.0;
+  int triangles = 1000;  // grasps: the object is simplified as settle grasp simplifies it
   int top = 10;          // 0: all
   double seconds = 1.0;
-  double friction = physics::BulletParams{}.friction;
+  double friction = physics::BulletParams{}.friction;  // placements; grasps: ShakeParams{}.friction unless given
+  bool friction_given = false;
   double hz = physics::BulletParams{}.hz;
-  std::string shape = "tetrahedra";
+  double margin = physics::ShakeParams{}.margin;
+  double squeeze = physics::ShakeParams{}.squeeze;
+  double grip = physics::ShakeParams{}.grip;
+  std::string shape;  // placements: tetrahedra, grasps: gimpact
 };
 
-void runValidate(const ValidateOptions& o) {
+void checkCommon(const ValidateOptions& o) {
   if (o.top < 0) throw Error("--top: must be 0 (all) or more");
   if (!(o.seconds > 0) || o.seconds > 600) throw Error("--seconds: must be positive (and at most 600)");
   if (!(o.friction >= 0)) throw Error("--friction: must not be negative");
+}
+
+void runValidatePlacements(const ValidateOptions& o) {
+  if (o.scene.empty()) throw Error("validate --result: give the --scene the placements were planned for");
+  if (!o.object.empty() || !o.gripper.empty() || !o.hand.empty())
+    throw Error("--object, --gripper, --hand: only with --grasps (placements take the object from --scene)");
   const Scene scene = loadScene(o.scene);
   if (!scene.area) throw Error(o.scene + ": area: missing (validate needs an area to put the object on)");
   const PlacementResult result = readPlacements(o.result);
@@ -68,21 +96,152 @@ void runValidate(const ValidateOptions& o) {
     std::printf("held: %zu of %zu (%.0f%%)\n", held, n, 100.0 * double(held) / double(n));
 }
 
+// Grasps: the hand held still at the planned joints, the object shaken by gravity along +-x, +-y, +-z in turn.
+void runValidateGrasps(ValidateOptions o) {
+  const GraspResult result = readGrasps(o.grasps);
+  Mesh object;
+  std::string object_file;
+  if (!o.scene.empty()) {
+    if (!o.object.empty()) throw Error("validate --grasps: give --scene or --object, not both");
+    const Scene scene = loadScene(o.scene);
+    object = loadSceneMesh(scene, scene.object, "object");
+    object_file = scene.object.resolved;
+    gripperFromScene(scene, o.gripper, o.hand);
+  } else {
+    if (o.object.empty())
+      throw Error("validate --grasps: give --object (or --scene): the object " + o.grasps + " was planned for (" +
+                  result.object + ")");
+    object = loadMesh(o.object, {o.scale, o.up[0]});
+    object_file = o.object;
+  }
+  if (!result.object.empty() && fs::path(result.object).filename() != fs::path(object_file).filename())
+    std::fprintf(stderr, "settle: warning: %s was planned for %s, validating with %s\n", o.grasps.c_str(),
+                 result.object.c_str(), object_file.c_str());
+  Gripper gripper;
+  if (!o.gripper.empty())
+    gripper = loadGripper(o.gripper, o.hand);
+  else if (!o.hand.empty())
+    gripper = loadGripper(std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf", o.hand);
+  else
+    gripper = makeSettleHand();  // what assets/grippers/settle_hand/ holds, settle grasp's default
+  const std::string gripper_name = o.gripper.empty() ? "the bundled " + gripper.name : o.gripper;
+  if (o.triangles < 0) throw Error("--triangles: must be 0 (as it is) or more");
+  // the grasps' base poses are in the frame of the mesh they were planned on: the simplified one, as settle grasp
+  // simplifies it (mass properties from the full mesh)
+  const Mesh collision = o.triangles > 0 ? simplifyMesh(object, size_t(o.triangles)) : object;
+
+  const size_t n = o.top == 0 ? result.grasps.size() : std::min<size_t>(size_t(o.top), result.grasps.size());
+  // every grasp's joints and base first: a grasps file for another gripper is one error, before any table
+  std::vector<JointValues> values(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Grasp& g = result.grasps[i];
+    const std::string key = o.grasps + ": grasps[" + std::to_string(i) + "]";
+    if (!g.base_pose.matrix().allFinite()) throw Error(key + ".base_pose: not finite");
+    for (const auto& [name, value] : g.joints)
+      if (findJoint(gripper, name) < 0)
+        throw Error(key + ".joints: " + name + " is not a joint of " + gripper_name + " (planned with " +
+                    (result.gripper.empty() ? std::string("another gripper") : result.gripper) +
+                    "; give it with --gripper)");
+    values[i] = jointValues(gripper, g.joints);
+  }
+
+  physics::ShakeParams params;
+  if (o.friction_given) params.friction = o.friction;
+  params.seconds = o.seconds;
+  params.hz = o.hz;
+  params.margin = o.margin;
+  params.squeeze = o.squeeze;
+  params.grip = o.grip;
+  params.shape = o.shape == "tetrahedra" ? physics::ObjectShape::Tetrahedra : physics::ObjectShape::GImpact;
+  physics::GraspShake shake(object, collision, gripper, params);
+  std::printf("validating %zu of %zu grasps in Bullet: the hand still at the planned joints, the object (1 kg) pulled "
+              "by gravity along +x -x +y -y +z -z in turn, %g s each at %g Hz, friction %g, grip %g N; held = "
+              "moved < %g cm in all six\n",
+              n, result.grasps.size(), params.seconds, params.hz, params.friction, params.grip,
+              100 * physics::kShakeHoldDistance);
+  std::printf("%5s %9s %6s %9s  %s %6s %6s %5s\n", "rank", "epsilon", "worst", "moved cm",
+              "    +x     -x     +y     -y     +z     -z", "links", "pen mm", "held");
+  size_t held = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Grasp& g = result.grasps[i];
+    const physics::ShakeResult r = shake.shake(values[i], g.base_pose);
+    held += r.held;
+    if (r.penetrating) {  // not simulated: a link starts inside the object
+      std::printf("%5d %9.5f %6s %9s  %41s %6d %6.2f %5s  penetrating\n", g.rank, g.quality.epsilon, "-", "-", "-",
+                  r.touching_links, 1000 * r.penetration, "no");
+      continue;
+    }
+    std::printf("%5d %9.5f %6s %9.3f ", g.rank, g.quality.epsilon, physics::shakeDirectionName(r.worst),
+                100 * r.moved());
+    for (const physics::ShakeRun& run : r.runs) std::printf(" %6.2f", 100 * run.moved);
+    std::printf(" %6d %6.2f %5s%s\n", r.touching_links, 1000 * r.penetration, r.held ? "yes" : "no",
+                r.ejected ? "  ejected" : "");
+    std::fflush(stdout);
+  }
+  if (n == 0)
+    std::printf("held: no grasps to check\n");
+  else
+    std::printf("held: %zu of %zu (%.0f%%)\n", held, n, 100.0 * double(held) / double(n));
+}
+
+void runValidate(const ValidateOptions& o) {
+  checkCommon(o);
+  if (o.result.empty() == o.grasps.empty())
+    throw Error("validate: give exactly one of --result (placements) and --grasps");
+  if (o.grasps.empty())
+    runValidatePlacements(o);
+  else
+    runValidateGrasps(o);
+}
+
 }  // namespace
 
 void addValidateCommand(CLI::App& root) {
-  auto* cmd = root.add_subcommand("validate", "physics check of planned placements with Bullet");
+  auto* cmd = root.add_subcommand("validate", "physics check of planned placements or grasps with Bullet");
   auto o = std::make_shared<ValidateOptions>();
-  cmd->add_option("--scene", o->scene, "the scene the placements were planned for")->required();
-  cmd->add_option("--result", o->result, "placements (settle.placements/1)")->required();
-  cmd->add_option("--top", o->top, "check the first K placements (0: all)")->capture_default_str();
-  cmd->add_option("--seconds", o->seconds, "simulated time after release")->capture_default_str();
-  cmd->add_option("--friction", o->friction, "friction coefficient of both surfaces")->capture_default_str();
-  cmd->add_option("--hz", o->hz, "simulation steps a second")->check(CLI::Range(30.0, 10000.0))->capture_default_str();
-  cmd->add_option("--shape", o->shape, "the object's collision shape: tetrahedra (one per triangle) or gimpact")
-      ->check(CLI::IsMember({"tetrahedra", "gimpact"}))
+  cmd->add_option("--result", o->result, "placements (settle.placements/1) to check");
+  cmd->add_option("--grasps", o->grasps, "grasps (settle.grasps/1) to check: the shake test");
+  cmd->add_option("--scene", o->scene,
+                  "the scene the placements were planned for; with --grasps, the scene whose object (and gripper) "
+                  "they were planned for");
+  cmd->add_option("--object", o->object, "with --grasps: the object mesh they were planned for");
+  cmd->add_option("--scale", o->scale, "with --object: units of the mesh file (0.01 for cm)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--up", o->up, "with --object: up axis of the mesh file")->check(CLI::IsMember({"x", "y", "z"}));
+  cmd->add_option("--triangles", o->triangles,
+                  "with --grasps: simplify the object to this many triangles, as settle grasp did (0: as it is)")
       ->capture_default_str();
-  cmd->callback([o] { runValidate(*o); });
+  cmd->add_option("--gripper", o->gripper, "with --grasps: gripper URDF (default: the bundled settle_hand)");
+  cmd->add_option("--hand", o->hand, "with --grasps: hand file (settle.hand/1; default: beside the URDF)");
+  cmd->add_option("--top", o->top, "check the first K (0: all)")->capture_default_str();
+  cmd->add_option("--seconds", o->seconds, "simulated time after release (each direction, for grasps)")
+      ->capture_default_str();
+  auto* friction = cmd->add_option(
+      "--friction", o->friction,
+      "friction coefficient of both surfaces (default 0.6 for placements, wood or plastic on wood; 0.5 for grasps, "
+      "rubber-padded fingers: the planner rates grasps with a cautious 0.2)");
+  cmd->add_option("--hz", o->hz, "simulation steps a second")->check(CLI::Range(60.0, 10000.0))->capture_default_str();
+  cmd->add_option("--squeeze", o->squeeze,
+                  "with --grasps: how far (metres) every link presses into the object at the planned pose, as a "
+                  "hand commanded a little past contact does; the overlaps are springs that add up to --grip")
+      ->check(CLI::Range(0.0, 0.005))
+      ->capture_default_str();
+  cmd->add_option("--grip", o->grip,
+                  "with --grasps: newtons the hand squeezes with at the planned pose, all contacts together")
+      ->check(CLI::Range(0.1, 10000.0))
+      ->capture_default_str();
+  cmd->add_option("--margin", o->margin,
+                  "with --grasps: Bullet's collision margin of each shape, metres (more than half the squeeze)")
+      ->check(CLI::Range(0.0, 0.005))
+      ->capture_default_str();
+  cmd->add_option("--shape", o->shape,
+                  "the object's collision shape: tetrahedra (one per triangle; the default for placements) or gimpact "
+                  "(its triangles; the default for grasps)")
+      ->check(CLI::IsMember({"tetrahedra", "gimpact"}));
+  cmd->callback([o, friction] {
+    o->friction_given = friction->count() > 0;
+    runValidate(*o);
+  });
 }
 
 }  // namespace settle::app

@@ -9,12 +9,11 @@
 #include <memory>
 #include <string>
 
+#include "physics/bullet_shapes.h"
 #include "settle/mesh.h"
 #include "settle/types.h"
 
 namespace settle::physics {
-
-enum class ObjectShape { Tetrahedra, GImpact };
 
 struct BulletParams {
   double friction = 0.6;      // Coulomb coefficient between object and area (each body gets its square root, as
@@ -30,16 +29,6 @@ struct BulletParams {
   // with the tetrahedra, and 1000 is what the planner plans with by default (the paper's simplification)
   size_t triangles = 1000;
 };
-
-/// Mass properties of a closed mesh, for a unit mass (kg): centroid and inertia about it, in the mesh frame.
-/// Falls back to the vertex centroid and the bounding box's inertia for meshes without a positive volume.
-struct MassProperties {
-  double volume = 0;
-  Vec3 centroid = Vec3::Zero();
-  Mat3 inertia = Mat3::Identity();
-  bool from_volume = false;  // false: the bounding-box fallback was used
-};
-MassProperties massProperties(const Mesh& mesh);
 
 /// What happened to an object released at a pose.
 struct HoldResult {

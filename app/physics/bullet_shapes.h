@@ -1,0 +1,122 @@
+#pragma once
+// Pieces of a Bullet scene shared by the placement check (bullet_check.h) and the grasp shake test
+// (bullet_grasp.h): mass properties of a closed mesh, pose conversion, a static triangle-mesh body (an area, a
+// gripper link) and the dynamic object's collision shape (tetrahedra or GImpact) with its body frame.
+//
+// The object's body frame is its centre of mass with its principal axes of inertia (`principal`, in the object's
+// mesh frame); its collision shape is built in that frame. Metres, kilograms, seconds.
+#include <memory>
+#include <vector>
+
+#include <LinearMath/btTransform.h>
+
+#include "settle/mesh.h"
+#include "settle/types.h"
+
+class btBvhTriangleMeshShape;
+class btCollisionDispatcher;
+class btCollisionObject;
+class btCollisionShape;
+class btCompoundShape;
+class btConvexHullShape;
+class btGImpactMeshShape;
+class btTriangleIndexVertexArray;
+struct btTriangleInfoMap;
+
+namespace settle::physics {
+
+enum class ObjectShape { Tetrahedra, GImpact };
+
+/// Mass properties of a closed mesh, for a unit mass (kg): centroid and inertia about it, in the mesh frame.
+/// Falls back to the vertex centroid and the bounding box's inertia for meshes without a positive volume.
+struct MassProperties {
+  double volume = 0;
+  Vec3 centroid = Vec3::Zero();
+  Mat3 inertia = Mat3::Identity();
+  bool from_volume = false;  // false: the bounding-box fallback was used
+};
+MassProperties massProperties(const Mesh& mesh);
+
+btTransform toBullet(const Pose& pose);
+/// Re-orthonormalised (Bullet integrates in float).
+Pose fromBullet(const btTransform& transform);
+/// The angle of the rotation between two orientations, radians.
+double angleBetween(const Mat3& a, const Mat3& b);
+
+/// The mesh with every vertex moved inwards so that its faces move about `distance` inwards (each vertex by the
+/// least-squares offset of its faces' planes, at most 3 x distance); triangles, names and frames unchanged, derived
+/// data not recomputed. For shapes whose Bullet margin should sit on the true surface.
+Mesh shrunk(const Mesh& mesh, double distance);
+
+/// Vertices and indices in Bullet's layout (moved by `to_local`), kept alive as long as the shapes that point into
+/// them.
+struct MeshArrays {
+  std::vector<btScalar> vertices;
+  std::vector<int> indices;
+  std::unique_ptr<btTriangleIndexVertexArray> array;
+
+  MeshArrays(const Mesh& mesh, const Pose& to_local);
+  ~MeshArrays();
+};
+
+/// Whether a closed mesh is convex: every vertex on the inner side of every face's plane, within `tolerance`.
+bool isConvex(const Mesh& mesh, double tolerance);
+
+/// A triangle mesh for static bodies (btBvhTriangleMeshShape, concave allowed) with Bullet's internal-edge map:
+/// Bullet collides a shape with each triangle on its own, so a contact next to the shared edge of two coplanar
+/// triangles can get the edge's normal and push sideways (a can standing across a shelf's diagonal walks off it);
+/// bodies made with it snap such normals to the face (useInternalEdges()). With `hull_if_convex`, a closed convex
+/// mesh (isConvex() within 1e-4 of its size) becomes a btConvexHullShape of its vertices instead: the same solid,
+/// one convex test against each of the other body's pieces instead of one for each nearby triangle, and none of
+/// the sticky contacts that a thin triangle makes with a piece lying across it. `shrink` moves the faces inwards
+/// first (shrunk()), so that the margin puts the surface back where it was.
+class StaticMeshShape {
+ public:
+  StaticMeshShape(const Mesh& mesh, double margin, bool hull_if_convex = false, double shrink = 0);
+  ~StaticMeshShape();
+  StaticMeshShape(const StaticMeshShape&) = delete;
+  StaticMeshShape& operator=(const StaticMeshShape&) = delete;
+  btCollisionShape* shape() const;
+  bool hull() const { return hull_ != nullptr; }
+
+ private:
+  std::unique_ptr<MeshArrays> arrays_;
+  std::unique_ptr<btBvhTriangleMeshShape> shape_;
+  std::unique_ptr<btConvexHullShape> hull_;
+  std::unique_ptr<btTriangleInfoMap> edges_;  // the shape points to it
+};
+
+/// Turns on the internal-edge correction for contacts with `body` (a body of a StaticMeshShape).
+void useInternalEdges(btCollisionObject& body);
+/// GImpact shapes need their collision algorithm registered with the dispatcher.
+void registerGImpact(btCollisionDispatcher& dispatcher);
+
+/// The dynamic object's shape. Mass properties come from `mass_mesh` (the full mesh); the collision shape from
+/// `collision_mesh` (the same or a simplified one, in the same frame). The collision shape is not the convex hull (a
+/// cup would rest on its rim as if solid): by default Bullet's own decomposition of the surface into tetrahedra
+/// (one per triangle, its apex sunk `depth` into the solid, btCreateCompoundFromGimpactShape), which keeps the
+/// cavities; GImpact's triangle-against-triangle shape is the other choice.
+class ObjectShapes {
+ public:
+  ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, ObjectShape kind, double margin, double depth);
+  ~ObjectShapes();
+  ObjectShapes(const ObjectShapes&) = delete;
+  ObjectShapes& operator=(const ObjectShapes&) = delete;
+
+  btCollisionShape* shape() const;
+  const MassProperties& mass() const { return mass_; }
+  /// The body frame (centre of mass, principal axes) in the object's mesh frame.
+  const Pose& principal() const { return principal_; }
+  /// Principal moments of inertia of 1 kg, kg m^2.
+  btVector3 inertia() const;
+
+ private:
+  MassProperties mass_;
+  Pose principal_ = Pose::Identity();
+  Vec3 inertia_diagonal_ = Vec3::Ones();
+  std::unique_ptr<MeshArrays> arrays_;
+  std::unique_ptr<btGImpactMeshShape> gimpact_;
+  std::unique_ptr<btCompoundShape> tetrahedra_;
+};
+
+}  // namespace settle::physics

@@ -1,0 +1,123 @@
+// settle validate --grasps end to end: grasps planned by settle grasp on a box are shaken in Bullet and reported as a
+// table and the share that held; bad input (both result kinds, a gripper whose mesh is missing, a grasps file whose
+// joints the gripper does not have, a joint that is not a number) is one line and a non-zero exit.
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cli_support.h"
+#include "settle/io/grasps_io.h"
+#include "settle/io/mesh_io.h"
+#include "settle/shapes.h"
+
+namespace settle::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ValidateGraspCli : public ::testing::Test {
+ protected:
+  // one planning run for all the tests: a 5 x 6 x 12 cm box and the bundled hand
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fs::temp_directory_path() / ("settle_validate_grasp_" + std::to_string(::getpid())));
+    fs::create_directories(*dir_);
+    saveMesh(makeBox({-0.025, -0.03, -0.06}, {0.025, 0.03, 0.06}), path("box.obj"));
+    planned_ = new CliOutcome(runSettle("grasp --object " + path("box.obj") +
+                                        " --triangles 0 --top 3 --backend cpu --out " + path("g.json")));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete planned_;
+  }
+  void SetUp() override { ASSERT_EQ(planned_->code, 0) << planned_->err; }
+  static std::string path(const std::string& name) { return (*dir_ / name).string(); }
+  static std::string text(const std::string& name) {
+    std::ifstream in(path(name));
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  static void expectOneLineError(const CliOutcome& r, const std::string& needle, const std::string& args) {
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(r.err.rfind("settle: error: ", 0), 0u) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(r.out.find("held:"), std::string::npos) << args << ": " << r.out;
+  }
+  static fs::path* dir_;
+  static CliOutcome* planned_;
+};
+fs::path* ValidateGraspCli::dir_ = nullptr;
+CliOutcome* ValidateGraspCli::planned_ = nullptr;
+
+TEST_F(ValidateGraspCli, PrintsATableAndTheShareThatHeld) {
+  const GraspResult planned = readGrasps(path("g.json"));
+  ASSERT_GE(planned.grasps.size(), 1u);
+  const int n = int(planned.grasps.size());
+  const CliOutcome r = runSettle("validate --grasps " + path("g.json") + " --object " + path("box.obj") +
+                                 " --triangles 0 --seconds 0.5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("rank"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("worst"), std::string::npos) << r.out;
+  // one row per grasp, ranks 0 to n - 1, each ending in yes or no
+  for (int rank = 0; rank < n; ++rank) {
+    const size_t row = r.out.find("\n    " + std::to_string(rank) + " ");
+    ASSERT_NE(row, std::string::npos) << r.out;
+    const std::string line = r.out.substr(row + 1, r.out.find('\n', row + 1) - row - 1);
+    EXPECT_TRUE(line.find(" yes") != std::string::npos || line.find(" no") != std::string::npos) << line;
+  }
+  const std::regex held("held: ([0-9]+) of " + std::to_string(n) + " \\(([0-9]+)%\\)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, held)) << r.out;
+  // the planner's best grasp of a box with the bundled hand is an enveloping one: Bullet keeps it
+  EXPECT_GE(std::stoi(m[1]), 1) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST_F(ValidateGraspCli, WithoutFrictionNothingHolds) {
+  // no grasp of a box by this hand cages it: each one needs friction
+  const CliOutcome r = runSettle("validate --grasps " + path("g.json") + " --object " + path("box.obj") +
+                                 " --triangles 0 --seconds 0.5 --top 1 --friction 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("held: 0 of 1 (0%)"), std::string::npos) << r.out;
+}
+
+TEST_F(ValidateGraspCli, BadInputIsOneLineAndNonZero) {
+  const std::string grasps = " --grasps " + path("g.json") + " --object " + path("box.obj");
+  // a gripper whose collision mesh is missing
+  std::ofstream(path("broken.urdf")) << R"(<robot name="broken"><link name="base"><collision><geometry>
+    <mesh filename="missing_palm.obj"/></geometry></collision></link></robot>)";
+  // grasps planned for another gripper: joint names this one does not have
+  std::string other = text("g.json");
+  other = std::regex_replace(other, std::regex("\"thumb_distal_joint\""), "\"wrist_joint\"");
+  std::ofstream(path("other.json")) << other;
+  // a joint angle that is not a number
+  std::string bad = text("g.json");
+  bad = std::regex_replace(bad, std::regex("\"thumb_distal_joint\": *[-0-9.eE+]+"), "\"thumb_distal_joint\": \"x\"",
+                           std::regex_constants::format_first_only);
+  std::ofstream(path("bad.json")) << bad;
+  const struct {
+    std::string args, needle;
+  } cases[] = {
+      {"validate --result " + path("g.json") + grasps, "exactly one of --result"},
+      {"validate --object " + path("box.obj"), "exactly one of --result"},
+      {"validate" + grasps + " --gripper " + path("broken.urdf"), "missing_palm.obj"},
+      {"validate --grasps " + path("other.json") + " --object " + path("box.obj"), "wrist_joint"},
+      {"validate --grasps " + path("bad.json") + " --object " + path("box.obj"), "thumb_distal_joint"},
+      {"validate --grasps " + path("missing.json") + " --object " + path("box.obj"), "missing.json"},
+      {"validate --grasps " + path("g.json"), "--object"},
+      {"validate" + grasps + " --seconds 0", "--seconds"},
+  };
+  for (const auto& c : cases) expectOneLineError(runSettle(c.args), c.needle, c.args);
+}
+
+}  // namespace
+}  // namespace settle::test
