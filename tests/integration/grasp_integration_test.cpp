@@ -1,0 +1,167 @@
+// Every YCB object (simplified to 1000 triangles) with the project's own hand and, in the slow-labelled build of this
+// file, the real Schunk SDH from the test data: at least 5 force-closure grasps each, no link of the top-10 grasps
+// inside the object deeper than a few tolerances (brute force, independent of the planner's queries), and the top-10
+// shaken in Bullet (the independent check of `settle validate --grasps`). Prints the table the issue asks for; the
+// share that holds must stay at or above what it reached when this test was written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "physics/bullet_grasp.h"
+#include "settle/asset_gripper.h"
+#include "settle/backend.h"
+#include "settle/grasp.h"
+#include "settle/io/gripper_io.h"
+#include "settle/io/mesh_io.h"
+#include "settle/simplify.h"
+#include "test_support.h"
+
+namespace settle {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Whether p lies inside the closed mesh: the parity of the crossings of a ray, taken along three skew directions and
+/// decided by majority, so a ray grazing an edge does not decide alone.
+bool inside(const Mesh& m, const Vec3& p) {
+  const Vec3 dirs[3] = {Vec3(0.5773, 0.5774, 0.5775).normalized(), Vec3(-0.31, 0.72, 0.62).normalized(),
+                        Vec3(0.83, -0.41, 0.38).normalized()};
+  int votes = 0;
+  for (const Vec3& d : dirs) {
+    int crossings = 0;
+    for (const auto& t : m.triangles) {  // Moller-Trumbore
+      const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+      const Vec3 e1 = b - a, e2 = c - a, h = d.cross(e2);
+      const double det = e1.dot(h);
+      if (std::abs(det) < 1e-18) continue;
+      const Vec3 s = p - a;
+      const double u = s.dot(h) / det;
+      if (u < 0 || u > 1) continue;
+      const Vec3 q = s.cross(e1);
+      const double v = d.dot(q) / det;
+      if (v < 0 || u + v > 1) continue;
+      crossings += e2.dot(q) / det > 0;
+    }
+    votes += crossings % 2;
+  }
+  return votes >= 2;
+}
+
+double distanceToSurface(const Mesh& m, const Vec3& p) {
+  double best = INFINITY;
+  for (const auto& t : m.triangles) {
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    // closest point on the triangle (Ericson 5.1.5), written out again here to stay independent of the planner
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    Vec3 x;
+    const Vec3 bp = p - b, cp = p - c;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp), d5 = ab.dot(cp), d6 = ac.dot(cp);
+    const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+    if (d1 <= 0 && d2 <= 0) x = a;
+    else if (d3 >= 0 && d4 <= d3) x = b;
+    else if (vc <= 0 && d1 >= 0 && d3 <= 0) x = a + (d1 / (d1 - d3)) * ab;
+    else if (d6 >= 0 && d5 <= d6) x = c;
+    else if (vb <= 0 && d2 >= 0 && d6 <= 0) x = a + (d2 / (d2 - d6)) * ac;
+    else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) x = b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    else x = a + (vb / (va + vb + vc)) * ab + (vc / (va + vb + vc)) * ac;
+    best = std::min(best, (x - p).norm());
+  }
+  return best;
+}
+
+/// The deepest a vertex of a link lies inside the object, or a vertex of the object inside a link (0: none inside).
+double deepestInside(const Mesh& object, const Gripper& g, const std::vector<Pose>& poses) {
+  double deepest = 0;
+  for (size_t l = 0; l < g.links.size(); ++l) {
+    const Mesh& link = g.links[l].mesh;
+    if (link.triangles.empty()) continue;
+    const Mesh posed = transformed(link, poses[l]);
+    const Eigen::AlignedBox3d box = posed.bounds;
+    for (const Vec3& v : posed.vertices)
+      if (object.bounds.contains(v) && inside(object, v)) deepest = std::max(deepest, distanceToSurface(object, v));
+    if (!link.stats.watertight) continue;  // an open link has no inside to test object vertices against
+    for (const Vec3& v : object.vertices)
+      if (box.contains(v) && inside(posed, v)) deepest = std::max(deepest, distanceToSurface(posed, v));
+  }
+  return deepest;
+}
+
+struct GripperCase {
+  const char* name;
+  double min_share;  // of the top-10 grasps of the eight objects that hold in the shake test
+};
+
+Gripper loadCase(const GripperCase& c) {
+  if (std::string(c.name) == "settle_hand") return makeSettleHand();
+  const fs::path urdf = test::dataDir() / "grippers/schunk_description/urdf/sdh.urdf";
+  return loadGripper(urdf, fs::path(SETTLE_SOURCE_DIR) / "assets/grippers/hands/schunk_sdh.hand.json");
+}
+
+class GraspIntegration : public ::testing::TestWithParam<GripperCase> {};
+
+TEST_P(GraspIntegration, EveryYcbObjectHasForceClosureGraspsThatHoldInTheShakeTest) {
+  const fs::path data = test::dataDir();
+  if (data.empty()) GTEST_SKIP() << "test data (../shared/data) not found";
+  const GripperCase& c = GetParam();
+  const Gripper gripper = loadCase(c);
+  std::vector<fs::path> objects;
+  for (const auto& e : fs::directory_iterator(data / "objects" / "ycb"))
+    if (e.path().extension() == ".obj") objects.push_back(e.path());
+  std::sort(objects.begin(), objects.end());
+  ASSERT_EQ(objects.size(), 8u);
+  // SETTLE_INTEGRATION_OBJECTS=Banana,PowerDrill: only these (the share is then not checked)
+  const char* only = std::getenv("SETTLE_INTEGRATION_OBJECTS");
+  if (only) {
+    const std::string list = std::string(",") + only + ",";
+    std::erase_if(objects, [&](const fs::path& f) { return list.find("," + f.stem().string() + ",") == std::string::npos; });
+  }
+  int checked = 0, held = 0;
+  std::printf("%-14s %-12s %10s %10s %9s %12s %s\n", "object", "gripper", "candidates", "fc grasps", "plan ms",
+              "deepest mm", "held in the shake test");
+  for (const fs::path& file : objects) {
+    const Mesh object = simplifyMesh(loadMesh(file.string()), 1000);
+    BackendOptions bo;
+    bo.tolerance = defaultTolerance(object, object);
+    auto backend = makeCpuBackend(bo);
+    GraspParams params;
+    const GraspResult r = planGrasps(object, gripper, params, *backend);
+    EXPECT_GE(r.force_closure, 5) << file.stem() << " with " << c.name;
+    physics::GraspShake shake(loadMesh(file.string()), object, gripper);
+    int ok = 0;
+    double deepest = 0;
+    for (const Grasp& g : r.grasps) {
+      const JointValues q = jointValues(gripper, g.joints, zeroValues(gripper));
+      const double depth = deepestInside(object, gripper, linkPoses(gripper, q, g.base_pose));
+      deepest = std::max(deepest, depth);
+      EXPECT_LE(depth, 10 * bo.tolerance) << file.stem() << " grasp " << g.rank << ": a link is inside the object";
+      ok += shake.shake(q, g.base_pose).held;
+    }
+    checked += static_cast<int>(r.grasps.size());
+    held += ok;
+    std::printf("%-14s %-12s %10d %10d %9.0f %12.4f %d of %zu\n", file.stem().c_str(), c.name, r.candidates,
+                r.force_closure, r.timing.total_ms, 1000 * deepest, ok, r.grasps.size());
+    std::fflush(stdout);
+  }
+  const double share = checked ? double(held) / checked : 0;
+  std::printf("%s: %d of %d top-10 grasps held (%.0f%%)\n", c.name, held, checked, 100 * share);
+  if (!only) EXPECT_GE(share, c.min_share) << c.name;
+}
+
+// The SDH's links are 400-triangle meshes: planning takes about a minute an object here, so it has its own
+// executable, label slow.
+#ifdef SETTLE_INTEGRATION_SDH
+INSTANTIATE_TEST_SUITE_P(Sdh, GraspIntegration, ::testing::Values(GripperCase{"schunk_sdh", 0.0}),
+                         [](const auto& info) { return std::string(info.param.name); });
+#else
+INSTANTIATE_TEST_SUITE_P(SettleHand, GraspIntegration, ::testing::Values(GripperCase{"settle_hand", 0.80}),
+                         [](const auto& info) { return std::string(info.param.name); });
+#endif
+
+}  // namespace
+}  // namespace settle
