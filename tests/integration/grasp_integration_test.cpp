@@ -2,7 +2,8 @@
 // file, the real Schunk SDH from the test data: at least 5 force-closure grasps each, no link of the top-10 grasps
 // inside the object deeper than a few tolerances (brute force, independent of the planner's queries), and the top-10
 // shaken in Bullet (the independent check of `settle validate --grasps`). Prints the table the issue asks for; the
-// share that holds must stay at or above what it reached when this test was written.
+// share that holds must stay at or above what it reached when this test was written (89% with the project's hand,
+// 82% with the SDH; the target is 90%).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -156,10 +157,10 @@ TEST_P(GraspIntegration, EveryYcbObjectHasForceClosureGraspsThatHoldInTheShakeTe
 // The SDH's links are 400-triangle meshes: planning takes about a minute an object here, so it has its own
 // executable, label slow.
 #ifdef SETTLE_INTEGRATION_SDH
-INSTANTIATE_TEST_SUITE_P(Sdh, GraspIntegration, ::testing::Values(GripperCase{"schunk_sdh", 0.0}),
+INSTANTIATE_TEST_SUITE_P(Sdh, GraspIntegration, ::testing::Values(GripperCase{"schunk_sdh", 0.70}),
                          [](const auto& info) { return std::string(info.param.name); });
 #else
-INSTANTIATE_TEST_SUITE_P(SettleHand, GraspIntegration, ::testing::Values(GripperCase{"settle_hand", 0.80}),
+INSTANTIATE_TEST_SUITE_P(SettleHand, GraspIntegration, ::testing::Values(GripperCase{"settle_hand", 0.85}),
                          [](const auto& info) { return std::string(info.param.name); });
 #endif
 
