@@ -49,11 +49,14 @@ void printSummary(const PlacementResult& r) {
   std::printf("  %-28s %.3f\n", "best quality", r.placements.empty() ? 0.0 : r.placements[0].quality);
   std::printf("  %-28s %.1f ms (first stable after %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.first_stable_ms);
   if (r.placements.empty()) return;
-  std::printf("  %4s  %7s  %8s  %5s  %8s  %s\n", "rank", "quality", "contacts", "tree", "node", "position (m)");
+  // tip: the least tipping angle over the whole support; level: over the support on faces of the area (degrees)
+  std::printf("  %4s  %7s  %8s  %5s  %5s  %5s  %8s  %s\n", "rank", "quality", "contacts", "tip", "level", "tree",
+              "node", "position (m)");
   for (const Placement& p : r.placements)
-    std::printf("  %4d  %7.3f  %8zu  %5d  %8d  %.3f %.3f %.3f\n", p.rank, p.quality, p.contacts.size(),
-                p.initial_position, p.trace_node, p.pose.translation().x(), p.pose.translation().y(),
-                p.pose.translation().z());
+    std::printf("  %4d  %7.3f  %8zu  %5.1f  %5.1f  %5d  %8d  %.3f %.3f %.3f%s\n", p.rank, p.quality, p.contacts.size(),
+                p.margin * 180 / M_PI, p.level_margin * 180 / M_PI, p.initial_position, p.trace_node,
+                p.pose.translation().x(), p.pose.translation().y(), p.pose.translation().z(),
+                p.leaning ? "  leaning" : "");
 }
 
 // Loads, plans, and writes what was asked for; nothing is written when planning fails.

@@ -65,6 +65,14 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
   sp.plane_tolerance = std::max(10 * backend.tolerance(), 2e-3 * object_size);
   sp.tipping_angle = params.tipping_angle * M_PI / 180.0;
   const double support_tolerance = std::max(backend.tolerance(), params.support * object_size);
+  // Support on a sharp edge of the area (a rim, a counter's edge, a wire) does not count toward steadiness: within
+  // half a percent of the object's size of such an edge, a support point is on it.
+  const AreaFaces area_faces(area, std::max(10 * backend.tolerance(), 0.005 * object_size));
+  auto levelOf = [&](const Contacts& cs) {
+    std::vector<bool> level(cs.size());
+    for (size_t i = 0; i < cs.size(); ++i) level[i] = area_faces.onFace(cs[i].point);
+    return level;
+  };
 
   const std::vector<Vec3> points = visibleAreaPoints(area, g, params.spacing);
   if (points.empty()) throw Error("the area has no point visible from above (against gravity)");
@@ -187,7 +195,9 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
       TraceNode& n = nodes[first + ci[k]];
       n.contacts = std::move(contacts[k]);
       n.stability = analyseStability(n.contacts, n.pose * com_local, g, sp);
-      n.quality = placementQuality(*n.stability);
+      n.quality = n.stability->stable
+                      ? placementQuality(*n.stability, levelMargin(*n.stability, n.contacts, levelOf(n.contacts), sp))
+                      : 0.0;
     });
     std::vector<Step> next;
     for (size_t i = 0; i < steps.size(); ++i) {
@@ -282,6 +292,9 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
     p.contacts = n.contacts;
     p.com = n.stability->com;
     p.support_hull = n.stability->hull;
+    p.margin = tippingMargin(*n.stability);
+    p.level_margin = levelMargin(*n.stability, n.contacts, levelOf(n.contacts), sp);
+    p.leaning = n.stability->leaning;
     result.placements.push_back(p);
     if (static_cast<int>(result.placements.size()) >= params.top) break;
   }

@@ -96,6 +96,28 @@ Support largestSupport(const std::vector<Vec3>& points, const Vec3& down, double
   return best;
 }
 
+// The way a hull tips for a point p near or outside it: across the hull edge nearest p (its outward normal), or from
+// the nearest vertex toward p where that is nearer than any edge's inside. Counter-clockwise hull of 3 or more points.
+Vec2 acrossNearestEdge(const std::vector<Vec2>& hull, const Vec2& p) {
+  double best = INFINITY;
+  Vec2 out(1, 0);
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    if (len2 <= 0) continue;
+    const double t = (p - a).dot(ab) / len2;
+    const Vec2 q = a + std::clamp(t, 0.0, 1.0) * ab;
+    const double d = (p - q).norm();
+    if (d >= best) continue;
+    best = d;
+    const Vec2 normal = Vec2(ab.y(), -ab.x()) / std::sqrt(len2);  // outward: right of a->b on a CCW hull
+    // beyond an end of the edge and outside: from that vertex toward p; else across the edge
+    out = (t > 0 && t < 1) || d < 1e-12 || (p - q).dot(normal) <= 0 ? normal : Vec2((p - q) / d);
+  }
+  return out;
+}
+
 // Projects onto the plane (p0, n) along g; false where g runs parallel to the plane.
 bool projectAlong(const Vec3& c, const Vec3& g, const Vec3& p0, const Vec3& n, Vec3& out) {
   const double gn = g.dot(n);
@@ -211,6 +233,9 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
     return s;
   }
   Vec2 f2 = p2 - c2;
+  // The paper's direction, hull centre -> projected centre of mass, runs along a thin hull instead of across it (a
+  // banana's or a lying can's few contacts): tip across the edge nearest the centre of mass, as a body does.
+  if (hull.size() >= 3) f2 = acrossNearestEdge(hull, p2);
   if (hull.size() == 2) {
     // A line of support (an edge): the object tips about that line, so it fails across it.
     const Vec2 along = (hull[1] - hull[0]).normalized();
@@ -254,7 +279,116 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
   return s;
 }
 
-double placementQuality(const Stability& s) {
+double tippingMargin(const Stability& s) {
+  if (s.hull.size() < 3) return 0;
+  // a leaning pose keeps the true gravity as its plane's normal (its `gravity` is the failure direction)
+  const Vec3 up = s.leaning ? Vec3(s.plane_normal.normalized()) : Vec3(-s.gravity.normalized());
+  Vec3 mid = Vec3::Zero();
+  for (const Vec3& p : s.hull) mid += p;
+  mid /= double(s.hull.size());
+  double least = INFINITY;
+  for (size_t i = 0; i < s.hull.size(); ++i) {
+    const Vec3& a = s.hull[i];
+    const Vec3 e = s.hull[(i + 1) % s.hull.size()] - a;
+    if (e.norm() < 1e-12) continue;
+    const Vec3 along = e.normalized();
+    auto across = [&](const Vec3& x) { return Vec3(x - along * along.dot(x)); };
+    const Vec3 vertical = across(up);
+    if (vertical.norm() < 1e-9) return 0;  // an edge along gravity: no level support
+    const Vec3 y = vertical.normalized();
+    Vec3 inward = across(mid - a);
+    inward -= y * y.dot(inward);
+    if (inward.norm() < 1e-12) continue;
+    const Vec3 x = inward.normalized();
+    const Vec3 r = across(s.com - a);
+    least = std::min(least, std::atan2(r.dot(x), r.dot(y)));
+  }
+  return std::isfinite(least) ? least : 0;
+}
+
+double levelMargin(const Stability& s, const Contacts& contacts, const std::vector<bool>& level,
+                   const StabilityParams& params) {
+  if (!s.stable || s.hull.size() < 3 || level.size() != contacts.size()) return 0;
+  // a leaning pose keeps the true gravity as its plane's normal and the wall's direction as its `gravity`
+  const Vec3 g = s.leaning ? Vec3(-s.plane_normal.normalized()) : Vec3(s.gravity.normalized());
+  const Vec3 n = s.plane_normal.normalized();
+  std::vector<Vec3> points;
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    if (!level[i]) continue;
+    const Contact& c = contacts[i];
+    const bool below = (c.point - s.com).dot(g) > 0 && c.normal.dot(-g) > 0.05;
+    if (!s.leaning && below && std::abs((c.point - s.plane_point).dot(n)) <= params.plane_tolerance)
+      points.push_back(c.point);
+    if (s.leaning && (below || ((c.point - s.com).dot(s.gravity) > 0 && c.normal.dot(-s.gravity) > 1e-3)))
+      points.push_back(c.point);
+  }
+  if (points.size() < 3) return 0;
+  // onto the support plane (along its normal; along gravity for a leaning pose, whose plane is level)
+  Vec3 u, v;
+  planeBasis(n, u, v);
+  std::vector<Vec2> flat;
+  for (const Vec3& p : points) flat.push_back({(p - s.plane_point).dot(u), (p - s.plane_point).dot(v)});
+  Stability level_support = s;
+  level_support.leaning = false;
+  level_support.gravity = g;
+  level_support.hull.clear();
+  for (const Vec2& h : convexHull2d(flat)) level_support.hull.push_back(s.plane_point + h.x() * u + h.y() * v);
+  return level_support.hull.size() < 3 ? 0.0 : std::max(0.0, tippingMargin(level_support));
+}
+
+AreaFaces::AreaFaces(const Mesh& area, double radius, double crease)
+    : area_(area), radius_(radius), cos_crease_(std::cos(crease)) {
+  boxes_.reserve(area.triangles.size());
+  for (const auto& t : area.triangles) {
+    Eigen::AlignedBox3d b(area.vertices[t[0]]);
+    b.extend(area.vertices[t[1]]).extend(area.vertices[t[2]]);
+    boxes_.push_back(Eigen::AlignedBox3d(b.min() - Vec3::Constant(radius), b.max() + Vec3::Constant(radius)));
+  }
+  for (const MeshEdge& e : area.edges)
+    if (e.face[1] < 0) open_edges_.push_back({area.vertices[e.v[0]], area.vertices[e.v[1]]});
+}
+
+namespace {
+
+double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+double triangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  if (n.squaredNorm() > 0) {
+    const Vec3 q = p - n * (n.dot(p - a) / n.squaredNorm());
+    if ((b - q).cross(c - q).dot(n) >= 0 && (c - q).cross(a - q).dot(n) >= 0 && (a - q).cross(b - q).dot(n) >= 0)
+      return (p - q).norm();
+  }
+  return std::min({segmentDistance(p, a, b), segmentDistance(p, b, c), segmentDistance(p, c, a)});
+}
+
+}  // namespace
+
+bool AreaFaces::onFace(const Vec3& p) const {
+  for (const auto& e : open_edges_)
+    if (segmentDistance(p, e[0], e[1]) <= radius_) return false;
+  bool any = false;
+  std::vector<Vec3> normals;
+  for (size_t f = 0; f < boxes_.size(); ++f) {
+    if (!boxes_[f].contains(p)) continue;
+    const auto& t = area_.triangles[f];
+    if (triangleDistance(p, area_.vertices[t[0]], area_.vertices[t[1]], area_.vertices[t[2]]) > radius_) continue;
+    const Vec3& n = area_.face_normals[f];
+    for (const Vec3& m : normals)
+      if (n.dot(m) < cos_crease_) return false;
+    normals.push_back(n);
+    any = true;
+  }
+  return any;
+}
+
+double placementQuality(const Stability& s) { return placementQuality(s, tippingMargin(s)); }
+
+double placementQuality(const Stability& s, double level_margin) {
   if (!s.stable || s.hull.size() < 3) return 0;
   const Vec3 n = s.plane_normal.normalized();
   Vec3 u, v;
@@ -268,7 +402,8 @@ double placementQuality(const Stability& s) {
   const Vec2 p((s.com_projection - s.plane_point).dot(u), (s.com_projection - s.plane_point).dot(v));
   const double dc = insideDistance(hull, centroid(hull));
   const double centric = dc > 0 ? std::clamp(insideDistance(hull, p) / dc, 0.0, 1.0) : 0.0;
-  return 0.5 * (compact + centric);
+  const double steady = std::min(1.0, std::tan(std::clamp(level_margin, 0.0, M_PI / 4)));
+  return (compact + centric + steady) / 3.0;
 }
 
 }  // namespace settle

@@ -1,10 +1,15 @@
 // Every YCB object (simplified to 1000 triangles) on the counter top, in the bus bin and in the dish rack: at least
 // one stable placement each, and the top-10 placements released in Bullet (the independent check of settle
-// validate). Prints the table the issue asks for; the share that holds must stay at or above what it reached when
-// this test was written (the target, 90% everywhere, is not reached yet: see tests/bench/RESULTS.md).
+// validate). Prints the table the issue asks for; the share that holds must reach the issue's 90% on the counter top
+// and in the bus bin (94% each when the floors were raised: steadiness in the quality and the failure direction
+// across the nearest hull edge, see README "settle place"). The dish rack (wire only: no support on a face of the area
+// there, so steadiness cannot help) went from about 25% to 42% (25 of 59) with the failure direction alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -38,8 +43,22 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     if (e.path().extension() == ".obj") objects.push_back(e.path());
   std::sort(objects.begin(), objects.end());
   ASSERT_EQ(objects.size(), 8u);
+  // For looking into failures (the share is then not checked): SETTLE_INTEGRATION_OBJECTS=Banana,PowerDrill plans only
+  // these, SETTLE_INTEGRATION_TOP=N keeps N placements, SETTLE_INTEGRATION_TIPPING=DEG sets the tipping angle;
+  // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way.
+  const char* only = std::getenv("SETTLE_INTEGRATION_OBJECTS");
+  const char* top = std::getenv("SETTLE_INTEGRATION_TOP");
+  const char* tip = std::getenv("SETTLE_INTEGRATION_TIPPING");
+  const bool exploring = only || top || tip;
+  const bool verbose = std::getenv("SETTLE_INTEGRATION_VERBOSE") != nullptr;
+  if (only) {
+    const std::string list = std::string(",") + only + ",";
+    std::erase_if(objects, [&](const fs::path& f) { return list.find("," + f.stem().string() + ",") == std::string::npos; });
+  }
 
   PlacementParams p;
+  if (top) p.top = std::max(1, std::atoi(top));
+  if (tip) p.tipping_angle = std::atof(tip);
   p.orientations = 6;
   p.com = CentreOfMass::VolumeCentroid;  // what Bullet's rigid body has
   int checked = 0, held = 0;
@@ -53,7 +72,34 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     EXPECT_GE(r.placements.size(), 1u) << file.stem() << " on " << c.file << ": no stable placement";
     physics::BulletScene bullet(loadMesh(file.string()), area);
     int ok = 0;
-    for (const Placement& pl : r.placements) ok += bullet.hold(pl.pose, r.gravity).held;
+    for (const Placement& pl : r.placements) {
+      const physics::HoldResult h = bullet.hold(pl.pose, r.gravity);
+      ok += h.held;
+      if (verbose) {
+        double width = INFINITY;  // of the support hull: the least extent across one of its edges
+        const auto& hull = pl.support_hull;
+        for (size_t i = 0; i < hull.size(); ++i) {
+          const Vec3 e = (hull[(i + 1) % hull.size()] - hull[i]).normalized();
+          double w = 0;
+          for (const Vec3& q : hull) w = std::max(w, ((q - hull[i]) - e * e.dot(q - hull[i])).norm());
+          width = std::min(width, w);
+        }
+        const double height = hull.empty() ? 0 : (pl.com - hull[0]).dot(-r.gravity);
+        std::printf("  #%d q %.3f contacts %2zu hull %zu width %5.1f mm (%.3f of size) h %5.1f mm d %5.1f mm "
+                    "margin %5.1f deg level %5.1f deg%s  moved %6.2f cm turned %6.1f deg %s\n",
+                    pl.rank, pl.quality, pl.contacts.size(), hull.size(), 1000 * width, width / object.diagonal(),
+                    1000 * height, 1000 * height * std::tan(pl.margin), pl.margin * 180 / M_PI,
+                    pl.level_margin * 180 / M_PI, pl.leaning ? " leaning" : "", 100 * h.moved, h.turned * 180 / M_PI,
+                    h.held ? "held" : "FAILS");
+        if (!h.held) {
+          const Eigen::AngleAxisd turn(h.final_pose.linear() * pl.pose.linear().transpose());
+          const Vec3 shift = h.final_pose * (pl.pose.inverse() * pl.com) - pl.com;
+          std::printf("      at %.3f %.3f %.3f: com moved by %.1f %.1f %.1f mm, turned about %.2f %.2f %.2f\n",
+                      pl.com.x(), pl.com.y(), pl.com.z(), 1000 * shift.x(), 1000 * shift.y(), 1000 * shift.z(),
+                      turn.axis().x(), turn.axis().y(), turn.axis().z());
+        }
+      }
+    }
     checked += static_cast<int>(r.placements.size());
     held += ok;
     std::printf("%-14s %-22s %7d %9.0f %d of %zu\n", file.stem().c_str(), c.file, r.stable_count, r.timing.total_ms, ok,
@@ -62,16 +108,16 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   }
   const double share = checked ? double(held) / checked : 0;
   std::printf("%s: %d of %d top-10 placements held (%.0f%%)\n", c.file, held, checked, 100 * share);
-  EXPECT_GE(share, c.min_share) << c.file;
+  if (!exploring) EXPECT_GE(share, c.min_share) << c.file;
 }
 
 // The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
 #ifdef SETTLE_INTEGRATION_RACK
-INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration, ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.20}),
+INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration, ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.40}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
-                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.70}, AreaCase{"busbin.stl", 'z', 0.70}),
+                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.90}, AreaCase{"busbin.stl", 'z', 0.90}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #endif
 

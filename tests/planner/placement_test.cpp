@@ -71,6 +71,57 @@ TEST(Stability, SlopeSteeperThanFrictionDoesNotHold) {
   EXPECT_TRUE(analyseStability(slope, com, {0, 0, -1}, {1.0, 1e-3}).stable);
 }
 
+TEST(Stability, AThinHullTipsAcrossItsNearestEdge) {
+  // A sliver of a hull (a curved object's few contacts, nearly on a line) with the centre of mass just beside its long
+  // edge: it tips across that edge. The paper's direction, hull centre to projected centre of mass, runs along it.
+  Contacts sliver;
+  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.05, 0.004, 0)})
+    sliver.push_back({p, {0, 0, 1}, ContactKind::VertexFace});
+  const Stability s = analyseStability(sliver, {0.08, -0.002, 0.03}, {0, 0, -1}, {});
+  EXPECT_FALSE(s.stable);
+  EXPECT_NEAR(s.failure_direction.y(), -1.0, 1e-9);
+  // Inside but nearer its edge than the tipping angle allows: toward that edge too.
+  StabilityParams steep;
+  steep.tipping_angle = 10 * M_PI / 180;
+  const Stability near = analyseStability(sliver, {0.05, 0.001, 0.03}, {0, 0, -1}, steep);
+  EXPECT_FALSE(near.stable);
+  EXPECT_NEAR(near.failure_direction.y(), -1.0, 1e-9);
+}
+
+TEST(Stability, TippingMarginIsTheLeastAngleOverAHullEdge) {
+  Contacts square;
+  for (double x : {-0.1, 0.1})
+    for (double y : {-0.1, 0.1}) square.push_back({{x, y, 0}, {0, 0, 1}, ContactKind::VertexFace});
+  const Stability s = analyseStability(square, {0.02, 0, 0.1}, {0, 0, -1}, {});
+  ASSERT_TRUE(s.stable);
+  EXPECT_NEAR(tippingMargin(s), std::atan(0.08 / 0.1), 1e-9);  // over the edge at x = 0.1
+  // Only the support on faces of the area counts toward the level margin: two corners on a sharp edge leave two.
+  EXPECT_NEAR(levelMargin(s, square, std::vector<bool>(4, true), {}), tippingMargin(s), 1e-9);
+  EXPECT_EQ(levelMargin(s, square, {true, true, false, false}, {}), 0.0);
+  // Three left: the triangle's margin, smaller than the square's (or none where the centre of mass is outside it).
+  EXPECT_EQ(levelMargin(s, square, {true, true, true, false}, {}), 0.0);
+  const double three = levelMargin(s, square, {false, true, true, true}, {});
+  EXPECT_NEAR(three, std::atan(0.02 / std::sqrt(2.0) / 0.1), 1e-9);
+  EXPECT_LT(three, tippingMargin(s));
+  // Steadiness enters the rating: the same pose rates lower with less of its support on faces.
+  EXPECT_GT(placementQuality(s, tippingMargin(s)), placementQuality(s, three));
+}
+
+TEST(Stability, AreaFacesTellFacesFromEdgesAndCorners) {
+  const Mesh block = makeBox({-0.1, -0.1, -0.05}, {0.1, 0.1, 0});
+  const AreaFaces faces(block, 0.002);
+  EXPECT_TRUE(faces.onFace({0, 0, 0}));
+  EXPECT_TRUE(faces.onFace({0.09, 0.05, 0}));
+  EXPECT_FALSE(faces.onFace({0.1, 0, 0}));       // on the top's edge
+  EXPECT_FALSE(faces.onFace({0.099, 0, 0}));     // within the radius of it
+  EXPECT_FALSE(faces.onFace({0.1, 0.1, 0}));     // a corner
+  EXPECT_FALSE(faces.onFace({0, 0, 0.01}));      // off the area
+  const Mesh plane = makePlane(0.3);             // open: its border is an edge too
+  const AreaFaces open(plane, 0.002);
+  EXPECT_TRUE(open.onFace({0.1, 0.1, 0}));
+  EXPECT_FALSE(open.onFace({0.3, 0.1, 0}));
+}
+
 TEST(Placement, TiltedCubeLandsFaceDownAtTheRightHeight) {
   const Mesh cube = makeBox({-0.05, -0.05, -0.05}, {0.05, 0.05, 0.05});
   const Mesh floor = makePlane(0.3);
@@ -115,6 +166,33 @@ TEST(Placement, CylinderStandsOrLiesWithTheRightContacts) {
   }
   EXPECT_TRUE(standing);
   EXPECT_TRUE(lying || standing);
+}
+
+TEST(Placement, AStandingCanRanksAboveTheSameCanOnItsSide) {
+  // On its side a can rests on one flat of its polygon: stable, but only a facet's half angle (7.5 degrees here)
+  // from rolling, and a real can (or Bullet's) rolls. The paper's two quotients rate that sliver of support above
+  // the can standing on its base (0.75 against 0.74); steadiness puts the standing can first.
+  const Mesh can = makeCylinder(0.03, 0.12, 24);
+  const Mesh floor = makePlane(0.3);
+  PlacementParams p;
+  p.spacing = 0.15;
+  p.orientations = 6;
+  p.top = 100;
+  const PlacementResult r = plan(can, floor, p);
+  ASSERT_FALSE(r.placements.empty());
+  double standing = 0, lying = 0;
+  for (const Placement& pl : r.placements) {
+    const double axis_z = std::abs(pl.pose.linear().col(2).z());
+    if (axis_z > 1 - 1e-6) standing = std::max(standing, pl.quality);
+    if (axis_z < 1e-6) {
+      lying = std::max(lying, pl.quality);
+      EXPECT_NEAR(pl.margin, M_PI / 24, 1e-3);  // half the angle between two flats
+    }
+  }
+  ASSERT_GT(standing, 0.0);
+  ASSERT_GT(lying, 0.0);
+  EXPECT_GT(standing, lying);
+  EXPECT_NEAR(std::abs(r.placements[0].pose.linear().col(2).z()), 1.0, 1e-6);
 }
 
 TEST(Placement, TallBoxInAnOpenBoxEndsLeaningOnAWall) {

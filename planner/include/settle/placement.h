@@ -37,6 +37,9 @@ struct Placement {
   Contacts contacts;
   Vec3 com = Vec3::Zero();
   std::vector<Vec3> support_hull;
+  double margin = 0;        // least tipping angle, radians (tippingMargin)
+  double level_margin = 0;  // the same counting only support on faces of the area (levelMargin)
+  bool leaning = false;     // held by a second support (a wall) too
 };
 
 struct PlacementTiming {

@@ -3,13 +3,16 @@
 //
 // Planar case: the centre of mass projected along gravity onto the plane of the support contacts lies inside their 2D
 // convex hull. Non-planar contacts: the support plane is the plane holding the largest hull of contacts below the
-// centre of mass. When that fails, the failure direction (hull centre -> projected centre of mass) is taken as a new
-// gravity to pick a second support among the contacts on that side (a wall the object leans on); the pose is then
+// centre of mass. When that fails, the failure direction (across the hull edge nearest the projected centre of mass;
+// the paper's hull centre -> projected centre of mass runs along a thin hull) is taken as a new gravity to pick a
+// second support among the contacts on that side (a wall the object leans on); the pose is then
 // stable when the centre of mass, projected along the true gravity, lies inside the hull of both supports.
 // A support plane tilted beyond the friction angle does not hold (the object would slide).
+#include <array>
 #include <vector>
 
 #include "settle/contact.h"
+#include "settle/mesh.h"
 #include "settle/trace.h"
 
 namespace settle {
@@ -24,12 +27,48 @@ struct StabilityParams {
 Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3& gravity,
                            const StabilityParams& params);
 
-/// The paper's rating, both quotients in [0, 1], higher is better:
+/// The rating, each quotient in [0, 1], higher is better; the paper's two and a third for how far it must tip:
 ///   compactness = sqrt(A) / (sqrt(A) + h)   (h: height of the centre of mass over the support plane, A: hull area)
 ///   centricity  = d(p) / d(c)               (distance to the hull's boundary of the projected centre of mass p and of
 ///                                            the hull's centroid c)
-///   quality     = (compactness + centricity) / 2; zero when unstable.
+///   steadiness  = min(1, tan(level_margin)) (level_margin: levelMargin, the least tipping angle over the support that
+///                                            rests on faces of the area; 1 from 45 degrees on)
+///   quality     = (compactness + centricity + steadiness) / 3; zero when unstable.
+/// The paper's two quotients are relative to the hull itself: a sliver of a hull under the centre of mass (a can on
+/// its side, a banana on its back, a box bridging a narrow strip) rates as well as a broad one. Steadiness is absolute.
+double placementQuality(const Stability& s, double level_margin);
+/// The same with every support contact on a face of the area (level_margin = tippingMargin(s)).
 double placementQuality(const Stability& s);
+
+/// The least tipping angle (radians) of a stable pose: over every edge of the support hull, how far the object must
+/// turn about that edge (in the vertical plane across it) before its centre of mass passes over it; atan(d / h) on a
+/// level plane, d the centre of mass's horizontal distance inside the edge and h its height. Zero or less where the
+/// hull spans no area or the centre of mass projects outside it.
+double tippingMargin(const Stability& s);
+
+/// The least tipping angle (radians) of a stable pose counting only the support contacts with level[i] set (those
+/// resting on a face of the area, not on a sharp edge or corner of it: AreaFaces): the margin of the hull of those.
+/// Zero where fewer than three are left or the centre of mass projects outside their hull. For a leaning pose, the
+/// level contacts below the centre of mass and those on the wall it leans on, projected along gravity.
+double levelMargin(const Stability& s, const Contacts& contacts, const std::vector<bool>& level,
+                   const StabilityParams& params);
+
+/// Tells the points of an area (world frame) that lie on one of its faces from those on a sharp edge or corner of it
+/// (a rim, the edge of a counter or shelf an object would hang over, a wire): a point is on a face when the area's
+/// triangles within `radius` of it all face within `crease` of one another and no open (boundary) edge of the area
+/// comes within `radius`. Brute force over the triangles' bounding boxes: meant for the few stable poses, not for
+/// every node. Keeps a reference to `area`, which must outlive it.
+class AreaFaces {
+ public:
+  AreaFaces(const Mesh& area, double radius, double crease = 20.0 * 3.14159265358979323846 / 180.0);
+  bool onFace(const Vec3& p) const;
+
+ private:
+  const Mesh& area_;
+  std::vector<Eigen::AlignedBox3d> boxes_;  // per triangle, grown by radius
+  std::vector<std::array<Vec3, 2>> open_edges_;
+  double radius_, cos_crease_;
+};
 
 /// Convex hull of points in the plane (Andrew's monotone chain), counter-clockwise, collinear points dropped.
 /// Hand-written because the inputs are tiny and often degenerate (one, two or collinear contacts), where qhull errors.
