@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_support.h"
+
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
 #include "settle/shapes.h"
@@ -21,20 +23,12 @@ namespace fs = std::filesystem;
 
 struct CommandRun {
   int code;
-  std::string out;
+  std::string out;  // standard output, then standard error
 };
 
 CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  CommandRun r{-1, {}};
-  if (p == nullptr) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const test::CliOutcome r = test::runSettle(args);
+  return {r.code, r.out + r.err};
 }
 
 class ValidateCliTest : public ::testing::Test {
