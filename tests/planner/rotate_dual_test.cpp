@@ -241,7 +241,8 @@ TEST(RotateDual, FastAtan2WithinItsSlack) {
   EXPECT_LT(worst, 0.5 * geo::kAngleSlack);
 }
 
-// arcBox holds every point of the arc, for limits up to and past a full turn and circles in any orientation.
+// arcBox holds every point of the arc, for limits up to and past a full turn and circles in any orientation, and no
+// more than the arc: an extreme outside the arc's sector is not taken in.
 TEST(RotateDual, ArcBoxHoldsTheArc) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.0, 7.0);
@@ -251,13 +252,19 @@ TEST(RotateDual, ArcBoxHoldsTheArc) {
     const geo::Circle<double> c = geo::circleOf(v3(p), v3(centre), v3(axis));
     const double limit = i % 7 == 0 ? 0.0 : lim(rng);
     const geo::Box3<double> b = geo::arcBox(c, limit);
+    geo::Box3<double> seen{c.at(0.0), c.at(0.0)};
     for (int s = 0; s <= 2000; ++s) {
       const V3<double> p = c.at(limit * s / 2000.0);
+      geo::growBox(seen, p);
       const double e = 1e-12;
       ASSERT_TRUE(p.x >= b.lo.x - e && p.y >= b.lo.y - e && p.z >= b.lo.z - e && p.x <= b.hi.x + e &&
                   p.y <= b.hi.y + e && p.z <= b.hi.z + e)
           << "case " << i << " at " << limit * s / 2000.0 << " of " << limit;
     }
+    // samples 7/2000 rad apart miss an extreme by at most r (1 - cos(step / 2)) < 4e-6 (r < 2.3)
+    for (int k = 0; k < 3; ++k)
+      ASSERT_TRUE(b.lo[k] >= seen.lo[k] - 4e-6 && b.hi[k] <= seen.hi[k] + 4e-6)
+          << "case " << i << " axis " << k << " limit " << limit << ": " << b.lo[k] << " " << seen.lo[k] << " " << b.hi[k] << " " << seen.hi[k];
   }
 }
 

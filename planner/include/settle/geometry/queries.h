@@ -189,14 +189,16 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     });
   }
   // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles.
+  ArcEnd end = arcEnd(best);
   for (uint32_t i = 0; i < moving.edge_count && best > 0.0; ++i) {
+    if (end.limit != best) end = arcEnd(best);
     const EdgeSeg<double>& em = moving.edges[i];
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
     const V3<double> vp = cross(a_f, e.p - c_f), vq = cross(a_f, e.q - c_f);
     if (!edgeCanLead(e, vp, vq)) continue;  // its faces look away from the turn
     const CylinderSpan span = cylinderSpan(e.p, e.q, c_f, a_f);
-    Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), best);
-    growBox(swept, arcBox(circleOf(e.q, c_f, a_f), best));
+    Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), end);
+    growBox(swept, arcBox(circleOf(e.q, c_f, a_f), end));
     Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count; ++j) {
         const EdgeSeg<double>& f = fixed.edges[prims[j]];
