@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "settle/geometry/arc_box.h"
+#include "settle/geometry/cylinder_bounds.h"
 #include "settle/geometry/primitives.h"
 
 namespace settle::geo {
@@ -97,14 +98,15 @@ SETTLE_HD bool traverseRay(const KdTreeView& tree, V3<T> o, V3<T> d, T limit, Vi
 }
 
 /// A circle's coordinates as amplitude and phase: x_k(t) = center_k + radius_k cos(t - phase_k). Computed once per
-/// traversal, so that split planes out of a coordinate's range cost no trigonometry at all.
+/// traversal, so that split planes out of a coordinate's range cost no trigonometry at all. The fast arctangent's
+/// error (kAngleSlack) moves a crossing by radius * 1e-7, far inside the tolerance the leaves' boxes are inflated by.
 template <class T>
 struct CirclePhases {
   T radius[3], phase[3];
   SETTLE_HD explicit CirclePhases(const Circle<T>& c) {
     for (int k = 0; k < 3; ++k) {
       radius[k] = std::sqrt(c.u[k] * c.u[k] + c.w[k] * c.w[k]);
-      phase[k] = std::atan2(c.w[k], c.u[k]);
+      phase[k] = atan2Fast(c.w[k], c.u[k]);
     }
   }
 };
@@ -127,14 +129,15 @@ SETTLE_HD T nextPlaneCrossing(const Circle<T>& c, const CirclePhases<T>& ph, int
   return best;
 }
 
-/// Visits the leaves a circular arc c.at(t), t in [0, limit], passes, in order; visit as for traverseRay.
+/// Visits the leaves a circular arc c.at(t), t in [0, end.limit], passes, in order; visit as for traverseRay.
 /// Split planes that the arc's box lies on one side of are passed without trigonometry: on W0 of `settle bench base`
 /// most are, and the search took 1.37x less time for it.
 template <class Visit>
-SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<double>& c, double limit, Visit&& visit) {
+SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<double>& c, const ArcEnd& end, Visit&& visit) {
   using T = double;
   if (tree.node_count == 0) return true;
-  const Box3<double> box = arcBox(c, limit);
+  const T limit = end.limit;
+  const Box3<double> box = arcBox(c, end);
   if (!boxesOverlap(box, tree.bounds)) return true;
   const CirclePhases<T> phases(c);
   T t_min = T(0);

@@ -17,8 +17,8 @@ struct KdSearch {
     return traverseRay(t, o, d, limit, visit);
   }
   template <class V>
-  SETTLE_HD static bool arc(const KdTreeView& t, uint32_t, const Circle<double>& c, double limit, V&& visit) {
-    return traverseArc(t, c, limit, visit);
+  SETTLE_HD static bool arc(const KdTreeView& t, uint32_t, const Circle<double>& c, const ArcEnd& end, V&& visit) {
+    return traverseArc(t, c, end, visit);
   }
   template <class V>
   SETTLE_HD static void box(const KdTreeView& t, uint32_t, const Box3<double>& b, V&& visit) {
@@ -41,8 +41,8 @@ struct BruteSearch {
     return true;
   }
   template <class V>
-  SETTLE_HD static bool arc(const KdTreeView&, uint32_t n, const Circle<double>&, double limit, V&& visit) {
-    for (uint32_t i = 0; i < n; ++i) visit(&i, 1u, 0.0, limit);
+  SETTLE_HD static bool arc(const KdTreeView&, uint32_t n, const Circle<double>&, const ArcEnd& end, V&& visit) {
+    for (uint32_t i = 0; i < n; ++i) visit(&i, 1u, 0.0, end.limit);
     return true;
   }
   template <class V>
@@ -139,7 +139,8 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
                                           V3<double> a_m, double limit, double tol) {
   double best = limit;
   bool hit = false;
-  // Vertex circles of the moving mesh against the fixed triangles.
+  // Vertex circles of the moving mesh against the fixed triangles; the arcs share their end's cos and sin.
+  ArcEnd end = arcEnd(best);
   for (uint32_t i = 0; i < moving.vertex_count && best > 0.0; ++i) {
     if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) continue;  // it turns into its own solid
     const V3<double> p = m2f.apply(moving.vertices[i]);
@@ -151,8 +152,9 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
       }
       return hit ? best : -1.0;
     };
-    if (!Search::arc(fixed.tri_tree, fixed.tri_count, circle, best, visit))
-      BruteSearch::arc(fixed.tri_tree, fixed.tri_count, circle, best, visit);
+    if (end.limit != best) end = arcEnd(best);
+    if (!Search::arc(fixed.tri_tree, fixed.tri_count, circle, end, visit))
+      BruteSearch::arc(fixed.tri_tree, fixed.tri_count, circle, end, visit);
   }
   // Fixed vertices on circles the other way round, against the moving triangles. The kd-tree backend finds them by a
   // dual traversal of the two hierarchies (rotate_dual.h): most fixed vertices are far from the moving mesh's heights
@@ -183,13 +185,13 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
           }
           return hit ? best : -1.0;
         };
-        if (!Search::arc(moving.tri_tree, moving.tri_count, circle, best, visit))
-          BruteSearch::arc(moving.tri_tree, moving.tri_count, circle, best, visit);
+        if (end.limit != best) end = arcEnd(best);
+        if (!Search::arc(moving.tri_tree, moving.tri_count, circle, end, visit))
+          BruteSearch::arc(moving.tri_tree, moving.tri_count, circle, end, visit);
       }
     });
   }
   // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles.
-  ArcEnd end = arcEnd(best);
   for (uint32_t i = 0; i < moving.edge_count && best > 0.0; ++i) {
     if (end.limit != best) end = arcEnd(best);
     const EdgeSeg<double>& em = moving.edges[i];

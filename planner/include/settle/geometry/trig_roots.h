@@ -114,6 +114,8 @@ struct Trig2 {
 /// chunk of pi/2, `cap` in all. Returns how many.
 template <class T>
 SETTLE_HD int trig2Roots(const Trig2<T>& f, T lo, T hi, T* roots, int cap) {
+  // the constant outweighs every other term: never zero, whatever t (most edge pairs that reach the quartic)
+  if (absT(f.a0) > absT(f.a1) + absT(f.b1) + absT(f.a2) + absT(f.b2)) return 0;
   const T chunk = T(0.5) * kPi<T>();
   int count = 0;
   for (T start = lo; start < hi && count < cap; start += chunk) {
