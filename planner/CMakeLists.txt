@@ -10,6 +10,7 @@ add_library(settle_core
   src/stability.cpp
   src/initial_poses.cpp
   src/placement_planner.cpp
+  src/placement_ranking.cpp
   src/simplify.cpp
   src/trace.cpp
   src/asset_shapes.cpp

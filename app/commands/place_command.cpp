@@ -47,7 +47,10 @@ void printSummary(const PlacementResult& r) {
   std::printf("  %-28s %d\n", "stable poses found", r.stable_count);
   std::printf("  %-28s %zu\n", "placements kept (distinct)", r.placements.size());
   std::printf("  %-28s %.3f\n", "best quality", r.placements.empty() ? 0.0 : r.placements[0].quality);
-  std::printf("  %-28s %.1f ms (first stable after %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.first_stable_ms);
+  if (r.timing.first_stable_ms < 0)
+    std::printf("  %-28s %.1f ms (none stable)\n\n", "time", r.timing.total_ms);
+  else
+    std::printf("  %-28s %.1f ms (first stable after %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.first_stable_ms);
   if (r.placements.empty()) return;
   // tip: the least tipping angle over the whole support; level: over the support on faces of the area (degrees)
   std::printf("  %4s  %7s  %8s  %5s  %5s  %5s  %8s  %s\n", "rank", "quality", "contacts", "tip", "level", "tree",
@@ -59,7 +62,32 @@ void printSummary(const PlacementResult& r) {
                 p.leaning ? "  leaning" : "");
 }
 
-// Loads, plans, and writes what was asked for; nothing is written when planning fails.
+// The end of the longest path over all trees (the first such): where a run without a stable placement got furthest.
+int deepestNode(const Trace& trace) {
+  int best = 0;
+  for (const TraceNode& n : trace.nodes)
+    if (n.depth > trace.nodes[best].depth) best = n.id;
+  return best;
+}
+
+// No stable placement: the trace (and pictures of its longest path) to debug by, no result file, and an error.
+[[noreturn]] void failWithTrace(const PlaceOptions& o, const Mesh& object, const Mesh& area, const PlacementResult& r,
+                                const Trace& trace) {
+  if (!o.trace.empty()) writeTrace(trace, o.trace), std::printf("  wrote %s\n", o.trace.c_str());
+  if (!o.snapshot.empty() && !trace.nodes.empty()) {
+    PlacementResult longest = r;  // the pictures of the best tree, here the longest path: top 0, one placement
+    longest.placements.assign(1, Placement{});
+    longest.placements[0].trace_node = deepestNode(trace);
+    const auto files = writePlacementPictures(object, area, longest, trace, o.snapshot, 0);
+    std::printf("  wrote %zu pictures of the longest path to %s\n", files.size(), o.snapshot.c_str());
+  }
+  throw Error("no stable placement found (" + std::to_string(r.timing.nodes) + " nodes tried); " +
+              (o.trace.empty() ? std::string("--trace T.json writes every step") : "the trace is in " + o.trace) +
+              (o.out.empty() ? "" : "; " + o.out + " not written"));
+}
+
+// Loads, plans, and writes what was asked for. Bad input writes nothing; a run that finds no stable placement writes
+// only the trace, to debug it by, and fails.
 void runPlace(PlaceOptions o) {
   Mesh object, area;
   Pose object_pose = Pose::Identity();
@@ -102,7 +130,7 @@ void runPlace(PlaceOptions o) {
   r.area = o.area;
   r.device = backendDevice(*backend);
   printSummary(r);
-  if (r.placements.empty()) throw Error("no stable placement found (" + std::to_string(r.timing.nodes) + " nodes tried)");
+  if (r.placements.empty()) failWithTrace(o, object, area, r, trace);
   if (!o.out.empty()) writePlacements(r, o.out), std::printf("  wrote %s\n", o.out.c_str());
   if (!o.trace.empty()) writeTrace(trace, o.trace), std::printf("  wrote %s\n", o.trace.c_str());
   if (!o.snapshot.empty()) {

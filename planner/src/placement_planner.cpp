@@ -10,6 +10,7 @@
 #include "settle/error.h"
 #include "settle/initial_poses.h"
 #include "settle/placement.h"
+#include "settle/placement_ranking.h"
 #include "settle/stability.h"
 
 namespace settle {
@@ -32,11 +33,6 @@ struct Step {
 
 // Moves shorter than this share of the object's size count as no move at all.
 constexpr double kSignificant = 0.02;
-
-bool similar(const Pose& a, const Pose& b, double distance) {
-  const double angle = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
-  return (a.translation() - b.translation()).norm() < distance && angle < 5.0 * M_PI / 180.0;
-}
 
 void checkParams(const PlacementParams& p) {
   if (!p.gravity.allFinite() || p.gravity.norm() < 1e-12) throw Error("gravity must be a non-zero finite vector");
@@ -270,33 +266,29 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
     steps = std::move(next);
   }
 
-  // Rank the stable leaves; keep the best of each cluster of near-identical poses.
-  std::vector<int> stable;
-  for (const TraceNode& n : nodes)
-    if (n.outcome == TraceOutcome::Stable) stable.push_back(n.id);
-  result.stable_count = static_cast<int>(stable.size());
-  std::stable_sort(stable.begin(), stable.end(), [&](int a, int b) { return nodes[a].quality > nodes[b].quality; });
-  for (int id : stable) {
-    const TraceNode& n = nodes[id];
-    bool duplicate = false;
-    for (const Placement& p : result.placements) duplicate |= similar(p.pose, n.pose, 0.05 * object_size);
-    if (duplicate) continue;
+  // Rank the stable leaves, one per resting pose; the margins only for those kept.
+  std::vector<Placement> candidates;
+  for (const TraceNode& n : nodes) {
+    if (n.outcome != TraceOutcome::Stable) continue;
     Placement p;
-    p.rank = static_cast<int>(result.placements.size());
     p.quality = n.quality;
+    p.trace_node = n.id;
+    p.pose = n.pose;
+    p.com = n.stability->com;
+    candidates.push_back(p);
+  }
+  result.stable_count = static_cast<int>(candidates.size());
+  result.placements = rankDistinct(std::move(candidates), params.top, samePoseFor(object_size));
+  for (Placement& p : result.placements) {
+    const TraceNode& n = nodes[p.trace_node];
     p.stable = true;
     p.initial_position = n.root % static_cast<int>(points.size());
     p.orientation = n.root / static_cast<int>(points.size());
-    p.trace_node = n.id;
-    p.pose = n.pose;
     p.contacts = n.contacts;
-    p.com = n.stability->com;
     p.support_hull = n.stability->hull;
     p.margin = tippingMargin(*n.stability);
     p.level_margin = levelMargin(*n.stability, n.contacts, levelOf(n.contacts), sp);
     p.leaning = n.stability->leaning;
-    result.placements.push_back(p);
-    if (static_cast<int>(result.placements.size()) >= params.top) break;
   }
   result.timing.nodes = nodes.size();
   result.timing.total_ms = msSince(start);

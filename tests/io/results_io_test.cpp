@@ -55,6 +55,9 @@ PlacementResult someResult() {
     p.contacts = someContacts();
     p.com = Vec3(0.01, 0.02, 0.03 * i);
     p.support_hull = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1.0 / 7.0, 0)};
+    p.margin = 0.3 - 0.1 * i;  // radians; the last one's is negative (no area under the hull)
+    p.level_margin = 0.2 / (i + 3);
+    p.leaning = i == 1;
     r.placements.push_back(p);
   }
   return r;
@@ -185,7 +188,33 @@ TEST_F(ResultsIoTest, PlacementsRoundTrip) {
     expectSameContacts(p.contacts, q.contacts);
     EXPECT_EQ(p.com, q.com);
     EXPECT_EQ(p.support_hull, q.support_hull);
+    EXPECT_EQ(p.margin, q.margin);
+    EXPECT_EQ(p.level_margin, q.level_margin);
+    EXPECT_EQ(p.leaning, q.leaning);
   }
+}
+
+TEST_F(ResultsIoTest, PlacementsCarryTheirMargins) {
+  const json j = toJson(someResult());
+  const json& p = j["placements"][1];
+  EXPECT_EQ(p["tipping_margin"].get<double>(), 0.3 - 0.1);
+  EXPECT_EQ(p["level_margin"].get<double>(), 0.2 / 4);
+  EXPECT_EQ(p["leaning"], true);
+  EXPECT_EQ(j["placements"][0]["leaning"], false);
+}
+
+TEST_F(ResultsIoTest, PlacementsWithoutMarginsReadWithDefaults) {
+  // a file from before the margins were written
+  json j = toJson(someResult());
+  for (json& p : j["placements"]) p.erase("tipping_margin"), p.erase("level_margin"), p.erase("leaning");
+  const PlacementResult r = placementsFromJson(j, "old.json");
+  ASSERT_EQ(r.placements.size(), 3u);
+  for (const Placement& p : r.placements) {
+    EXPECT_EQ(p.margin, 0);
+    EXPECT_EQ(p.level_margin, 0);
+    EXPECT_FALSE(p.leaning);
+  }
+  EXPECT_EQ(r.placements[2].quality, someResult().placements[2].quality);
 }
 
 TEST_F(ResultsIoTest, PlacementsFollowTheContract) {
@@ -340,6 +369,9 @@ TEST_F(ResultsIoTest, BadPlacementsNameFileAndKey) {
   expectError([](json& j) { j["placements"][2]["support_hull"][0] = json::array({1, 2}); },
               "placements[2].support_hull[0]");
   expectError([](json& j) { j["placements"][0]["stable"] = 1; }, "placements[0].stable");
+  expectError([](json& j) { j["placements"][1]["tipping_margin"] = "steep"; }, "placements[1].tipping_margin");
+  expectError([](json& j) { j["placements"][2]["level_margin"] = nullptr; }, "placements[2].level_margin");
+  expectError([](json& j) { j["placements"][0]["leaning"] = 0; }, "placements[0].leaning");
   expectError([](json& j) { j["placements"] = json::object(); }, "placements");
   expectError([](json& j) { j = json::array(); }, "(top level)");
   EXPECT_EQ(placementsError(dir_, [](json&) {}), "(no error)");

@@ -125,7 +125,10 @@ json toJson(const PlacementResult& result) {
                           {"pose", pose(p.pose, k + ".pose")},
                           {"contacts", contacts(p.contacts, k + ".contacts")},
                           {"com", vec(p.com, k + ".com")},
-                          {"support_hull", points(p.support_hull, k + ".support_hull")}});
+                          {"support_hull", points(p.support_hull, k + ".support_hull")},
+                          {"tipping_margin", finite(p.margin, k + ".tipping_margin")},
+                          {"level_margin", finite(p.level_margin, k + ".level_margin")},
+                          {"leaning", p.leaning}});
   }
   j["placements"] = std::move(placements);
   return j;
@@ -197,6 +200,10 @@ PlacementResult placementsFromJson(const json& j, const std::string& file) {
     p.contacts = r.contacts(r.at(pj, k, "contacts"), k + ".contacts");
     p.com = r.vec(r.at(pj, k, "com"), k + ".com");
     p.support_hull = r.points(r.at(pj, k, "support_hull"), k + ".support_hull");
+    // margins and leaning came after the first files: absent, they keep their defaults
+    if (pj.contains("tipping_margin")) p.margin = r.number(pj["tipping_margin"], k + ".tipping_margin");
+    if (pj.contains("level_margin")) p.level_margin = r.number(pj["level_margin"], k + ".level_margin");
+    if (pj.contains("leaning")) p.leaning = r.boolean(pj["leaning"], k + ".leaning");
     out.placements.push_back(std::move(p));
   }
   return out;

@@ -1,0 +1,105 @@
+// settle place end to end: the result file carries the margins; a run that finds no stable placement writes the trace
+// (to debug it by) and no result file; bad input writes nothing.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.h"
+#include "settle/io/mesh_io.h"
+#include "settle/io/results_io.h"
+#include "settle/shapes.h"
+
+namespace settle::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class PlaceCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("settle_place_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    cube_ = path("cube.obj");
+    plane_ = path("plane.obj");
+    slope_ = path("slope.obj");
+    saveMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.1}), cube_);
+    saveMesh(makePlane(0.3), plane_);
+    // 40 degrees: steeper than friction 0.5 holds (26.6 degrees), so the cube slides off and nothing is stable
+    Pose tilt = Pose::Identity();
+    tilt.linear() = Eigen::AngleAxisd(40 * M_PI / 180, Vec3::UnitX()).toRotationMatrix();
+    saveMesh(transformed(makePlane(0.3), tilt), slope_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  // the cube on an area, small and quick: no simplification, a coarse grid
+  CliOutcome place(const std::string& area, const std::string& more) const {
+    return runSettle("place --object " + cube_ + " --area " + area + " --triangles 0 --spacing 0.15 " + more);
+  }
+  fs::path dir_;
+  std::string cube_, plane_, slope_;
+};
+
+TEST_F(PlaceCli, ResultCarriesTheMargins) {
+  const CliOutcome r = place(plane_, "--out " + path("r.json") + " --trace " + path("t.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(path("r.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_GE(j["placements"].size(), 1u);
+  // a 10 cm cube standing on a face: it tips after 45 degrees over any edge, all on a face of the plane
+  const nlohmann::json& best = j["placements"][0];
+  EXPECT_NEAR(best["tipping_margin"].get<double>(), M_PI / 4, 1e-3);
+  EXPECT_NEAR(best["level_margin"].get<double>(), M_PI / 4, 1e-3);
+  EXPECT_EQ(best["leaning"], false);
+  EXPECT_NEAR(readPlacements(path("r.json")).placements[0].margin, M_PI / 4, 1e-3);
+  EXPECT_TRUE(fs::exists(path("t.json")));
+}
+
+TEST_F(PlaceCli, NoStablePlacementWritesTheTraceAndNoResult) {
+  const std::string trace = path("t.json"), out = path("r.json");
+  const fs::path pictures = dir_ / "pictures";
+  const CliOutcome r = place(slope_, "--depth 3 --out " + out + " --trace " + trace + " --snapshot " + pictures.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("no stable placement found"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(trace), std::string::npos) << r.err;  // says where the trace went
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out + ".tmp"));
+  EXPECT_FALSE(fs::exists(trace + ".tmp"));
+  ASSERT_TRUE(fs::exists(trace));
+  std::ifstream in(trace);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["schema"], "settle.trace/1");
+  ASSERT_GE(j["nodes"].size(), 1u);
+  const Trace t = readTrace(trace);
+  for (const TraceNode& n : t.nodes) EXPECT_NE(n.outcome, TraceOutcome::Stable);
+  // and the pictures of the longest path, from its drop on
+  EXPECT_TRUE(fs::exists(pictures / "best_step_0.png"));
+  EXPECT_TRUE(fs::exists(pictures / "best_step_2.png"));
+}
+
+TEST_F(PlaceCli, BadInputWritesNothing) {
+  const std::string trace = path("t.json"), out = path("r.json");
+  const std::string files = " --out " + out + " --trace " + trace;
+  for (const std::string& bad : {std::string("--depth 0"), std::string("--gravity 0,0,0")}) {
+    const CliOutcome r = place(plane_, bad + files);
+    EXPECT_EQ(r.code, 1) << bad;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+    EXPECT_FALSE(fs::exists(trace)) << bad;
+  }
+  const CliOutcome missing = place(path("missing.stl"), files);
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_NE(missing.err.find("missing.stl"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(trace));
+}
+
+}  // namespace
+}  // namespace settle::test
