@@ -241,6 +241,25 @@ TEST(RotateDual, FastAtan2WithinItsSlack) {
   EXPECT_LT(worst, 0.5 * geo::kAngleSlack);
 }
 
+// spanReaches answers as cylinderSpan(...).overlaps does, without the square roots, for segments near and far.
+TEST(RotateDual, SpanReachesAgreesWithTheSpans) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int reached = 0, missed = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const V3<double> a = v3(Vec3(u(rng), u(rng), u(rng)).normalized()), c = v3(0.2 * Vec3(u(rng), u(rng), u(rng)));
+    const V3<double> p = v3(Vec3(u(rng), u(rng), u(rng))), q = p + 0.3 * v3(Vec3(u(rng), u(rng), u(rng)));
+    const V3<double> p2 = v3(Vec3(u(rng), u(rng), u(rng))), q2 = p2 + 0.3 * v3(Vec3(u(rng), u(rng), u(rng)));
+    const double tol = i % 3 == 0 ? 0.0 : 0.05 * (u(rng) + 1.0);
+    const geo::CylinderSpan s = geo::cylinderSpan(p, q, c, a);
+    const bool want = s.overlaps(geo::cylinderSpan(p2, q2, c, a), tol);
+    ASSERT_EQ(geo::spanReaches(s, p2, q2, c, a, tol), want) << "case " << i;
+    (want ? reached : missed)++;
+  }
+  EXPECT_GT(reached, 500);  // both answers are common, so neither branch goes untested
+  EXPECT_GT(missed, 500);
+}
+
 // arcBox holds every point of the arc, for limits up to and past a full turn and circles in any orientation, and no
 // more than the arc: an extreme outside the arc's sector is not taken in.
 TEST(RotateDual, ArcBoxHoldsTheArc) {

@@ -27,6 +27,22 @@ SETTLE_HD CylinderSpan cylinderSpan(V3<double> p, V3<double> q, V3<double> c, V3
   return {minT(hp, hq), maxT(hp, hq), norm(rp + t * dr), maxT(np, nq)};
 }
 
+/// Whether segment [p, q] shares a height and a distance with span s (within tol), as cylinderSpan(p, q, c, a)
+/// .overlaps(s, tol) says, but heights first and the distances squared: most segments fail on the heights, and
+/// none needs a square root.
+SETTLE_HD bool spanReaches(const CylinderSpan& s, V3<double> p, V3<double> q, V3<double> c, V3<double> a,
+                           double tol) {
+  const double hp = dot(p - c, a), hq = dot(q - c, a);
+  if (minT(hp, hq) > s.h_hi + tol || maxT(hp, hq) < s.h_lo - tol) return false;
+  const V3<double> rp = (p - c) - hp * a, rq = (q - c) - hq * a;
+  const V3<double> dr = rq - rp;
+  const double dd = norm2(dr);
+  const double t = dd > 0.0 ? minT(maxT(-dot(rp, dr) / dd, 0.0), 1.0) : 0.0;
+  const double near = s.r_hi + tol, far = s.r_lo - tol;  // the segment's least distance <= near, its most >= far
+  if (norm2(rp + t * dr) > near * near) return false;
+  return far <= 0.0 || maxT(norm2(rp), norm2(rq)) >= far * far;
+}
+
 /// The support of a box of half-extents e along u: sum |u_k| e_k.
 SETTLE_HD double absDot(V3<double> u, V3<double> e) { return absT(u.x) * e.x + absT(u.y) * e.y + absT(u.z) * e.z; }
 

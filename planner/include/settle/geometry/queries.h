@@ -205,7 +205,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
       for (uint32_t j = 0; j < count; ++j) {
         const EdgeSeg<double>& f = fixed.edges[prims[j]];
         if (!edgeCanLead(f, -cross(a_f, f.p - c_f), -cross(a_f, f.q - c_f))) continue;
-        if (!span.overlaps(cylinderSpan(f.p, f.q, c_f, a_f), tol)) continue;  // never at the same radius and height
+        if (!spanReaches(span, f.p, f.q, c_f, a_f, tol)) continue;  // never at the same radius and height
         const double ang = rotateEdgeEdge(e, c_f, a_f, f, tol, best);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
