@@ -249,24 +249,36 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
       });
     }
   });
-  for (uint32_t i = 0; i < moving.edge_count; ++i) {
+  // Most contact computations of a placement find the object resting away from every feature edge of the area (a
+  // bin's rims): one lookup of the whole moving box then spares one per moving edge.
+  bool edges_near = false;
+  Search::box(fixed.edge_tree, fixed.edge_count, box_f, [&](const uint32_t* prims, uint32_t count) {
+    for (uint32_t j = 0; j < count && !edges_near; ++j) {
+      const EdgeSeg<double>& f = fixed.edges[prims[j]];
+      Box3<double> fb{f.p, f.p};
+      growBox(fb, f.q);
+      edges_near = boxesOverlap(fb, box_f);
+    }
+  });
+  for (uint32_t i = 0; i < moving.edge_count && edges_near; ++i) {
     const EdgeSeg<double>& em = moving.edges[i];
-    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
-    Box3<double> box{e.p, e.p};
-    growBox(box, e.q);
+    const V3<double> ep = m2f.apply(em.p), eq = m2f.apply(em.q);  // the face normals only for a contact found
+    Box3<double> box{ep, ep};
+    growBox(box, eq);
     Search::box(fixed.edge_tree, fixed.edge_count, inflated(box, tol), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count; ++j) {
         const EdgeSeg<double>& f = fixed.edges[prims[j]];
-        const V3<double> e1 = e.q - e.p, e2 = f.q - f.p;
+        const V3<double> e1 = eq - ep, e2 = f.q - f.p;
         const V3<double> n = cross(e1, e2);
         const double l1 = norm(e1), l2 = norm(e2);
         if (!(norm(n) > 1e-12 * l1 * l2)) continue;  // parallel: vertex contacts cover it
         double s, t;
-        closestSegmentSegment(e.p, e.q, f.p, f.q, s, t);
+        closestSegmentSegment(ep, eq, f.p, f.q, s, t);
         // Ends of either edge are vertex contacts, reported as such.
         if (s * l1 <= tol || (1.0 - s) * l1 <= tol || t * l2 <= tol || (1.0 - t) * l2 <= tol) continue;
-        const V3<double> x = e.p + s * e1, y = f.p + t * e2;
+        const V3<double> x = ep + s * e1, y = f.p + t * e2;
         if (norm2(x - y) > tol2) continue;
+        const EdgeSeg<double> e{ep, eq, m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
         emit(RawContact{0.5 * (x + y), edgeContactNormal(n, e, f, dot(x - y, n)), 2, i, prims[j]});
       }
     });
