@@ -64,6 +64,22 @@ SETTLE_HD Box3<double> movingBoxInFixed(const MeshView& moving, const Rigid<doub
   return b;
 }
 
+/// Whether any feature edge of `fixed` has its box within `region`: when none has, a whole edge pass is spared (a
+/// placement's object mostly moves far from every rim of its area).
+template <class Search>
+SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& region) {
+  bool any = false;
+  Search::box(fixed.edge_tree, fixed.edge_count, region, [&](const uint32_t* prims, uint32_t count) {
+    for (uint32_t j = 0; j < count && !any; ++j) {
+      const EdgeSeg<double>& f = fixed.edges[prims[j]];
+      Box3<double> fb{f.p, f.p};
+      growBox(fb, f.q);
+      any = boxesOverlap(fb, region);
+    }
+  });
+  return any;
+}
+
 /// Translate the moving mesh along d (unit, world) until first contact; d_f and d_m are d in the fixed and moving
 /// frames.
 template <class Search>
@@ -109,8 +125,17 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
       }
     });
   }
-  // Edge against edge: each moving feature edge's swept parallelogram, boxed, against the fixed feature edges.
-  for (uint32_t i = 0; i < moving.edge_count && best > 0.0; ++i) {
+  // Edge against edge: each moving feature edge's swept parallelogram, boxed, against the fixed feature edges; none
+  // when no fixed feature edge lies in the whole mesh's swept box.
+  bool edges_near = false;
+  if (best > 0.0 && moving.edge_count > 0) {
+    Box3<double> swept = movingBoxInFixed(moving, m2f);
+    const double reach = best < 1e300 ? best : 1e300;
+    growBox(swept, swept.lo + reach * d_f);
+    growBox(swept, swept.hi + reach * d_f);
+    edges_near = fixedEdgesWithin<Search>(fixed, inflated(swept, tol));
+  }
+  for (uint32_t i = 0; i < moving.edge_count && best > 0.0 && edges_near; ++i) {
     const EdgeSeg<double>& em = moving.edges[i];
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
     if (!edgeCanLead(e, d_f, d_f)) continue;  // its faces look away from the motion
@@ -191,8 +216,18 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
       }
     });
   }
-  // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles.
-  for (uint32_t i = 0; i < moving.edge_count && best > 0.0; ++i) {
+  // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles; none when
+  // no fixed feature edge lies in the whole mesh's swept box (the arcs of its box's corners hold it: a rotation is
+  // linear, so a point of the box stays a convex combination of the turned corners).
+  bool edges_near = false;
+  if (best > 0.0 && moving.edge_count > 0) {
+    if (end.limit != best) end = arcEnd(best);
+    const Box3<double> box_m = movingBoxInFixed(moving, m2f);
+    Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
+    for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
+    edges_near = fixedEdgesWithin<Search>(fixed, inflated(swept, tol));
+  }
+  for (uint32_t i = 0; i < moving.edge_count && best > 0.0 && edges_near; ++i) {
     if (end.limit != best) end = arcEnd(best);
     const EdgeSeg<double>& em = moving.edges[i];
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
@@ -251,15 +286,7 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
   });
   // Most contact computations of a placement find the object resting away from every feature edge of the area (a
   // bin's rims): one lookup of the whole moving box then spares one per moving edge.
-  bool edges_near = false;
-  Search::box(fixed.edge_tree, fixed.edge_count, box_f, [&](const uint32_t* prims, uint32_t count) {
-    for (uint32_t j = 0; j < count && !edges_near; ++j) {
-      const EdgeSeg<double>& f = fixed.edges[prims[j]];
-      Box3<double> fb{f.p, f.p};
-      growBox(fb, f.q);
-      edges_near = boxesOverlap(fb, box_f);
-    }
-  });
+  const bool edges_near = fixedEdgesWithin<Search>(fixed, box_f);
   for (uint32_t i = 0; i < moving.edge_count && edges_near; ++i) {
     const EdgeSeg<double>& em = moving.edges[i];
     const V3<double> ep = m2f.apply(em.p), eq = m2f.apply(em.q);  // the face normals only for a contact found
