@@ -497,6 +497,13 @@ GraspResult Planner::run(const GraspProgress& progress) {
     }
     if (g.quality.force_closure) {
       ++result.force_closure;
+      if (g.quality.weight < params_.min_weight) {  // force closure, but only under a squeeze of many weights
+        ++result.weak;
+        if (trace_ && t.node >= 0) trace_->nodes[t.node].outcome = TraceOutcome::Rejected,
+                                   trace_->nodes[t.node].note += "; weight " + std::to_string(g.quality.weight) +
+                                                                 " below " + std::to_string(params_.min_weight);
+        continue;
+      }
       result.grasps.push_back(g);
     }
   }
@@ -540,9 +547,10 @@ GraspResult planGrasps(const Mesh& object, const Gripper& gripper, const GraspPa
     throw Error((gripper.source.empty() ? gripper.name : gripper.source) + ": the gripper has no hand description "
                 "(fingers, palm): give a hand file");
   if (params.base_steps < 0 || params.turns < 1 || params.top < 1 || params.contacts_per_link < 1 ||
-      !(params.patch_angle > 0) || !(params.friction >= 0))
-    throw Error("grasp: base steps >= 0, turns >= 1, top >= 1, contacts per link >= 1, patch angle > 0 and "
-                "friction >= 0 are required");
+      !(params.patch_angle > 0) || !(params.friction >= 0) || !(params.min_weight >= 0) ||
+      !std::isfinite(params.min_weight))
+    throw Error("grasp: base steps >= 0, turns >= 1, top >= 1, contacts per link >= 1, patch angle > 0, "
+                "friction >= 0 and a finite min weight >= 0 are required");
   bool geometry = false;
   for (const GripperLink& l : gripper.links) geometry = geometry || !l.mesh.triangles.empty();
   if (!geometry) throw Error(gripper.name + ": no link has geometry");

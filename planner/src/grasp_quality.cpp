@@ -83,6 +83,7 @@ class QhullErrFile {
 struct HullResult {
   bool ok = false;
   double min_offset = 0;  // smallest distance from the origin to a facet plane, negative when outside that facet
+  double min_force_offset = 0;  // smallest -offset / |force part of the facet normal| (see GraspQuality::weight)
   double volume = 0;
 };
 
@@ -100,10 +101,17 @@ HullResult qhullHull(std::vector<double>& coords, const char* options, FILE* err
   if (code == 0) {
     result.ok = true;
     result.min_offset = std::numeric_limits<double>::infinity();
+    result.min_force_offset = std::numeric_limits<double>::infinity();
     for (facetT* facet = qh->facet_list; facet && facet->next; facet = facet->next) {
       if (!facet->normal) continue;
       // The plane is normal . x + offset = 0 with the normal pointing out, so -offset is the origin's depth.
       result.min_offset = std::min(result.min_offset, -facet->offset);
+      // Its trace on the pure forces (torque 0): force part . f <= -offset, at -offset / |force part| from the origin.
+      // The slice of the hull is the intersection of these, so its depth is their smallest distance. Facets whose
+      // normal has no force part do not bound the slice.
+      const double force = std::sqrt(facet->normal[0] * facet->normal[0] + facet->normal[1] * facet->normal[1] +
+                                     facet->normal[2] * facet->normal[2]);
+      if (force > 1e-12) result.min_force_offset = std::min(result.min_force_offset, -facet->offset / force);
     }
     result.volume = qh->hasAreaVolume ? qh->totvol : 0;
   }
@@ -171,6 +179,7 @@ GraspQuality wrenchSpaceQuality(std::span<const Wrench> wrenches, const GraspQua
   q.force_closure = true;
   q.epsilon = hull.min_offset;
   q.volume = hull.volume;
+  q.weight = std::max(hull.min_force_offset, q.epsilon);  // the slice holds the epsilon-ball's slice
   q.score = q.epsilon + params.volume_weight * std::pow(q.volume, 1.0 / kDim);
   return q;
 }

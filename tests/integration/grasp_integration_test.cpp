@@ -1,9 +1,10 @@
 // Every YCB object (simplified to 1000 triangles) with the project's own hand and, in the slow-labelled build of this
-// file, the real Schunk SDH from the test data: at least 5 force-closure grasps each, no link of the top-10 grasps
-// inside the object deeper than a few tolerances (brute force, independent of the planner's queries), and the top-10
-// shaken in Bullet (the independent check of `settle validate --grasps`). Prints the table the issue asks for; the
-// share that holds must stay at or above what it reached when this test was written (89% with the project's hand,
-// 82% with the SDH; the target is 90%).
+// file, the real Schunk SDH from the test data: at least 5 force-closure grasps each and at least one kept (grasps
+// below GraspParams::min_weight are rejected), no link of the top-10 grasps inside the object deeper than a few
+// tolerances (brute force, independent of the planner's queries), and the top-10 shaken in Bullet (the independent
+// check of `settle validate --grasps`). Prints the table the issue asks for; the share that holds must stay at or
+// above what it reached: 89% with the project's hand and 82% with the SDH when this test was written, 96% with the
+// project's hand (67 of 70) once weak grasps were rejected (the target is 90%).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -133,6 +134,7 @@ TEST_P(GraspIntegration, EveryYcbObjectHasForceClosureGraspsThatHoldInTheShakeTe
     GraspParams params;
     const GraspResult r = planGrasps(object, gripper, params, *backend);
     EXPECT_GE(r.force_closure, 5) << file.stem() << " with " << c.name;
+    EXPECT_GE(r.grasps.size(), 1u) << file.stem() << " with " << c.name << ": every grasp rejected as weak";
     physics::GraspShake shake(loadMesh(file.string()), object, gripper);
     int ok = 0;
     double deepest = 0;
@@ -160,7 +162,7 @@ TEST_P(GraspIntegration, EveryYcbObjectHasForceClosureGraspsThatHoldInTheShakeTe
 INSTANTIATE_TEST_SUITE_P(Sdh, GraspIntegration, ::testing::Values(GripperCase{"schunk_sdh", 0.70}),
                          [](const auto& info) { return std::string(info.param.name); });
 #else
-INSTANTIATE_TEST_SUITE_P(SettleHand, GraspIntegration, ::testing::Values(GripperCase{"settle_hand", 0.85}),
+INSTANTIATE_TEST_SUITE_P(SettleHand, GraspIntegration, ::testing::Values(GripperCase{"settle_hand", 0.95}),
                          [](const auto& info) { return std::string(info.param.name); });
 #endif
 

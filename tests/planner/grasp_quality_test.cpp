@@ -56,6 +56,15 @@ double bruteForceEpsilon(const std::vector<Wrench>& planes) {
   return eps;
 }
 
+// The depth of the hull's slice of pure forces (torque 0): the slice is the intersection of the facets' traces
+// a_F . f <= 1, so its depth is the smallest 1 / |a_F| (planes without a force part do not bound it).
+double bruteForceWeight(const std::vector<Wrench>& planes) {
+  double weight = std::numeric_limits<double>::infinity();
+  for (const Wrench& a : planes)
+    if (a.head<3>().norm() > 1e-12) weight = std::min(weight, 1 / a.head<3>().norm());
+  return weight;
+}
+
 // min over sampled unit directions u of the support function h(u) = max_i u . w_i. For a hull around the origin,
 // epsilon = min over all u of h(u), so the sampled minimum bounds epsilon from above.
 double sampledSupportMin(const std::vector<Wrench>& w, int samples, unsigned seed) {
@@ -196,6 +205,11 @@ TEST(GraspQuality, FrictionlessCubeByHand) {
   EXPECT_NEAR(q.volume, 8.0 / 720.0 * std::pow(4 * k, 3), 1e-12);
   const std::vector<Wrench> w = primitiveWrenches(c, Vec3::Zero(), r, p);
   EXPECT_NEAR(bruteForceEpsilon(supportingPlanes(w)), d / 3, 1e-12);
+  // The weight: a pure force is a mix of the three rectangles with each one's torque (its own coordinate) zero, so
+  // the slice is the octahedron |F_x| + |F_y| + |F_z| <= 1 whatever the offsets: depth 1 / sqrt(3), far above epsilon
+  // (the offsets d make the torques, not the forces, weak).
+  EXPECT_NEAR(q.weight, 1 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(bruteForceWeight(supportingPlanes(w)), 1 / std::sqrt(3.0), 1e-9);
 }
 
 // Frictional grasps with the paper's mu = 0.2 and 8 cone edges, checked against facets enumerated by brute force.
@@ -205,6 +219,8 @@ void expectMatchesBruteForce(const std::vector<GraspContact>& c, double r) {
   const std::vector<Wrench> w = primitiveWrenches(c, Vec3::Zero(), r);
   const std::vector<Wrench> planes = supportingPlanes(w);
   EXPECT_NEAR(q.epsilon, bruteForceEpsilon(planes), 1e-9);
+  EXPECT_NEAR(q.weight, bruteForceWeight(planes), 1e-9);
+  EXPECT_GE(q.weight, q.epsilon);
   EXPECT_LE(q.epsilon, sampledSupportMin(w, 20000, 7) + 1e-12);
   const auto [volume, sigma] = monteCarloVolume(w, planes, 200000, 11);
   EXPECT_NEAR(q.volume, volume, 4 * sigma + 1e-12);
@@ -228,6 +244,7 @@ TEST(GraspQuality, AllContactsOnOneFace) {
     EXPECT_FALSE(q.force_closure) << mu;
     EXPECT_EQ(q.epsilon, 0);
     EXPECT_EQ(q.volume, 0);
+    EXPECT_EQ(q.weight, 0);
     EXPECT_EQ(q.score, 0);
   }
 }
@@ -241,6 +258,7 @@ TEST(GraspQuality, AntipodalPairIsNotForceClosure) {
     EXPECT_FALSE(q.force_closure);
     EXPECT_EQ(q.epsilon, 0);
     EXPECT_EQ(q.volume, 0);
+    EXPECT_EQ(q.weight, 0);
   }
 }
 

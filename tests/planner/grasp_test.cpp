@@ -139,6 +139,50 @@ TEST_F(GraspBox, FindsForceClosureGraspsWithoutPenetration) {
   }
 }
 
+// Force-closure grasps that carry the object's weight only under a squeeze of more than 1 / min_weight weights are
+// rejected, counted in `weak`, and marked in the trace; the others come out as without the rejection, in order.
+TEST_F(GraspBox, RejectsGraspsThatCarryTheirWeightOnlyUnderAHardSqueeze) {
+  auto backend = makeCpuBackend({1e-6, 0});
+  GraspParams all;
+  all.top = 50;
+  all.min_weight = 0;
+  const GraspResult r0 = planGrasps(box_, hand_, all, *backend);
+  EXPECT_EQ(r0.weak, 0);
+  std::vector<double> weights;
+  for (const Grasp& g : r0.grasps) weights.push_back(g.quality.weight);
+  ASSERT_GE(weights.size(), 2u);
+  std::sort(weights.begin(), weights.end());
+  for (const Grasp& g : r0.grasps) EXPECT_GE(g.quality.weight, g.quality.epsilon);
+  GraspParams p = all;
+  p.min_weight = 0.5 * (weights.front() + weights.back());  // between the weakest and the strongest
+  Trace trace;
+  const GraspResult r = planGrasps(box_, hand_, p, *backend, &trace);
+  EXPECT_EQ(r.force_closure, r0.force_closure);
+  EXPECT_GT(r.weak, 0);
+  ASSERT_GE(r.grasps.size(), 1u);
+  EXPECT_LT(r.grasps.size(), r0.grasps.size());
+  std::vector<const Grasp*> kept;
+  for (const Grasp& g : r0.grasps)
+    if (g.quality.weight >= p.min_weight) kept.push_back(&g);
+  ASSERT_EQ(r.grasps.size(), kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_GE(r.grasps[i].quality.weight, p.min_weight);
+    EXPECT_EQ(r.grasps[i].candidate, kept[i]->candidate);
+    EXPECT_EQ(r.grasps[i].quality.score, kept[i]->quality.score);
+  }
+  int rejected = 0;
+  for (const TraceNode& n : trace.nodes) rejected += n.note.find("; weight ") != std::string::npos;
+  EXPECT_EQ(rejected, r.weak);
+  // the default keeps only grasps of weight 0.05 or more
+  EXPECT_DOUBLE_EQ(GraspParams{}.min_weight, 0.05);
+  p.min_weight = 1e3;
+  const GraspResult none = planGrasps(box_, hand_, p, *backend);
+  EXPECT_TRUE(none.grasps.empty());
+  EXPECT_EQ(none.weak, none.force_closure);
+  p.min_weight = -1;
+  EXPECT_THROW(planGrasps(box_, hand_, p, *backend), Error);
+}
+
 TEST_F(GraspBox, FingersStopWhereBruteForceStopsThem) {
   GraspParams p;
   p.top = 50;

@@ -32,6 +32,9 @@ struct GraspParams {
   int contacts_per_link = 3;   // contact points kept per link for the quality (farthest apart)
   int max_candidates = 0;      // approach candidates taken, largest patches first (0: all)
   int top = 10;                // grasps kept in the result
+  // Force-closure grasps whose quality.weight is below this are rejected: they carry the object's weight, in its
+  // worst direction, only with a total squeeze above 1 / min_weight times it (20 at 0.05, at `friction`).
+  double min_weight = 0.05;
 };
 
 struct GraspContactPoint {
@@ -63,8 +66,9 @@ struct GraspResult {
   int candidates = 0;        // approach candidates tried (times presets)
   int base_reached = 0;      // of them, with the base resting on the object
   int force_closure = 0;     // grasps with epsilon > 0
+  int weak = 0;              // of them, rejected for a weight below GraspParams::min_weight
   GraspTiming timing;
-  std::vector<Grasp> grasps;  // best first (by quality.score), force-closure ones only
+  std::vector<Grasp> grasps;  // best first (by quality.score), force-closure ones of weight >= min_weight only
 };
 
 /// An obstacle the hand must not enter: the area the object stands on, in the object's frame.

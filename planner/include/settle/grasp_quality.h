@@ -15,6 +15,10 @@
 // grasp is force closure), else 0. It is the largest wrench, in every direction, that the grasp resists with a total
 // normal force of 1.
 // volume: the 6D volume of the hull, 0 when the grasp is not force closure.
+// weight: the depth of the hull's slice of pure forces (torque 0): the largest force through the centre, in its worst
+// direction, that the grasp resists with a total normal force of 1; 0 when not force closure, else at least epsilon.
+// With the centre at the centre of mass it is the object's own weight, held in any orientation (gravity exerts no
+// torque about the centre of mass): a grasp of weight w carries m g with a total squeeze of about m g / w.
 // Degenerate inputs (fewer than 7 wrenches, a wrench set of lower dimension, such as all contacts on one face of a box
 // or two antipodal contacts) are not force closure: every measure is 0. qhull's messages never reach stderr.
 // Calls are independent (each runs its own reentrant qhull) and may run concurrently. The cost grows quickly with
@@ -51,6 +55,8 @@ struct GraspQualityParams {
 struct GraspQuality {
   double epsilon = 0;
   double volume = 0;
+  /// The largest weight (pure force through the centre) resisted in every direction, per unit total normal force.
+  double weight = 0;
   bool force_closure = false;
   /// score = epsilon + volume_weight * volume^(1/6), and 0 when the grasp is not force closure.
   /// volume^(1/6) has the unit of epsilon and is at least 1.31 * epsilon (the hull holds the 6-ball of radius
