@@ -33,7 +33,7 @@ struct GraspOptions {
   double scale = 1.0;
   std::string up = "z";
   int triangles = 1000, turns = 1, top = 10, max_candidates = 0, base_steps = 4;
-  double friction = 0.2;
+  double friction = 0.2, min_weight = GraspParams{}.min_weight;
 };
 
 std::string defaultGripper() { return std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf"; }
@@ -53,14 +53,14 @@ void printSummary(const GraspResult& r) {
   std::printf("  %-28s %d\n", "base on the object", r.base_reached);
   std::printf("  %-28s %zu hand translations, %zu hand and finger rotations (%zu, %zu link queries)\n", "motions",
               r.timing.hand_translations, r.timing.hand_rotations, r.timing.translations, r.timing.rotations);
-  std::printf("  %-28s %d\n", "force-closure grasps", r.force_closure);
+  std::printf("  %-28s %d (%d rejected as weak)\n", "force-closure grasps", r.force_closure, r.weak);
   std::printf("  %-28s %.1f ms (quality %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.quality_ms);
   if (r.grasps.empty()) return;
-  std::printf("  %4s  %9s  %9s  %8s  %9s  %5s  %s\n", "rank", "epsilon", "volume", "contacts", "candidate", "node",
-              "preset");
+  std::printf("  %4s  %9s  %9s  %7s  %8s  %9s  %5s  %s\n", "rank", "epsilon", "volume", "weight", "contacts",
+              "candidate", "node", "preset");
   for (const Grasp& g : r.grasps)
-    std::printf("  %4d  %9.5f  %9.3g  %8zu  %9d  %5d  %s\n", g.rank, g.quality.epsilon, g.quality.volume,
-                g.contacts.size(), g.candidate, g.trace_node, g.preset.c_str());
+    std::printf("  %4d  %9.5f  %9.3g  %7.3f  %8zu  %9d  %5d  %s\n", g.rank, g.quality.epsilon, g.quality.volume,
+                g.quality.weight, g.contacts.size(), g.candidate, g.trace_node, g.preset.c_str());
 }
 
 void runGrasp(GraspOptions o) {
@@ -100,6 +100,7 @@ void runGrasp(GraspOptions o) {
   p.max_candidates = o.max_candidates;
   p.base_steps = o.base_steps;
   p.friction = o.friction;
+  p.min_weight = o.min_weight;
   p.presets = splitList(o.presets);
   p.com = parseCentreOfMass(o.com);
   BackendOptions bo;
@@ -228,6 +229,9 @@ void addGraspCommand(CLI::App& root) {
   cmd->add_option("--max-candidates", o->max_candidates, "approach candidates, largest patches first (0: all)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--friction", o->friction, "Coulomb friction of the grasp quality")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--min-weight", o->min_weight,
+                  "reject grasps that carry the object's weight only under a squeeze above 1/W weights (0: keep all)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--com", o->com, "torque origin: volume (default), surface or vertex centroid");
   cmd->add_option("--top", o->top, "grasps to keep")->check(CLI::PositiveNumber);
   cmd->add_option("--backend", o->backend, "auto, cpu or cuda");

@@ -137,7 +137,19 @@ TEST_F(Cli, GraspOfABoxWritesRankedForceClosureGrasps) {
   const GraspResult g = readGrasps(out.string());
   ASSERT_GE(g.grasps.size(), 1u);
   for (size_t i = 1; i < g.grasps.size(); ++i) EXPECT_LE(g.grasps[i].quality.score, g.grasps[i - 1].quality.score);
+  for (const Grasp& k : g.grasps) EXPECT_GE(k.quality.weight, 0.05);  // the default --min-weight
   EXPECT_EQ(g.grasps[0].joints.size(), 8u);  // the bundled hand's moving joints, by name
+  // --min-weight 0 keeps the weak ones too; a bound no grasp reaches keeps none
+  const Outcome all = settle("grasp --object " + box + " --triangles 0 --min-weight 0 --top 1000 --out " +
+                             (dir_ / "all.json").string());
+  ASSERT_EQ(all.code, 0) << all.err;
+  const GraspResult a = readGrasps((dir_ / "all.json").string());
+  EXPECT_EQ(a.weak, 0);
+  EXPECT_GE(a.grasps.size(), g.grasps.size());
+  const Outcome none = settle("grasp --object " + box + " --triangles 0 --min-weight 100");
+  EXPECT_NE(none.out.find("rejected as weak"), std::string::npos) << none.out;
+  const Outcome bad = settle("grasp --object " + box + " --min-weight -1");
+  EXPECT_NE(bad.code, 0);
   // and the picture of one of them
   const fs::path png = dir_ / "grasp.png";
   const Outcome s = settle("snapshot --object " + box + " --grasps " + out.string() + " --grasp 0 --out " + png.string());

@@ -12,6 +12,7 @@ using namespace io_json;
 json qualityJson(const GraspQuality& q, const std::string& key) {
   return {{"epsilon", finite(q.epsilon, key + ".epsilon")},
           {"volume", finite(q.volume, key + ".volume")},
+          {"weight", finite(q.weight, key + ".weight")},
           {"score", finite(q.score, key + ".score")},
           {"force_closure", q.force_closure}};
 }
@@ -51,6 +52,7 @@ json toJson(const GraspResult& r) {
           {"candidates", r.candidates},
           {"base_reached", r.base_reached},
           {"force_closure", r.force_closure},
+          {"weak", r.weak},
           {"timing_ms",
            {{"total", finite(t.total_ms, "timing_ms.total")},
             {"translations", finite(t.translations_ms, "timing_ms.translations")},
@@ -78,6 +80,8 @@ GraspResult graspsFromJson(const json& j, const std::string& file) {
   out.candidates = r.integer(r.at(j, "", "candidates"), "candidates");
   out.base_reached = r.integer(r.at(j, "", "base_reached"), "base_reached");
   out.force_closure = r.integer(r.at(j, "", "force_closure"), "force_closure");
+  // weight and weak came after the first files: absent, none counted
+  if (j.contains("weak")) out.weak = r.integer(j["weak"], "weak");
   const json& t = r.at(j, "", "timing_ms");
   out.timing.total_ms = r.number(r.at(t, "timing_ms", "total"), "timing_ms.total");
   out.timing.translations_ms = r.number(r.at(t, "timing_ms", "translations"), "timing_ms.translations");
@@ -100,6 +104,7 @@ GraspResult graspsFromJson(const json& j, const std::string& file) {
     const json& q = r.at(gj, k, "quality");
     g.quality.epsilon = r.number(r.at(q, k + ".quality", "epsilon"), k + ".quality.epsilon");
     g.quality.volume = r.number(r.at(q, k + ".quality", "volume"), k + ".quality.volume");
+    if (q.contains("weight")) g.quality.weight = r.number(q["weight"], k + ".quality.weight");
     g.quality.score = r.number(r.at(q, k + ".quality", "score"), k + ".quality.score");
     g.quality.force_closure = r.boolean(r.at(q, k + ".quality", "force_closure"), k + ".quality.force_closure");
     g.candidate = r.integer(r.at(gj, k, "candidate"), k + ".candidate");
