@@ -139,19 +139,29 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
     const EdgeSeg<double>& em = moving.edges[i];
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
     if (!edgeCanLead(e, d_f, d_f)) continue;  // its faces look away from the motion
+    // A sweep much longer than the edge, across the axes, has a box that is mostly empty: box it in pieces along d,
+    // nearest first. A pair crossing at s has its crossing point in the piece holding s, so once the best lies
+    // within a piece searched, no later piece can beat it.
     const double reach = best < 1e300 ? best : 1e300;
-    Box3<double> swept{e.p, e.p};
-    growBox(swept, e.q);
-    growBox(swept, e.p + reach * d_f);
-    growBox(swept, e.q + reach * d_f);
-    Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
-      for (uint32_t j = 0; j < count; ++j) {
-        const EdgeSeg<double>& f = fixed.edges[prims[j]];
-        if (!edgeCanLead(f, -d_f, -d_f)) continue;
-        const double s = translateEdgeEdge(e, d_f, f, tol, best);
-        if (s >= 0.0 && (!hit || s < best)) best = s, hit = true;
-      }
-    });
+    const double len = norm(e.q - e.p);
+    const int pieces = reach < 1e300 && reach > 2.0 * len ? (reach >= 8.0 * len ? 8 : 2) : 1;
+    for (int k = 0; k < pieces && best > 0.0; ++k) {
+      const double s0 = reach * k / pieces, s1 = k + 1 == pieces ? reach : reach * (k + 1) / pieces;
+      if (s0 > best) break;
+      Box3<double> swept{e.p + s0 * d_f, e.p + s0 * d_f};
+      growBox(swept, e.q + s0 * d_f);
+      growBox(swept, e.p + s1 * d_f);
+      growBox(swept, e.q + s1 * d_f);
+      Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+        for (uint32_t j = 0; j < count; ++j) {
+          const EdgeSeg<double>& f = fixed.edges[prims[j]];
+          if (!edgeCanLead(f, -d_f, -d_f)) continue;
+          const double s = translateEdgeEdge(e, d_f, f, tol, best);
+          if (s >= 0.0 && (!hit || s < best)) best = s, hit = true;
+        }
+      });
+      if (hit && best <= s1) break;
+    }
   }
   return {best, hit};
 }
