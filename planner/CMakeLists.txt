@@ -8,6 +8,7 @@ add_library(settle_core
   src/backend_common.cpp
   src/shapes.cpp
   src/stability.cpp
+  src/static_equilibrium.cpp
   src/initial_poses.cpp
   src/placement_planner.cpp
   src/placement_ranking.cpp

@@ -43,6 +43,7 @@ void checkParams(const PlacementParams& p) {
   if (!(p.friction >= 0)) throw Error("friction must be >= 0");
   if (!(p.tipping_angle >= 0 && p.tipping_angle < 60)) throw Error("tipping angle must be in [0, 60) degrees");
   if (!(p.support >= 0 && p.support < 0.1)) throw Error("support tolerance must be in [0, 0.1)");
+  if (!(p.edge_radius >= 0) || !std::isfinite(p.edge_radius)) throw Error("edge radius must be >= 0");
 }
 
 }  // namespace
@@ -60,6 +61,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
   sp.friction = params.friction;
   sp.plane_tolerance = std::max(10 * backend.tolerance(), 2e-3 * object_size);
   sp.tipping_angle = params.tipping_angle * M_PI / 180.0;
+  sp.edge_radius = params.edge_radius;
   const double support_tolerance = std::max(backend.tolerance(), params.support * object_size);
   // Support on a sharp edge of the area (a rim, a counter's edge, a wire) does not count toward steadiness: within
   // half a percent of the object's size of such an edge, a support point is on it.
@@ -191,9 +193,12 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
       TraceNode& n = nodes[first + ci[k]];
       n.contacts = std::move(contacts[k]);
       n.stability = analyseStability(n.contacts, n.pose * com_local, g, sp);
-      n.quality = n.stability->stable
-                      ? placementQuality(*n.stability, levelMargin(*n.stability, n.contacts, levelOf(n.contacts), sp))
-                      : 0.0;
+      if (!n.stability->stable) return;
+      const std::vector<bool> level = levelOf(n.contacts);
+      requireRoundedEdges(*n.stability, n.contacts, level, sp);
+      if (params.balance) requireBalance(*n.stability, n.contacts, sp);
+      n.quality = n.stability->stable ? placementQuality(*n.stability, levelMargin(*n.stability, n.contacts, level, sp))
+                                      : 0.0;
     });
     std::vector<Step> next;
     for (size_t i = 0; i < steps.size(); ++i) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "settle/static_equilibrium.h"
+
 namespace settle {
 namespace {
 
@@ -277,6 +279,73 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
   s.reason = hull.size() < 3 ? "the support contacts span no area"
                              : "the centre of mass projects outside the support (or too near its edge)";
   return s;
+}
+
+namespace {
+
+// Whether a hull corner (plane coordinates) lies at a contact on a sharp feature of the area.
+bool onSharpFeature(const Vec2& corner, const std::vector<Vec2>& flat, const std::vector<bool>& level) {
+  for (size_t i = 0; i < flat.size(); ++i)
+    if (!level[i] && (flat[i] - corner).norm() < 1e-6) return true;
+  return false;
+}
+
+void failAcross(Stability& s, const Vec3& direction, const char* reason) {
+  s.stable = false;
+  if (s.leaning) s.gravity = -s.plane_normal.normalized();  // a leaning pose kept the wall's direction there
+  s.leaning = false;
+  s.failure_direction = direction;
+  s.reason = reason;
+}
+
+}  // namespace
+
+void requireRoundedEdges(Stability& s, const Contacts& contacts, const std::vector<bool>& level,
+                         const StabilityParams& params) {
+  if (!s.stable || params.edge_radius <= 0 || s.hull.size() < 3 || level.size() != contacts.size()) return;
+  const Vec3 n = s.plane_normal.normalized();
+  Vec3 u, v;
+  planeBasis(n, u, v);
+  auto flatten = [&](const Vec3& p) { return Vec2((p - s.plane_point).dot(u), (p - s.plane_point).dot(v)); };
+  std::vector<Vec2> flat, hull;
+  for (const Contact& c : contacts) flat.push_back(flatten(c.point));
+  for (const Vec3& h : s.hull) hull.push_back(flatten(h));
+  double turn = 0;  // the hull's sense in this basis (a leaning pose's was made in another)
+  for (size_t i = 0; i < hull.size(); ++i) turn += cross2(Vec2::Zero(), hull[i], hull[(i + 1) % hull.size()]);
+  const Vec2 p = flatten(s.com_projection);
+  const double needed = std::tan(params.tipping_angle) * std::abs((s.com - s.plane_point).dot(n));
+  double worst = 0;
+  Vec2 out = Vec2::Zero();
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    if ((b - a).norm() < 1e-12 || !(onSharpFeature(a, flat, level) || onSharpFeature(b, flat, level))) continue;
+    const double inside = (turn > 0 ? 1 : -1) * cross2(a, b, p) / (b - a).norm();
+    const double short_by = needed + params.edge_radius - inside;
+    if (short_by <= worst) continue;
+    worst = short_by;
+    const Vec2 e = (b - a).normalized();
+    out = turn > 0 ? Vec2(e.y(), -e.x()) : Vec2(-e.y(), e.x());
+  }
+  if (worst > 0)
+    failAcross(s, (out.x() * u + out.y() * v).normalized(),
+               "the centre of mass projects too near a support edge on a wire or sharp edge of the area");
+}
+
+void requireBalance(Stability& s, const Contacts& contacts, const StabilityParams& params) {
+  if (!s.stable) return;
+  const Vec3 g = s.leaning ? Vec3(-s.plane_normal.normalized()) : Vec3(s.gravity.normalized());
+  double scale = 1e-6;  // the torque arm: the contacts' reach from the centre of mass
+  for (const Contact& c : contacts) scale = std::max(scale, (c.point - s.com).norm());
+  EquilibriumParams ep;
+  ep.friction = params.friction;
+  Vec3 weakest;
+  const bool held = params.tipping_angle > 0
+                        ? balanceMargin(contacts, s.com, g, scale, params.tipping_angle, ep, &weakest) >=
+                              params.tipping_angle
+                        : balances(contacts, s.com, g, scale, ep);
+  if (held) return;
+  failAcross(s, weakest.norm() > 0.5 ? weakest : g,
+             "no contact forces inside the friction cones balance the weight, tilted by the tipping angle");
 }
 
 double tippingMargin(const Stability& s) {

@@ -3,7 +3,9 @@
 // validate). Prints the table the issue asks for; the share that holds must reach the issue's 90% on the counter top
 // and in the bus bin (94% each when the floors were raised: steadiness in the quality and the failure direction
 // across the nearest hull edge, see README "settle place"). The dish rack (wire only: no support on a face of the area
-// there, so steadiness cannot help) went from about 25% to 42% (25 of 59) with the failure direction alone.
+// there, so steadiness cannot help) went from about 25% to 42% (25 of 59) with the failure direction alone, and to 52%
+// (25 of 48) with support on wires tipping about their crest (edge_radius): boxes balanced on one 4 mm post end or
+// wire are no longer rated stable. Most failures left are cans (MasterChefCan 2 of 10) rolling off inclined wires.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,12 +46,15 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   std::sort(objects.begin(), objects.end());
   ASSERT_EQ(objects.size(), 8u);
   // For looking into failures (the share is then not checked): SETTLE_INTEGRATION_OBJECTS=Banana,PowerDrill plans only
-  // these, SETTLE_INTEGRATION_TOP=N keeps N placements, SETTLE_INTEGRATION_TIPPING=DEG sets the tipping angle;
+  // these, SETTLE_INTEGRATION_TOP=N keeps N placements, SETTLE_INTEGRATION_TIPPING=DEG sets the tipping angle,
+  // SETTLE_INTEGRATION_EDGE_MM=MM the edge radius and SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check;
   // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way.
   const char* only = std::getenv("SETTLE_INTEGRATION_OBJECTS");
   const char* top = std::getenv("SETTLE_INTEGRATION_TOP");
   const char* tip = std::getenv("SETTLE_INTEGRATION_TIPPING");
-  const bool exploring = only || top || tip;
+  const char* edge = std::getenv("SETTLE_INTEGRATION_EDGE_MM");
+  const char* balance = std::getenv("SETTLE_INTEGRATION_BALANCE");
+  const bool exploring = only || top || tip || edge || balance;
   const bool verbose = std::getenv("SETTLE_INTEGRATION_VERBOSE") != nullptr;
   if (only) {
     const std::string list = std::string(",") + only + ",";
@@ -59,6 +64,8 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   PlacementParams p;
   if (top) p.top = std::max(1, std::atoi(top));
   if (tip) p.tipping_angle = std::atof(tip);
+  if (edge) p.edge_radius = std::atof(edge) / 1000;
+  if (balance) p.balance = std::atoi(balance) != 0;
   p.orientations = 6;
   p.com = CentreOfMass::VolumeCentroid;  // what Bullet's rigid body has
   int checked = 0, held = 0;
@@ -113,7 +120,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
 
 // The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
 #ifdef SETTLE_INTEGRATION_RACK
-INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration, ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.40}),
+INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration, ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.50}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,

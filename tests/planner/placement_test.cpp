@@ -107,6 +107,60 @@ TEST(Stability, TippingMarginIsTheLeastAngleOverAHullEdge) {
   EXPECT_GT(placementQuality(s, tippingMargin(s)), placementQuality(s, three));
 }
 
+// A box face down on rods along y (contacts at y = -0.05 and 0.05 on each), its centre of mass at (x, 0, h).
+Contacts boxOnRods(std::initializer_list<double> xs) {
+  Contacts c;
+  for (double x : xs)
+    for (double y : {-0.05, 0.05}) c.push_back({{x, y, 0}, {0, 0, 1}, ContactKind::FaceVertex});
+  return c;
+}
+
+TEST(Stability, SupportOnAWireTipsAboutItsCrest) {
+  // A box on the 4 mm wide flat end of a post (the mesh's facets; the wire is round): the heuristic's margin,
+  // atan(2 / 30) = 3.8 degrees, passes 3 degrees; with the crest 1 mm inside each wire edge it does not.
+  StabilityParams p;
+  p.tipping_angle = 3 * M_PI / 180;
+  p.edge_radius = 0.001;
+  const Contacts post = boxOnRods({-0.002, 0.002});
+  Stability s = analyseStability(post, {0, 0, 0.03}, {0, 0, -1}, p);
+  ASSERT_TRUE(s.stable);
+  Stability on_face = s;
+  requireRoundedEdges(on_face, post, std::vector<bool>(post.size(), true), p);
+  EXPECT_TRUE(on_face.stable);  // the same support on a face of the area holds
+  requireRoundedEdges(s, post, std::vector<bool>(post.size(), false), p);
+  EXPECT_FALSE(s.stable);
+  EXPECT_NEAR(std::abs(s.failure_direction.x()), 1.0, 1e-9);  // across the wire
+  // On two rods 8 cm apart it holds with the centre of mass between them, not 1 mm inside one.
+  const Contacts rods = boxOnRods({-0.04, 0.04});
+  const std::vector<bool> wire(rods.size(), false);
+  Stability between = analyseStability(rods, {0, 0, 0.03}, {0, 0, -1}, p);
+  requireRoundedEdges(between, rods, wire, p);
+  EXPECT_TRUE(between.stable);
+  Stability edge = analyseStability(rods, {0.0375, 0, 0.03}, {0, 0, -1}, p);
+  ASSERT_TRUE(edge.stable);  // 2.5 mm inside: 4.8 degrees
+  requireRoundedEdges(edge, rods, wire, p);
+  EXPECT_FALSE(edge.stable);
+  EXPECT_NEAR(edge.failure_direction.x(), 1.0, 1e-9);
+}
+
+TEST(Stability, BalanceAsksForForcesInsideTheFrictionCones) {
+  StabilityParams p;
+  p.tipping_angle = 3 * M_PI / 180;
+  // Two rods, flat-bottomed box between them: balanced, also tilted 3 degrees.
+  const Contacts rods = boxOnRods({-0.04, 0.04});
+  Stability s = analyseStability(rods, {0, 0, 0.03}, {0, 0, -1}, p);
+  requireBalance(s, rods, p);
+  EXPECT_TRUE(s.stable);
+  // The same points on the steep flanks of the rods (normals 60 degrees from the vertical, all one way): the hull
+  // holds the centre of mass, but friction 0.5 cannot carry the weight there.
+  Contacts flanks = rods;
+  for (Contact& c : flanks) c.normal = Vec3(std::sin(M_PI / 3), 0, std::cos(M_PI / 3));
+  Stability steep = analyseStability(flanks, {0, 0, 0.03}, {0, 0, -1}, p);
+  ASSERT_TRUE(steep.stable);
+  requireBalance(steep, flanks, p);
+  EXPECT_FALSE(steep.stable);
+}
+
 TEST(Stability, AreaFacesTellFacesFromEdgesAndCorners) {
   const Mesh block = makeBox({-0.1, -0.1, -0.05}, {0.1, 0.1, 0});
   const AreaFaces faces(block, 0.002);

@@ -23,6 +23,10 @@ struct PlacementParams {
   double support = 0.0005;      // contacts for the stability analysis: surfaces this share of the object's size apart
                                 // (a scan's or a simplified mesh's flat base touches at a few vertices and hovers
                                 // a fraction of a millimetre above the rest)
+  double edge_radius = 0.001;   // metres: support on a wire or sharp edge of the area tips about a crest this far
+                                // inside (Bullet's two collision margins round every edge by 1 mm; a 4 mm wire by 2)
+  bool balance = false;         // also ask for static equilibrium with friction under the tipping angle's tilts
+                                // (off: merged contacts on a wire's facet edges carry averaged, tilted normals)
   int top = 10;                 // placements kept in the result
 };
 

@@ -21,11 +21,25 @@ struct StabilityParams {
   double friction = 0.5;        // Coulomb coefficient: planes steeper than atan(friction) do not hold
   double plane_tolerance = 1e-3;  // contacts within this of a plane lie on it (metres)
   double tipping_angle = 0;       // radians: the object must tilt at least this much before it tips over its support
+  double edge_radius = 0;         // metres: support on a sharp feature of the area tips about a crest this far inside
 };
 
 /// contacts and com in world coordinates; gravity unit.
 Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3& gravity,
                            const StabilityParams& params);
+
+/// Support on a sharp feature of the area (level[i] false: a wire, a post's end, a rim; see AreaFaces) is round, in
+/// the world and in Bullet (collision margins round every edge): the mesh's facets make a 4 mm wire look like a 4 mm
+/// wide table. A stable pose's centre of mass must project at least params.edge_radius further inside every hull
+/// edge that ends at such a contact; else the pose becomes unstable, failing across that edge.
+void requireRoundedEdges(Stability& s, const Contacts& contacts, const std::vector<bool>& level,
+                         const StabilityParams& params);
+
+/// Static equilibrium with friction (static_equilibrium.h, mu = params.friction): forces inside the contacts'
+/// friction cones must balance the weight with gravity tilted by params.tipping_angle in every direction; else the
+/// stable pose becomes unstable, failing toward the tilt it cannot take (a contact on a rod's steep flank carries
+/// only what its cone allows, and a pose balanced on one rod takes no tilt across it).
+void requireBalance(Stability& s, const Contacts& contacts, const StabilityParams& params);
 
 /// The rating, each quotient in [0, 1], higher is better; the paper's two and a third for how far it must tip:
 ///   compactness = sqrt(A) / (sqrt(A) + h)   (h: height of the centre of mass over the support plane, A: hull area)
