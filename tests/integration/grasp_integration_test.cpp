@@ -6,7 +6,9 @@
 // above what it reached: 89% with the project's hand and 82% with the SDH when this test was written, 96% with the
 // project's hand (67 of 70) once weak grasps were rejected (the target is 90%). The SDH measured 70% (46 of 66) on
 // 2026-12-15, session 4, and its floor follows: the 82% could not be reproduced (the PowerDrill's top ten, the same
-// grasps with and without the weight rejection, held 10 then and 5 now), an open question of issue 5.
+// grasps with and without the weight rejection, held 10 then and 5 now): Bullet's GImpact object shape misses link
+// contacts (it sees 2-3 of the 5-6 links the planner reports touching on the failing grasps; with
+// ObjectShape::Tetrahedra the same ten hold), so the share measures the validator as much as the planner (issue 5).
 #include <gtest/gtest.h>
 
 #include <algorithm>
