@@ -145,6 +145,32 @@ std::vector<Wrench> primitiveWrenches(std::span<const GraspContact> contacts, co
   return wrenches;
 }
 
+std::optional<Wrench> separatingDirection(std::span<const Wrench> wrenches, int iterations) {
+  if (wrenches.empty()) return std::nullopt;
+  Wrench x = Wrench::Zero();
+  for (const Wrench& w : wrenches) x += w;
+  x /= double(wrenches.size());
+  double scale2 = 0;
+  for (const Wrench& w : wrenches) scale2 = std::max(scale2, w.squaredNorm());
+  for (int k = 0; k < iterations; ++k) {
+    // the wrench farthest against x: the support point of the hull in direction -x
+    size_t s = 0;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < wrenches.size(); ++i) {
+      const double v = wrenches[i].dot(x);
+      if (v < lowest) lowest = v, s = i;
+    }
+    if (lowest > 0) return x;
+    // the point of the segment from x to that wrench nearest the origin; x stays in the hull and its norm falls
+    const Wrench d = wrenches[s] - x;
+    const double dd = d.squaredNorm();
+    if (!(dd > 0)) return std::nullopt;
+    x += std::clamp(-x.dot(d) / dd, 0.0, 1.0) * d;
+    if (x.squaredNorm() <= 1e-18 * scale2) return std::nullopt;  // at the origin: it is in the hull
+  }
+  return std::nullopt;
+}
+
 GraspQuality wrenchSpaceQuality(std::span<const Wrench> wrenches, const GraspQualityParams& params) {
   GraspQuality q;
   if (!std::isfinite(params.volume_weight)) throw Error("grasp quality: the volume weight is not finite");
@@ -153,6 +179,7 @@ GraspQuality wrenchSpaceQuality(std::span<const Wrench> wrenches, const GraspQua
   }
   // A 6D hull with an interior needs at least 7 affinely independent points.
   if (wrenches.size() < kDim + 1) return q;
+  if (separatingDirection(wrenches)) return q;  // the origin is outside: not force closure
 
   const Eigen::Index n = static_cast<Eigen::Index>(wrenches.size());
   Eigen::Matrix<double, kDim, Eigen::Dynamic> m(kDim, n);

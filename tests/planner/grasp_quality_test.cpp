@@ -1,8 +1,10 @@
 // Grasp quality: epsilon and volume against hand-derived values, brute-force facet enumeration and sampling.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -177,6 +179,53 @@ TEST(WrenchSpaceQuality, OriginOutsideOrOnBoundary) {
   // Too few points for a 6D interior.
   q = wrenchSpaceQuality(std::vector<Wrench>(simplex.begin(), simplex.begin() + 6));
   EXPECT_FALSE(q.force_closure);
+}
+
+// Random grasps of 2 to 5 contacts on a sphere: every direction separatingDirection() returns has every wrench on its
+// positive side (so the origin is outside the hull), and it finds one for nearly every set that is not force closure,
+// which is what spares qhull.
+TEST(SeparatingDirection, IsACertificateAndCatchesMostSetsThatAreNotForceClosure) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  int not_closure = 0, certified = 0, closure = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<Vec3> dirs;
+    const int contacts = 2 + trial % 4;
+    for (int i = 0; i < contacts; ++i) dirs.emplace_back(normal(rng), normal(rng), normal(rng));
+    GraspQualityParams p;
+    p.friction = 0.1 + 0.1 * (trial % 5);
+    const std::vector<Wrench> w = primitiveWrenches(onSphere(dirs), Vec3::Zero(), 1, p);
+    const std::optional<Wrench> u = separatingDirection(w);
+    if (u) {
+      ++certified;
+      for (const Wrench& x : w) ASSERT_GT(u->dot(x), 0) << "trial " << trial;
+    }
+    const GraspQuality q = wrenchSpaceQuality(w, p);
+    if (q.force_closure) {
+      ++closure;
+      EXPECT_FALSE(u) << "trial " << trial;
+    } else {
+      ++not_closure;
+    }
+  }
+  EXPECT_GT(closure, 40);  // both kinds are well represented
+  EXPECT_GT(not_closure, 100);
+  EXPECT_GE(certified, 0.9 * not_closure) << certified << " of " << not_closure;
+  std::printf("certified %d of %d sets that are not force closure\n", certified, not_closure);
+}
+
+TEST(SeparatingDirection, NoneForTheOriginInsideOrOnTheHull) {
+  std::vector<Wrench> cross;
+  for (int i = 0; i < 6; ++i) cross.push_back(Wrench::Unit(i)), cross.push_back(-Wrench::Unit(i));
+  EXPECT_FALSE(separatingDirection(cross));
+  std::vector<Wrench> simplex = {Wrench::Zero()};  // the origin a vertex
+  for (int i = 0; i < 6; ++i) simplex.push_back(Wrench::Unit(i));
+  EXPECT_FALSE(separatingDirection(simplex));
+  for (Wrench& x : simplex) x += Wrench::Constant(0.5);
+  const std::optional<Wrench> u = separatingDirection(simplex);
+  ASSERT_TRUE(u);
+  for (const Wrench& x : simplex) EXPECT_GT(u->dot(x), 0);
+  EXPECT_FALSE(separatingDirection(std::vector<Wrench>{}));
 }
 
 // Frictionless cube [-1, 1]^3 (radius sqrt(3)) with two contacts per face, offset by +-d from the face centre:

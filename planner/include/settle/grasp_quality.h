@@ -23,6 +23,7 @@
 // or two antipodal contacts) are not force closure: every measure is 0. qhull's messages never reach stderr.
 // Calls are independent (each runs its own reentrant qhull) and may run concurrently. The cost grows quickly with
 // the number of wrenches (a 6D hull): with 8 cone edges, roughly 10 ms for 4 contacts and 0.5 s for 20 contacts.
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -77,7 +78,15 @@ std::vector<Wrench> primitiveWrenches(std::span<const GraspContact> contacts, co
                                       const GraspQualityParams& params = {});
 
 /// epsilon, volume, force closure and score of the convex hull of any set of wrenches (params: volume_weight only).
-/// Throws settle::Error on non-finite wrenches or volume_weight.
+/// Throws settle::Error on non-finite wrenches or volume_weight. Sets that separatingDirection() finds one for are
+/// answered without qhull (most grasps that are not force closure: a few microseconds instead of milliseconds).
 GraspQuality wrenchSpaceQuality(std::span<const Wrench> wrenches, const GraspQualityParams& params = {});
+
+/// A direction u with u . w > 0 for every wrench w, where one is found: a hyperplane through the origin with all the
+/// wrenches on one side, the certificate that the origin lies outside their hull (not force closure). Gilbert's
+/// minimum-norm-point iteration from the wrenches' mean, at most `iterations` steps; it is slow where the origin is
+/// near the hull (on random grasps of 2 to 5 contacts, 100 steps certify 87% of those that are not force closure,
+/// 1000 steps 92%). nullopt where it finds none: the origin inside the hull, on it, or the steps ran out.
+std::optional<Wrench> separatingDirection(std::span<const Wrench> wrenches, int iterations = 1000);
 
 }  // namespace settle
