@@ -45,7 +45,7 @@ struct ValidateOptions {
   double margin = physics::ShakeParams{}.margin;
   double squeeze = physics::ShakeParams{}.squeeze;
   double grip = physics::ShakeParams{}.grip;
-  std::string shape;  // placements: tetrahedra, grasps: gimpact
+  std::string shape = "tetrahedra";
 };
 
 void checkCommon(const ValidateOptions& o) {
@@ -152,7 +152,7 @@ void runValidateGrasps(ValidateOptions o) {
   params.margin = o.margin;
   params.squeeze = o.squeeze;
   params.grip = o.grip;
-  params.shape = o.shape == "tetrahedra" ? physics::ObjectShape::Tetrahedra : physics::ObjectShape::GImpact;
+  params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
   physics::GraspShake shake(object, collision, gripper, params);
   std::printf("validating %zu of %zu grasps in Bullet: the hand still at the planned joints, the object (1 kg) pulled "
               "by gravity along +x -x +y -y +z -z in turn, %g s each at %g Hz, friction %g, grip %g N; held = "
@@ -235,8 +235,8 @@ void addValidateCommand(CLI::App& root) {
       ->check(CLI::Range(0.0, 0.005))
       ->capture_default_str();
   cmd->add_option("--shape", o->shape,
-                  "the object's collision shape: tetrahedra (one per triangle; the default for placements) or gimpact "
-                  "(its triangles; the default for grasps)")
+                  "the object's collision shape: tetrahedra (one per triangle, inside the surface; the default) or "
+                  "gimpact (its triangles, which miss contacts)")
       ->check(CLI::IsMember({"tetrahedra", "gimpact"}));
   cmd->callback([o, friction] {
     o->friction_given = friction->count() > 0;

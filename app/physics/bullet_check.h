@@ -1,9 +1,9 @@
 #pragma once
 // An independent physics check of planned poses with Bullet: the area is a static triangle mesh
 // (btBvhTriangleMeshShape), the object a dynamic rigid body of 1 kg whose inertia comes from its mesh. The object's
-// collision shape is not its convex hull (a cup would rest on its rim as if solid): by default it is Bullet's own
-// decomposition of the surface into tetrahedra (one per triangle, its apex sunk `depth` into the solid,
-// btCreateCompoundFromGimpactShape), which keeps the cavities; GImpact's triangle-against-triangle shape is the
+// collision shape is not its convex hull (a cup would rest on its rim as if solid): by default it is a
+// decomposition of the surface into tetrahedra that stay inside it (one per triangle, its apex sunk up to `depth`
+// into the solid, tetrahedronApexes()), which keeps the cavities; GImpact's triangle-against-triangle shape is the
 // other choice. Poses map the object's mesh frame into the area's (world) frame; metres, seconds, Z up by convention
 // only (gravity is given).
 #include <memory>
@@ -21,7 +21,7 @@ struct BulletParams {
   double restitution = 0.0;   // no bouncing: resting poses are what is checked
   double margin = 0.0005;     // collision margin of each shape, metres; released 2 margins up (where Bullet's
                               // surfaces touch), so "moved" includes that 1 mm
-  double depth = 0.004;       // tetrahedra: how far each sinks into the solid (clipped at the opposite surface)
+  double depth = 0.004;       // tetrahedra: how far each sinks into the solid (at most half way to the other side)
   double hz = 240;            // fixed steps a second
   double gravity = 9.81;      // m/s^2 along the given direction
   ObjectShape shape = ObjectShape::Tetrahedra;

@@ -63,17 +63,18 @@ struct ShakeParams {
   double margin = 0.00015;  // collision margin of each shape, metres (see "Contacts and squeeze" above)
   double squeeze = 0.0002;  // overlap of object and links at the planned pose, metres; below 2 x margin
   double grip = 100;        // N: the squeeze's total normal force at the planned pose (see "Grip" above)
-  double depth = 0.004;     // tetrahedra: how far each sinks into the solid (clipped at the opposite surface)
+  double depth = 0.004;     // tetrahedra: how far each sinks into the solid (at most half way to the other side)
   double hz = 240;          // fixed steps a second
   double gravity = 9.81;    // m/s^2
   double seconds = 1.0;     // per direction
   double eject_window = 0.05;  // seconds after release in which a fast object counts as ejected
   double eject_speed = 0.25;   // m/s above free fall
   int solver_iterations = 20;
-  // the object's collision shape: its own triangles (GImpact), where the grasp's contacts are; Bullet's tetrahedra
-  // (one per triangle, sunk `depth` into the solid) stick out of the surface at concave creases, by up to a few mm
-  // on scanned meshes, and would report grasps that touch there as penetrating
-  ObjectShape shape = ObjectShape::GImpact;
+  // the object's collision shape: tetrahedra that stay inside its surface (tetrahedronApexes()). GImpact's
+  // triangles miss link contacts: on the SDH's top ten PowerDrill grasps it saw 2-7 of the 5-9 links the planner
+  // reports touching, and 5 of the 10 held against 10 with tetrahedra; Bullet's own tetrahedra stuck out of the
+  // GelatinBox and the Scissors by 0.8-2 mm and made three grasps look penetrating
+  ObjectShape shape = ObjectShape::Tetrahedra;
 };
 
 inline constexpr double kShakeHoldDistance = 0.01;  // 1 cm

@@ -4,7 +4,8 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
-#include <BulletCollision/Gimpact/btCompoundFromGimpact.h>
+#include <BulletCollision/CollisionShapes/btTetrahedronShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
 #include <BulletCollision/Gimpact/btGImpactShape.h>
 
@@ -25,7 +26,58 @@ bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a,
   return true;
 }
 
+// The nearest crossing of a segment with the mesh's triangles but one (the segment starts on it).
+struct NearestCrossing : btTriangleRaycastCallback {
+  int skip;
+  NearestCrossing(const btVector3& from, const btVector3& to, int triangle)
+      : btTriangleRaycastCallback(from, to), skip(triangle) {}
+  btScalar reportHit(const btVector3&, btScalar fraction, int, int triangle) override {
+    return triangle == skip ? m_hitFraction : std::min(fraction, m_hitFraction);
+  }
+};
+
+double crossing(btBvhTriangleMeshShape& bvh, const btVector3& from, const btVector3& to, int skip_triangle) {
+  NearestCrossing cb(from, to, skip_triangle);
+  bvh.performRaycast(&cb, from, to);
+  return double(cb.m_hitFraction);
+}
+
 }  // namespace
+
+std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth) {
+  btBvhTriangleMeshShape bvh(mesh.array.get(), true, true);
+  const auto vertex = [&](int i) {
+    return btVector3(mesh.vertices[size_t(3 * i)], mesh.vertices[size_t(3 * i + 1)], mesh.vertices[size_t(3 * i + 2)]);
+  };
+  const int triangles = int(mesh.indices.size() / 3);
+  std::vector<btVector3> apexes(static_cast<size_t>(triangles));
+  for (int t = 0; t < triangles; ++t) {
+    const int* idx = &mesh.indices[size_t(3 * t)];
+    const btVector3 a = vertex(idx[0]), b = vertex(idx[1]), c = vertex(idx[2]);
+    const btVector3 centroid = (a + b + c) / 3;
+    btVector3 normal = (b - a).cross(c - a);
+    if (!(normal.length2() > 0)) {
+      apexes[size_t(t)] = centroid;  // a flat piece: Bullet's margin still gives it a surface
+      continue;
+    }
+    normal.normalize();
+    // half way to the opposite surface where that is nearer than 2 x depth, so that a thin wall keeps some solid
+    // on both sides of the apex
+    double h = depth * std::min(1.0, crossing(bvh, centroid, centroid - normal * btScalar(2 * depth), t));
+    // the edges start just inside the corners, on this triangle, so that they touch no neighbour where they begin
+    btVector3 corners[3];
+    for (int k = 0; k < 3; ++k) corners[k] = vertex(idx[k]).lerp(centroid, btScalar(0.05));
+    for (int halving = 0; halving < 10; ++halving) {
+      const btVector3 apex = centroid - normal * btScalar(h);
+      bool inside = true;
+      for (int k = 0; k < 3 && inside; ++k) inside = crossing(bvh, corners[k], apex, t) >= 1;
+      if (inside) break;
+      h *= 0.5;
+    }
+    apexes[size_t(t)] = centroid - normal * btScalar(h);
+  }
+  return apexes;
+}
 
 MeshArrays::MeshArrays(const Mesh& mesh, const Pose& to_local) {
   for (const Vec3& v : mesh.vertices) {
@@ -208,19 +260,28 @@ ObjectShapes::ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, Ob
   inertia_diagonal_ = eig.eigenvalues().cwiseMax(1e-12);
 
   arrays_ = std::make_unique<MeshArrays>(collision_mesh, principal_.inverse());
-  gimpact_ = std::make_unique<btGImpactMeshShape>(arrays_->array.get());
-  gimpact_->setMargin(btScalar(margin));
-  gimpact_->updateBound();
-  if (kind == ObjectShape::Tetrahedra) {
-    tetrahedra_.reset(btCreateCompoundFromGimpactShape(gimpact_.get(), btScalar(depth)));
-    for (int i = 0; i < tetrahedra_->getNumChildShapes(); ++i)
-      tetrahedra_->getChildShape(i)->setMargin(btScalar(margin));
-    tetrahedra_->setMargin(btScalar(margin));
-    tetrahedra_->recalculateLocalAabb();
+  if (kind == ObjectShape::GImpact) {
+    gimpact_ = std::make_unique<btGImpactMeshShape>(arrays_->array.get());
+    gimpact_->setMargin(btScalar(margin));
+    gimpact_->updateBound();
+    return;
   }
+  const std::vector<btVector3> apexes = tetrahedronApexes(*arrays_, depth);
+  tetrahedra_ = std::make_unique<btCompoundShape>(true, int(apexes.size()));
+  const auto vertex = [&](int i) {
+    const std::vector<btScalar>& v = arrays_->vertices;
+    return btVector3(v[size_t(3 * i)], v[size_t(3 * i + 1)], v[size_t(3 * i + 2)]);
+  };
+  for (size_t t = 0; t < apexes.size(); ++t) {
+    const int* idx = &arrays_->indices[3 * t];
+    pieces_.push_back(std::make_unique<btBU_Simplex1to4>(vertex(idx[0]), vertex(idx[1]), vertex(idx[2]), apexes[t]));
+    pieces_.back()->setMargin(btScalar(margin));
+    tetrahedra_->addChildShape(btTransform::getIdentity(), pieces_.back().get());
+  }
+  tetrahedra_->setMargin(btScalar(margin));
+  tetrahedra_->recalculateLocalAabb();
 }
 
-// the compound (btCompoundFromGimpactShape) deletes the tetrahedra it made
 ObjectShapes::~ObjectShapes() = default;
 
 btCollisionShape* ObjectShapes::shape() const {

@@ -13,6 +13,7 @@
 #include "settle/mesh.h"
 #include "settle/types.h"
 
+class btBU_Simplex1to4;
 class btBvhTriangleMeshShape;
 class btCollisionDispatcher;
 class btCollisionObject;
@@ -59,6 +60,14 @@ struct MeshArrays {
   ~MeshArrays();
 };
 
+/// The apex of each triangle's tetrahedron in a decomposition of a closed surface into tetrahedra, below the
+/// triangle's centroid: `depth` deep, or half way to the opposite surface where that is nearer, then halved until
+/// the edges from (just inside) the triangle's corners to the apex cross no other triangle. Bullet's own decomposition
+/// (btCreateCompoundFromGimpactShape) sinks each apex to the opposite surface, and its tetrahedra then stick out of
+/// the surface by up to 2 mm beside creases and thin parts of a scanned mesh (which the shake test reads as a link
+/// penetrating the object).
+std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth);
+
 /// Whether a closed mesh is convex: every vertex on the inner side of every face's plane, within `tolerance`.
 bool isConvex(const Mesh& mesh, double tolerance);
 
@@ -93,9 +102,9 @@ void registerGImpact(btCollisionDispatcher& dispatcher);
 
 /// The dynamic object's shape. Mass properties come from `mass_mesh` (the full mesh); the collision shape from
 /// `collision_mesh` (the same or a simplified one, in the same frame). The collision shape is not the convex hull (a
-/// cup would rest on its rim as if solid): by default Bullet's own decomposition of the surface into tetrahedra
-/// (one per triangle, its apex sunk `depth` into the solid, btCreateCompoundFromGimpactShape), which keeps the
-/// cavities; GImpact's triangle-against-triangle shape is the other choice.
+/// cup would rest on its rim as if solid): by default a decomposition of the surface into tetrahedra that stay
+/// inside it (one per triangle, tetrahedronApexes()), which keeps the cavities; GImpact's triangle-against-triangle
+/// shape is the other choice.
 class ObjectShapes {
  public:
   ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, ObjectShape kind, double margin, double depth);
@@ -116,6 +125,7 @@ class ObjectShapes {
   Vec3 inertia_diagonal_ = Vec3::Ones();
   std::unique_ptr<MeshArrays> arrays_;
   std::unique_ptr<btGImpactMeshShape> gimpact_;
+  std::vector<std::unique_ptr<btBU_Simplex1to4>> pieces_;  // the compound points to them
   std::unique_ptr<btCompoundShape> tetrahedra_;
 };
 

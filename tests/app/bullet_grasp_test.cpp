@@ -71,9 +71,9 @@ std::string describe(const ShakeResult& r) {
 }
 
 TEST(GraspShake, EnvelopedCubeHoldsInAllSixDirections) {
-  ShakeParams tetrahedra;
-  tetrahedra.shape = ObjectShape::Tetrahedra;
-  for (const ShakeParams& p : {ShakeParams{}, tetrahedra}) {
+  ShakeParams gimpact;
+  gimpact.shape = ObjectShape::GImpact;
+  for (const ShakeParams& p : {ShakeParams{}, gimpact}) {
     const ShakeResult r = shakePincer(0, 0, 0, 0, p);
     EXPECT_TRUE(r.held) << describe(r);
     EXPECT_FALSE(r.ejected) << describe(r);

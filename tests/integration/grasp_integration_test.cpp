@@ -32,55 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Whether p lies inside the closed mesh: the parity of the crossings of a ray, taken along three skew directions and
-/// decided by majority, so a ray grazing an edge does not decide alone.
-bool inside(const Mesh& m, const Vec3& p) {
-  const Vec3 dirs[3] = {Vec3(0.5773, 0.5774, 0.5775).normalized(), Vec3(-0.31, 0.72, 0.62).normalized(),
-                        Vec3(0.83, -0.41, 0.38).normalized()};
-  int votes = 0;
-  for (const Vec3& d : dirs) {
-    int crossings = 0;
-    for (const auto& t : m.triangles) {  // Moller-Trumbore
-      const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-      const Vec3 e1 = b - a, e2 = c - a, h = d.cross(e2);
-      const double det = e1.dot(h);
-      if (std::abs(det) < 1e-18) continue;
-      const Vec3 s = p - a;
-      const double u = s.dot(h) / det;
-      if (u < 0 || u > 1) continue;
-      const Vec3 q = s.cross(e1);
-      const double v = d.dot(q) / det;
-      if (v < 0 || u + v > 1) continue;
-      crossings += e2.dot(q) / det > 0;
-    }
-    votes += crossings % 2;
-  }
-  return votes >= 2;
-}
-
-double distanceToSurface(const Mesh& m, const Vec3& p) {
-  double best = INFINITY;
-  for (const auto& t : m.triangles) {
-    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-    // closest point on the triangle (Ericson 5.1.5), written out again here to stay independent of the planner
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    Vec3 x;
-    const Vec3 bp = p - b, cp = p - c;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp), d5 = ab.dot(cp), d6 = ac.dot(cp);
-    const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
-    if (d1 <= 0 && d2 <= 0) x = a;
-    else if (d3 >= 0 && d4 <= d3) x = b;
-    else if (vc <= 0 && d1 >= 0 && d3 <= 0) x = a + (d1 / (d1 - d3)) * ab;
-    else if (d6 >= 0 && d5 <= d6) x = c;
-    else if (vb <= 0 && d2 >= 0 && d6 <= 0) x = a + (d2 / (d2 - d6)) * ac;
-    else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) x = b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-    else x = a + (vb / (va + vb + vc)) * ab + (vc / (va + vb + vc)) * ac;
-    best = std::min(best, (x - p).norm());
-  }
-  return best;
-}
-
 /// The deepest a vertex of a link lies inside the object, or a vertex of the object inside a link (0: none inside).
 double deepestInside(const Mesh& object, const Gripper& g, const std::vector<Pose>& poses) {
   double deepest = 0;
@@ -90,10 +41,10 @@ double deepestInside(const Mesh& object, const Gripper& g, const std::vector<Pos
     const Mesh posed = transformed(link, poses[l]);
     const Eigen::AlignedBox3d box = posed.bounds;
     for (const Vec3& v : posed.vertices)
-      if (object.bounds.contains(v) && inside(object, v)) deepest = std::max(deepest, distanceToSurface(object, v));
+      if (object.bounds.contains(v) && test::insideClosedMesh(object, v)) deepest = std::max(deepest, test::distanceToSurface(object, v));
     if (!link.stats.watertight) continue;  // an open link has no inside to test object vertices against
     for (const Vec3& v : object.vertices)
-      if (box.contains(v) && inside(posed, v)) deepest = std::max(deepest, distanceToSurface(posed, v));
+      if (box.contains(v) && test::insideClosedMesh(posed, v)) deepest = std::max(deepest, test::distanceToSurface(posed, v));
   }
   return deepest;
 }

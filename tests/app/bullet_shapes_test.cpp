@@ -1,0 +1,112 @@
+// The object's tetrahedra (tetrahedronApexes) stay inside its closed surface: on a box and on scanned YCB meshes
+// simplified as the planner simplifies them, checked by brute-force parity against the mesh; Bullet's own
+// decomposition (btCreateCompoundFromGimpactShape) fails the same check on the same meshes.
+#include "physics/bullet_shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <BulletCollision/CollisionShapes/btTetrahedronShape.h>
+#include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
+#include <BulletCollision/Gimpact/btCompoundFromGimpact.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "settle/io/mesh_io.h"
+#include "settle/simplify.h"
+#include "test_support.h"
+
+namespace settle::physics {
+namespace {
+
+using Tetrahedron = std::array<Vec3, 4>;  // the triangle's corners, then the apex
+
+Vec3 toEigen(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+std::vector<Tetrahedron> ours(const Mesh& mesh, double depth) {
+  const MeshArrays arrays(mesh, Pose::Identity());
+  const std::vector<btVector3> apexes = tetrahedronApexes(arrays, depth);
+  std::vector<Tetrahedron> out;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    out.push_back({mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]], toEigen(apexes[t])});
+  }
+  return out;
+}
+
+std::vector<Tetrahedron> bullets(const Mesh& mesh, double depth) {
+  const MeshArrays arrays(mesh, Pose::Identity());
+  btGImpactMeshShape gimpact(arrays.array.get());
+  gimpact.updateBound();
+  std::unique_ptr<btCompoundShape> compound(btCreateCompoundFromGimpactShape(&gimpact, btScalar(depth)));
+  std::vector<Tetrahedron> out;
+  for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+    const auto* tet = static_cast<const btBU_Simplex1to4*>(compound->getChildShape(i));
+    Tetrahedron t;
+    for (int k = 0; k < 4; ++k) {
+      btVector3 v;
+      tet->getVertex(k, v);
+      t[size_t(k)] = toEigen(v);
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+/// How many tetrahedra have a point outside the mesh farther than `tol` from its surface. The points: the apex,
+/// the middles of the edges to it, the centres of the side faces and the tetrahedron's centre.
+int stickingOut(const Mesh& mesh, const std::vector<Tetrahedron>& tetrahedra, double tol, double* worst) {
+  int count = 0;
+  for (const Tetrahedron& t : tetrahedra) {
+    std::vector<Vec3> points = {t[3], (t[0] + t[1] + t[2] + t[3]) / 4};
+    for (int k = 0; k < 3; ++k) {
+      points.push_back((t[size_t(k)] + t[3]) / 2);
+      points.push_back((t[size_t(k)] + t[size_t((k + 1) % 3)] + t[3]) / 3);
+    }
+    bool out = false;
+    for (const Vec3& p : points) {
+      if (test::insideClosedMesh(mesh, p)) continue;
+      const double d = test::distanceToSurface(mesh, p);
+      *worst = std::max(*worst, d);
+      out = out || d > tol;
+    }
+    count += out;
+  }
+  return count;
+}
+
+TEST(Tetrahedra, InABoxEachSinksItsDepthOrHalfWayAcross) {
+  const Mesh box = makeBox(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.004));  // 4 mm thick
+  const std::vector<Tetrahedron> tets = ours(box, 0.003);
+  ASSERT_EQ(tets.size(), box.triangles.size());
+  for (const Tetrahedron& t : tets) {
+    const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]).normalized();
+    const double sunk = n.dot((t[0] + t[1] + t[2]) / 3 - t[3]);
+    const bool flat_face = std::abs(n.z()) > 0.5;  // top or bottom: 4 mm across, so 2 mm deep
+    EXPECT_NEAR(sunk, flat_face ? 0.002 : 0.003, 1e-6);
+  }
+  double worst = 0;
+  EXPECT_EQ(stickingOut(box, tets, 1e-6, &worst), 0) << worst;
+}
+
+class TetrahedraOfAScan : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TetrahedraOfAScan, StayInsideWhereBulletsStickOut) {
+  SETTLE_REQUIRE_DATA();
+  const Mesh mesh = simplifyMesh(loadMesh((test::dataDir() / "objects/ycb" / (GetParam() + ".obj")).string()), 1000);
+  ASSERT_TRUE(mesh.stats.watertight) << "the parity check needs a closed mesh";
+  const double tol = 5e-5;  // 0.05 mm: a fifth of the shake test's penetration limit
+  double worst = 0;
+  EXPECT_EQ(stickingOut(mesh, ours(mesh, 0.004), tol, &worst), 0) << "deepest outside: " << 1000 * worst << " mm";
+  double bullet_worst = 0;
+  EXPECT_GT(stickingOut(mesh, bullets(mesh, 0.004), tol, &bullet_worst), 0)
+      << "the check no longer tells Bullet's decomposition apart; deepest outside " << 1000 * bullet_worst << " mm";
+}
+
+// the two objects on which Bullet's tetrahedra made planned grasps look penetrating (session 5)
+INSTANTIATE_TEST_SUITE_P(Ycb, TetrahedraOfAScan, ::testing::Values("GelatinBox", "Scissors"));
+
+}  // namespace
+}  // namespace settle::physics
