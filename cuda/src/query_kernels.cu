@@ -18,9 +18,9 @@ __device__ BestBits bitsOf(double amount) {
 }
 
 /// The moving mesh with only slice s of n of its vertices and feature edges; its triangles, their trees and its bounds
-/// stay whole (the fixed vertex pass reads them). The hierarchies over its vertices would index the whole array, so
-/// they are dropped (a search without them falls back to the loop over the vertices). vertex0 and edge0: where the
-/// slice starts in the whole mesh.
+/// stay whole (the fixed vertex pass reads them). The per-vertex arrays (positions, cones) start at the slice; the
+/// hierarchies over its vertices would index the whole array, so they are dropped (a search without them falls back
+/// to the loop over the vertices). vertex0 and edge0: where the slice starts in the whole mesh.
 struct Slice {
   MeshView view;
   uint32_t vertex0, edge0;
@@ -30,6 +30,8 @@ __device__ Slice sliceOf(const MeshView& m, int s, int n) {
   auto at = [&](uint32_t count, int k) { return static_cast<uint32_t>(static_cast<uint64_t>(count) * k / n); };
   Slice r{m, at(m.vertex_count, s), at(m.edge_count, s)};
   r.view.vertices = m.vertices + r.vertex0;
+  // each vertex keeps its own cone: with the whole array, vertices were dropped by other vertices' cones
+  if (m.vertex_cones != nullptr) r.view.vertex_cones = m.vertex_cones + r.vertex0;
   r.view.vertex_count = at(m.vertex_count, s + 1) - r.vertex0;
   r.view.edges = m.edges + r.edge0;
   r.view.edge_count = at(m.edge_count, s + 1) - r.edge0;

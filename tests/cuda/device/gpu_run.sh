@@ -31,7 +31,7 @@ echo "bench base rc $? in $((SECONDS - s)) s" >>"$log"
 for b in cpu cuda; do
   s=$SECONDS
   timeout 25 bash -c "$(declare -f run); run $sd/bin/settle place --object $sd/data/objects/ycb/MustardBottle.obj \
-    --area $sd/data/areas/busbin.stl --area-triangles 1000 --backend $b --out $OUT/place_$b.json" >>"$OUT/place.log" 2>&1
+    --area $sd/data/areas/busbin.stl --area-triangles 1000 --spacing 0.01 --backend $b --out $OUT/place_$b.json" >>"$OUT/place.log" 2>&1
   echo "place --backend $b rc $? in $((SECONDS - s)) s" >>"$log"
 done
 grep -E "^\[|cuda\]|Failure|error|differs|Expected|Which|actual" "$OUT/cuda_backend_test.log" | head -60
@@ -51,4 +51,15 @@ for w in r["workloads"]:
               "cuda %.0f (%.2fx)" % (c.get("qps", 0), c.get("vs_kd_all_cores", 0)),
               "cuda1 %.0f" % c.get("one_thread_per_query", {}).get("qps", 0),
               "err", j["precision"].get("cuda_vs_kd"), j["precision"].get("cuda_one_thread_vs_kd"))
+PY
+python3 - "$OUT/place_cpu.json" "$OUT/place_cuda.json" <<'PY'
+import json, sys
+try:
+    a, b = (json.load(open(f)) for f in sys.argv[1:3])
+except Exception as e:
+    print("place results unreadable:", e); sys.exit()
+pa, pb = a["placements"], b["placements"]
+flat = lambda m: [v for row in m for v in row]
+diff = max((max(abs(x - y) for x, y in zip(flat(p["pose"]), flat(q["pose"]))) for p, q in zip(pa, pb)), default=0)
+print("place: cpu %d placements, cuda %d, largest pose difference %.3g" % (len(pa), len(pb), diff))
 PY
