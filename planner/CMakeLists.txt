@@ -20,6 +20,7 @@ add_library(settle_core
   src/grasp_planner.cpp
   src/hand_motion.cpp
   src/mesh_intersection.cpp
+  src/self_collision.cpp
 )
 target_include_directories(settle_core PUBLIC include)
 target_link_libraries(settle_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE meshoptimizer::meshoptimizer)

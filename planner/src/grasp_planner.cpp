@@ -13,6 +13,7 @@
 
 #include "hand_motion.h"
 #include "mesh_intersection.h"
+#include "self_collision.h"
 #include "settle/error.h"
 #include "settle/grasp_approach.h"
 #include "settle/initial_poses.h"
@@ -96,6 +97,7 @@ class Planner {
   Vec3 com_ = Vec3::Zero();
   double radius_ = 0;
   double merge_ = 0;  // contact points closer than this are one point for the base's case analysis
+  detail::LinkPairs self_pairs_;  // link pairs that must not cross each other (self_collision.h)
   GraspTiming timing_;
 };
 
@@ -425,6 +427,7 @@ GraspResult Planner::run(const GraspProgress& progress) {
   if (presets.empty())
     for (const HandPreset& p : gripper_.hand.presets) presets.push_back(p.name);
   if (presets.empty()) presets.push_back("");
+  self_pairs_ = detail::selfCollisionPairs(gripper_, presets, cross_tol_);
   const std::vector<SurfacePatch> patches = surfacePatches(object_, params_.patch_angle);
   const double hand_radius = openHandRadius(gripper_, presets);
   const Vec3 centre = object_.bounds.center();
@@ -494,6 +497,16 @@ GraspResult Planner::run(const GraspProgress& progress) {
       if (trace_ && t.node >= 0) trace_->nodes[t.node].outcome = TraceOutcome::Rejected,
                                  trace_->nodes[t.node].note += "; a link crosses a surface";
       continue;
+    }
+    if (g.quality.force_closure) {
+      // fingers close one joint at a time against the object only: one may have closed through another
+      const auto [a, b] = detail::crossingLinks(gripper_, t.poses, self_pairs_, cross_tol_);
+      if (a >= 0) {
+        if (trace_ && t.node >= 0) trace_->nodes[t.node].outcome = TraceOutcome::Rejected,
+                                   trace_->nodes[t.node].note += "; links " + gripper_.links[a].name + " and " +
+                                                                 gripper_.links[b].name + " cross each other";
+        continue;
+      }
     }
     if (g.quality.force_closure) {
       ++result.force_closure;
