@@ -4,11 +4,11 @@
 // tolerances (brute force, independent of the planner's queries), and the top-10 shaken in Bullet (the independent
 // check of `settle validate --grasps`). Prints the table the issue asks for; the share that holds must stay at or
 // above what it reached: 89% with the project's hand and 82% with the SDH when this test was written, 96% with the
-// project's hand (67 of 70) once weak grasps were rejected (the target is 90%). The SDH measured 70% (46 of 66) on
-// 2026-12-15, session 4, and its floor follows: the 82% could not be reproduced (the PowerDrill's top ten, the same
-// grasps with and without the weight rejection, held 10 then and 5 now): Bullet's GImpact object shape misses link
-// contacts (it sees 2-3 of the 5-6 links the planner reports touching on the failing grasps; with
-// ObjectShape::Tetrahedra the same ten hold), so the share measures the validator as much as the planner (issue 5).
+// project's hand (67 of 70) once weak grasps were rejected (the target is 90%). The SDH fell to 70% (46 of 66) in
+// session 4: the shake test's object shape then was Bullet's GImpact, which missed link contacts (2-3 of the 5-6
+// links the planner reports touching). With tetrahedra kept inside the surface (physics/bullet_shapes.h) and grasps
+// whose fingers cross each other rejected, session 5 measured 92% with the SDH (59 of 64) and 97% with the
+// project's hand (64 of 66); the floors leave room for Bullet's step-to-step noise (a grasp or two an object).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -114,7 +114,7 @@ TEST_P(GraspIntegration, EveryYcbObjectHasForceClosureGraspsThatHoldInTheShakeTe
 // The SDH's links are 400-triangle meshes: planning takes about a minute an object here, so it has its own
 // executable, label slow.
 #ifdef SETTLE_INTEGRATION_SDH
-INSTANTIATE_TEST_SUITE_P(Sdh, GraspIntegration, ::testing::Values(GripperCase{"schunk_sdh", 0.65}),
+INSTANTIATE_TEST_SUITE_P(Sdh, GraspIntegration, ::testing::Values(GripperCase{"schunk_sdh", 0.85}),
                          [](const auto& info) { return std::string(info.param.name); });
 #else
 INSTANTIATE_TEST_SUITE_P(SettleHand, GraspIntegration, ::testing::Values(GripperCase{"settle_hand", 0.95}),
