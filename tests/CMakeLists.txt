@@ -38,6 +38,7 @@ settle_add_test(results_io_test SOURCES io/results_io_test.cpp LIBS settle_core 
 settle_add_test(grasps_io_test SOURCES io/grasps_io_test.cpp LIBS settle_core settle_io LABELS unit)
 settle_add_test(asset_shapes_test SOURCES planner/asset_shapes_test.cpp LIBS settle_core LABELS unit)
 settle_add_test(grasp_test SOURCES planner/grasp_test.cpp LIBS settle_core LABELS unit)
+target_include_directories(grasp_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 settle_add_test(self_collision_test SOURCES planner/self_collision_test.cpp LIBS settle_core LABELS unit)
 target_include_directories(self_collision_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 settle_add_test(grasp_quality_test SOURCES planner/grasp_quality_test.cpp LIBS settle_core LABELS unit)

@@ -174,7 +174,7 @@ void Planner::approach(std::vector<Tree>& trees) {
 // clear (retry null: they are rejected).
 void Planner::approachFrom(const std::vector<Tree*>& trees, std::vector<Tree*>* retry, std::vector<Tree*>& touched) {
   std::vector<HandMotion> motions;
-  for (Tree* t : trees) motions.push_back({false, t->start.approach, t->start.standoff + 2 * radius_, handLinks(*t)});
+  for (Tree* t : trees) motions.push_back({false, t->start.approach, t->start.standoff + 2 * radius_, handLinks(*t), {}});
   // a start inside the obstacle (the hand beside an object on a table, reaching through it) is no start
   std::vector<char> inside(trees.size(), 0);
   if (obstacle_)
@@ -303,7 +303,7 @@ void Planner::positionBase(std::vector<Tree>& trees) {
       if (axis.cross(origin - point).dot(com_ - origin) < 0) axis = -axis;
       std::vector<MovingLink> links = handLinks(t);
       for (MovingLink& l : links) l.axis_point = point, l.axis = axis;
-      motions.push_back({true, Vec3::Zero(), std::numbers::pi / 2, std::move(links)});
+      motions.push_back({true, Vec3::Zero(), std::numbers::pi / 2, std::move(links), {}});
       turning.push_back(&t);
     }
     if (turning.empty()) break;
@@ -347,7 +347,7 @@ void Planner::closeJoint(std::vector<Tree>& trees, int joint) {
     if (!t.alive) continue;
     const double limit = sense > 0 ? hi - t.q[joint] : t.q[joint] - lo;
     if (!(limit > 0)) continue;
-    HandMotion m{true, Vec3::Zero(), limit, {}};
+    HandMotion m{true, Vec3::Zero(), limit, {}, {}};
     // the joint's own subtree, and each mimic follower's about its own axis
     // (every joint coupled to the master turns by its multiplier relative to this joint's)
     const int master = gripper_.joints[joint].master;
@@ -355,11 +355,18 @@ void Planner::closeJoint(std::vector<Tree>& trees, int joint) {
     std::vector<std::pair<int, double>> drivers{{master, sense / own}};
     for (int f : gripper_.joints[master].followers)
       drivers.emplace_back(f, sense * gripper_.joints[f].multiplier / own);
+    std::vector<bool> moved(gripper_.links.size(), false);
     for (const auto& [j, scale] : drivers) {
       const JointAxis ax = jointAxis(gripper_, j, t.poses);
       for (int l : movedLinks(gripper_, j))
-        if (bodies_.hasGeometry(l)) m.links.push_back({l, t.poses[l], ax.point, ax.direction, scale});
+        if (bodies_.hasGeometry(l)) m.links.push_back({l, t.poses[l], ax.point, ax.direction, scale}), moved[l] = true;
     }
+    // the rest of the hand stays: a closing finger stops at another finger or the palm as at the object
+    for (size_t i = 0; i < m.links.size(); ++i)
+      for (const auto& [a, b] : self_pairs_) {
+        const int l = m.links[i].link, other = a == l ? b : b == l ? a : -1;
+        if (other >= 0 && !moved[other]) m.still.push_back({i, other, t.poses[other]});
+      }
     motions.push_back(std::move(m));
     moving.push_back(&t);
   }
@@ -375,7 +382,10 @@ void Planner::closeJoint(std::vector<Tree>& trees, int joint) {
     setPose(t);
     t.contacts.clear();
     record(t, TraceStep::FingerClose, rotation(ax.point, ax.direction, r[i].amount, r[i].hit), TraceOutcome::Expanded,
-           name + (r[i].hit ? (r[i].by_obstacle ? " stopped by the area" : " touches") : " at its limit"));
+           name + (!r[i].hit            ? " at its limit"
+                   : r[i].by_link >= 0  ? " stopped by " + gripper_.links[r[i].by_link].name
+                   : r[i].by_obstacle   ? " stopped by the area"
+                                        : " touches"));
   }
 }
 

@@ -29,6 +29,7 @@ std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& mot
     size_t motion;
     double scale;
     bool obstacle;
+    int link;  // a still link of the hand, or -1
   };
   std::vector<Slot> slots;
   std::vector<TranslationQuery> tq;
@@ -59,8 +60,34 @@ std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& mot
           q.max_distance = h.limit;
           tq.push_back(q);
         }
-        slots.push_back({m, std::abs(l.scale), f == 1});
+        slots.push_back({m, std::abs(l.scale), f == 1, -1});
       }
+    }
+    // the still links as fixed meshes: the moving link, its axis and direction seen from the still link's frame
+    for (const StillLink& s : h.still) {
+      const MovingLink& l = h.links[s.mover];
+      if (link_ids_[l.link] < 0 || link_ids_[s.link] < 0) continue;
+      const Pose to_still = s.pose.inverse();
+      if (h.rotation) {
+        RotationQuery q;
+        q.moving = static_cast<MeshId>(link_ids_[l.link]);
+        q.fixed = static_cast<MeshId>(link_ids_[s.link]);
+        q.moving_pose = to_still * l.pose;
+        q.axis_point = to_still * l.axis_point;
+        q.axis = to_still.linear() * (l.scale >= 0 ? l.axis : Vec3(-l.axis));
+        q.max_angle = std::abs(l.scale) * h.limit;
+        if (!(q.max_angle > 0)) continue;
+        rq.push_back(q);
+      } else {
+        TranslationQuery q;
+        q.moving = static_cast<MeshId>(link_ids_[l.link]);
+        q.fixed = static_cast<MeshId>(link_ids_[s.link]);
+        q.moving_pose = to_still * l.pose;
+        q.direction = to_still.linear() * h.direction;
+        q.max_distance = h.limit;
+        tq.push_back(q);
+      }
+      slots.push_back({m, std::abs(l.scale), false, s.link});
     }
   }
   std::vector<Motion> out(tq.size() + rq.size());
@@ -75,8 +102,10 @@ std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& mot
     if (!mo.hit) continue;
     HandMotionResult& r = result[slots[s].motion];
     const double amount = motions[slots[s].motion].rotation ? mo.amount / slots[s].scale : mo.amount;
-    if (!r.hit || amount < r.amount) r.amount = amount, r.hit = true, r.by_obstacle = slots[s].obstacle;
-    if (!slots[s].obstacle && (!r.object_hit || amount < r.object_amount)) r.object_amount = amount, r.object_hit = true;
+    if (!r.hit || amount < r.amount)
+      r.amount = amount, r.hit = true, r.by_obstacle = slots[s].obstacle, r.by_link = slots[s].link;
+    if (!slots[s].obstacle && slots[s].link < 0 && (!r.object_hit || amount < r.object_amount))
+      r.object_amount = amount, r.object_hit = true;
   }
   ms += msSince(t0);
   return result;

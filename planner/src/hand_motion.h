@@ -19,17 +19,26 @@ struct MovingLink {
   double scale = 1;
 };
 
+/// A link of the hand that stays where it is during a motion and that one of the moving links must not run into.
+struct StillLink {
+  size_t mover = 0;  // index into HandMotion::links
+  int link = 0;
+  Pose pose = Pose::Identity();
+};
+
 struct HandMotion {
   bool rotation = false;
   Vec3 direction = Vec3::Zero();  // translation
   double limit = 0;               // distance, or the angle of the driving joint
   std::vector<MovingLink> links;
+  std::vector<StillLink> still;   // checked in the still link's frame, as fixed meshes
 };
 
 struct HandMotionResult {
   double amount = 0;  // limit when nothing was hit
   bool hit = false;
   bool by_obstacle = false;  // the first contact is with the obstacle, not the object
+  int by_link = -1;          // or with this link of the hand (a StillLink)
   double object_amount = 0;  // the first contact with the object alone (limit when none)
   bool object_hit = false;
 };

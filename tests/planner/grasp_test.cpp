@@ -14,6 +14,8 @@
 #include "settle/grasp_approach.h"
 #include "settle/shapes.h"
 #include "settle/trace.h"
+#include "self_collision.h"
+#include "test_support.h"
 
 namespace settle {
 namespace {
@@ -285,6 +287,34 @@ TEST(GraspPlanner, InATightBinTheHandStartsNearerAndOpensLess) {
         EXPECT_LT(w.cwiseAbs().head<2>().maxCoeff(), 0.14 + 1e-5) << "grasp " << g.rank << " reaches into a wall";
       }
   }
+}
+
+// Around a rod thinner than a finger, the fingers meet behind it: each stops at the other (or the palm) as at the
+// object, so that at no finger step of any tree does a vertex of one link lie inside another (brute-force parity).
+TEST(GraspPlanner, FingersStopAtEachOtherAroundAThinRod) {
+  const Gripper hand = makeSettleHand();
+  const Mesh rod = makeBox({-0.004, -0.004, -0.06}, {0.004, 0.004, 0.06});
+  auto backend = makeCpuBackend({1e-6, 0});
+  Trace trace;
+  planGrasps(rod, hand, {}, *backend, &trace);
+  const detail::LinkPairs pairs = detail::selfCollisionPairs(hand, {}, 1e-5);
+  int stopped = 0, checked = 0;
+  for (const TraceNode& n : trace.nodes) {
+    if (n.step != TraceStep::FingerClose) continue;
+    stopped += n.note.find("stopped by") != std::string::npos && n.note.find("the area") == std::string::npos;
+    const std::vector<Pose> poses = linkPoses(hand, jointValues(hand, n.joints), n.pose);
+    for (const auto& [a, b] : pairs) {
+      const Mesh inner = transformed(hand.links[a].mesh, poses[a]), outer = transformed(hand.links[b].mesh, poses[b]);
+      for (const auto& [m, other] : {std::pair(&inner, &outer), std::pair(&outer, &inner)})
+        for (const Vec3& v : m->vertices)
+          if (other->bounds.contains(v) && test::insideClosedMesh(*other, v))
+            ASSERT_LT(test::distanceToSurface(*other, v), 1e-4)
+                << "node " << n.id << ": " << hand.links[a].name << " and " << hand.links[b].name << " overlap";
+      ++checked;
+    }
+  }
+  EXPECT_GT(stopped, 0);  // the rod makes them meet
+  EXPECT_GT(checked, 100);
 }
 
 TEST(GraspPlanner, RejectsAGripperWithoutAHand) {
