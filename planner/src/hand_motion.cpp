@@ -1,5 +1,6 @@
 #include "hand_motion.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -13,14 +14,29 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 HandBodies::HandBodies(const Gripper& gripper, const Mesh& object, const Mesh* obstacle, QueryBackend& backend)
-    : backend_(backend), link_ids_(gripper.links.size(), -1) {
+    : backend_(backend), link_ids_(gripper.links.size(), -1), spheres_(gripper.links.size()) {
   for (size_t i = 0; i < gripper.links.size(); ++i)
     if (!gripper.links[i].mesh.triangles.empty()) {
-      link_ids_[i] = backend.addMesh(gripper.links[i].mesh);
+      const Mesh& m = gripper.links[i].mesh;
+      link_ids_[i] = backend.addMesh(m);
       links_.push_back(static_cast<int>(i));
+      double r = 0;
+      for (const Vec3& v : m.vertices) r = std::max(r, (v - m.bounds.center()).norm());
+      spheres_[i] = {m.bounds.center(), r};
     }
   object_ = backend.addMesh(object);
   if (obstacle) obstacle_ = backend.addMesh(*obstacle);
+}
+
+bool HandBodies::sweepMayReach(const MovingLink& l, const StillLink& s) const {
+  // the moving link's sphere turns on a circle about the axis: the still link's sphere must come within reach of it
+  const Vec3 centre = l.pose * spheres_[l.link].first, other = s.pose * spheres_[s.link].first;
+  const Vec3 a = l.axis.normalized();
+  const Vec3 r = centre - l.axis_point, q = other - l.axis_point;
+  const double radius = (r - r.dot(a) * a).norm();
+  const double height = (q - r).dot(a), off_axis = (q - q.dot(a) * a).norm() - radius;
+  const double reach = spheres_[l.link].second + spheres_[s.link].second;
+  return height * height + off_axis * off_axis <= reach * reach * (1 + 1e-9) + 1e-18;
 }
 
 std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& motions, size_t& queries, double& ms) {
@@ -67,6 +83,7 @@ std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& mot
     for (const StillLink& s : h.still) {
       const MovingLink& l = h.links[s.mover];
       if (link_ids_[l.link] < 0 || link_ids_[s.link] < 0) continue;
+      if (h.rotation && !sweepMayReach(l, s)) continue;
       const Pose to_still = s.pose.inverse();
       if (h.rotation) {
         RotationQuery q;

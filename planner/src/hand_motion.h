@@ -2,6 +2,7 @@
 // The hand as a moving body made of links: each link's mesh is registered once, and a motion of the hand (or of the
 // links one joint moves) becomes one query per link and fixed mesh, all of a wavefront in one batch. Internal to the
 // grasp planner.
+#include <utility>
 #include <vector>
 
 #include "settle/backend.h"
@@ -64,8 +65,12 @@ class HandBodies {
                                                  size_t& queries, double& ms);
 
  private:
+  /// Whether the moving link, turning all the way about its axis, can come near the still link (bounding spheres).
+  bool sweepMayReach(const MovingLink& l, const StillLink& s) const;
+
   QueryBackend& backend_;
   std::vector<long> link_ids_;  // by link index, -1 without geometry
+  std::vector<std::pair<Vec3, double>> spheres_;  // each link's bounding sphere in its frame (centre, radius)
   std::vector<int> links_;
   MeshId object_ = 0;
   long obstacle_ = -1;
