@@ -8,7 +8,8 @@
 // session 4: the shake test's object shape then was Bullet's GImpact, which missed link contacts (2-3 of the 5-6
 // links the planner reports touching). With tetrahedra kept inside the surface (physics/bullet_shapes.h) and grasps
 // whose fingers cross each other rejected, session 5 measured 92% with the SDH (59 of 64) and 97% with the
-// project's hand (64 of 66); the floors leave room for Bullet's step-to-step noise (a grasp or two an object).
+// project's hand (64 of 66); with fingers that stop at each other, 91% (58 of 64) and 97% (65 of 67). The floors
+// leave room for Bullet's step-to-step noise (a grasp or two an object).
 #include <gtest/gtest.h>
 
 #include <algorithm>
