@@ -50,61 +50,43 @@ std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& mot
   std::vector<Slot> slots;
   std::vector<TranslationQuery> tq;
   std::vector<RotationQuery> rq;
-  const int fixed_count = obstacle_ >= 0 ? 2 : 1;
+  // one query of a moving link against a fixed mesh, seen from the fixed mesh's frame (to_fixed: object -> it)
+  auto add = [&](size_t m, const MovingLink& l, MeshId fixed, const Pose& to_fixed, bool obstacle, int still) {
+    const HandMotion& h = motions[m];
+    if (h.rotation) {
+      RotationQuery q;
+      q.moving = static_cast<MeshId>(link_ids_[l.link]);
+      q.fixed = fixed;
+      q.moving_pose = to_fixed * l.pose;
+      q.axis_point = to_fixed * l.axis_point;
+      q.axis = to_fixed.linear() * (l.scale >= 0 ? l.axis : Vec3(-l.axis));
+      q.max_angle = std::abs(l.scale) * h.limit;
+      if (!(q.max_angle > 0)) return;
+      rq.push_back(q);
+    } else {
+      TranslationQuery q;
+      q.moving = static_cast<MeshId>(link_ids_[l.link]);
+      q.fixed = fixed;
+      q.moving_pose = to_fixed * l.pose;
+      q.direction = to_fixed.linear() * h.direction;
+      q.max_distance = h.limit;
+      tq.push_back(q);
+    }
+    slots.push_back({m, std::abs(l.scale), obstacle, still});
+  };
   for (size_t m = 0; m < motions.size(); ++m) {
     const HandMotion& h = motions[m];
     for (const MovingLink& l : h.links) {
       if (link_ids_[l.link] < 0) continue;
-      for (int f = 0; f < fixed_count; ++f) {
-        const MeshId fixed = f == 0 ? object_ : static_cast<MeshId>(obstacle_);
-        if (h.rotation) {
-          RotationQuery q;
-          q.moving = static_cast<MeshId>(link_ids_[l.link]);
-          q.fixed = fixed;
-          q.moving_pose = l.pose;
-          q.axis_point = l.axis_point;
-          q.axis = l.scale >= 0 ? l.axis : Vec3(-l.axis);
-          q.max_angle = std::abs(l.scale) * h.limit;
-          if (!(q.max_angle > 0)) continue;
-          rq.push_back(q);
-        } else {
-          TranslationQuery q;
-          q.moving = static_cast<MeshId>(link_ids_[l.link]);
-          q.fixed = fixed;
-          q.moving_pose = l.pose;
-          q.direction = h.direction;
-          q.max_distance = h.limit;
-          tq.push_back(q);
-        }
-        slots.push_back({m, std::abs(l.scale), f == 1, -1});
-      }
+      add(m, l, object_, Pose::Identity(), false, -1);
+      if (obstacle_ >= 0) add(m, l, static_cast<MeshId>(obstacle_), Pose::Identity(), true, -1);
     }
-    // the still links as fixed meshes: the moving link, its axis and direction seen from the still link's frame
+    // the still links of the hand as fixed meshes, each in its own frame
     for (const StillLink& s : h.still) {
       const MovingLink& l = h.links[s.mover];
       if (link_ids_[l.link] < 0 || link_ids_[s.link] < 0) continue;
       if (h.rotation && !sweepMayReach(l, s)) continue;
-      const Pose to_still = s.pose.inverse();
-      if (h.rotation) {
-        RotationQuery q;
-        q.moving = static_cast<MeshId>(link_ids_[l.link]);
-        q.fixed = static_cast<MeshId>(link_ids_[s.link]);
-        q.moving_pose = to_still * l.pose;
-        q.axis_point = to_still * l.axis_point;
-        q.axis = to_still.linear() * (l.scale >= 0 ? l.axis : Vec3(-l.axis));
-        q.max_angle = std::abs(l.scale) * h.limit;
-        if (!(q.max_angle > 0)) continue;
-        rq.push_back(q);
-      } else {
-        TranslationQuery q;
-        q.moving = static_cast<MeshId>(link_ids_[l.link]);
-        q.fixed = static_cast<MeshId>(link_ids_[s.link]);
-        q.moving_pose = to_still * l.pose;
-        q.direction = to_still.linear() * h.direction;
-        q.max_distance = h.limit;
-        tq.push_back(q);
-      }
-      slots.push_back({m, std::abs(l.scale), false, s.link});
+      add(m, l, static_cast<MeshId>(link_ids_[s.link]), s.pose.inverse(), false, s.link);
     }
   }
   std::vector<Motion> out(tq.size() + rq.size());
