@@ -1,11 +1,13 @@
 #pragma once
-// Helpers shared by the tests: test data paths, small meshes, and a matrix comparison.
+// Helpers shared by the tests: test data paths, temporary folders, brute-force mesh checks, a matrix comparison.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -24,6 +26,16 @@ inline std::filesystem::path dataDir() {
   do {                                                                                         \
     if (settle::test::dataDir().empty()) GTEST_SKIP() << "test data ../shared/data is absent"; \
   } while (0)
+
+/// An empty folder of the test's own under gtest's temporary directory (the process id keeps parallel runs apart);
+/// whatever a previous run left there is removed.
+inline std::filesystem::path freshTempDir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 /// Whether p lies inside the closed mesh: the parity of the crossings of a ray, taken along three skew directions and
 /// decided by majority, so a ray grazing an edge does not decide alone. Brute force, independent of the planner.

@@ -1,6 +1,5 @@
 // settle validate end to end: a hand-written result (a cube resting on a slab, and the same cube tilted on its edge)
 // gives a table and the share that held; bad input is one line and a non-zero exit.
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
 #include "settle/shapes.h"
+#include "test_support.h"
 
 namespace settle {
 namespace {
@@ -34,9 +34,7 @@ CommandRun run(const std::string& args) {
 class ValidateCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("validate_cli_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::freshTempDir("validate_cli_test");
     saveMesh(makeBox(Vec3(-0.05, -0.05, 0), Vec3(0.05, 0.05, 0.1)), (dir_ / "cube.obj").string());
     saveMesh(makeBox(Vec3(-0.5, -0.5, -0.05), Vec3(0.5, 0.5, 0)), (dir_ / "slab.obj").string());
     std::ofstream(dir_ / "scene.json") << R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj"},

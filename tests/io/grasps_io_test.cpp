@@ -1,6 +1,5 @@
 // settle.grasps/1: a round trip compares equal field by field, files written before `weight` and `weak` still read,
 // and bad files name the file and the key.
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +10,7 @@
 
 #include "settle/error.h"
 #include "settle/io/grasps_io.h"
+#include "test_support.h"
 
 namespace settle {
 namespace {
@@ -57,9 +57,7 @@ GraspResult someGrasps() {
 class GraspsIoTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("grasps_io_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::freshTempDir("grasps_io_test");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }

@@ -1,6 +1,5 @@
 // settle.placements/1 and settle.trace/1: round trips compare equal field by field; bad files name the file and key;
 // failed writes leave nothing behind.
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -141,9 +140,7 @@ void expectSameContacts(const Contacts& a, const Contacts& b) {
 class ResultsIoTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("results_io_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::freshTempDir("results_io_test");
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::string write(const std::string& name, const std::string& text) const {
