@@ -15,6 +15,7 @@
 #include "settle/grasp.h"
 #include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
+#include "settle/rotate_together.h"
 #include "settle/simplify.h"
 
 namespace settle::bench {
@@ -95,8 +96,8 @@ json runGraspBench(const GraspBenchOptions& o) {
     steps.push_back({j, from.pose, jointValues(sdh, from.joints, zeroValues(sdh))});
   }
 
-  // exact: one rotation query per turning link, all steps in one batch (as the planner asks), on one thread like the
-  // stepping below
+  // exact: one rotation query per turning link, all steps in one batch, the links of a step turning together (as the
+  // planner asks), on one thread like the stepping below
   BackendOptions one = bo;
   one.threads = 1;
   auto exact_backend = app::makeBackend(o.backend, one);
@@ -105,10 +106,12 @@ json runGraspBench(const GraspBenchOptions& o) {
     if (!sdh.links[l].mesh.triangles.empty()) link_ids[l] = exact_backend->addMesh(sdh.links[l].mesh);
   const MeshId object_id = exact_backend->addMesh(object);
   std::vector<RotationQuery> queries;
+  std::vector<size_t> step_of;
   for (const CloseStep& s : steps) {
     const double limit = jointRange(sdh, s.joint).second - s.q[s.joint];
     if (!(limit > 0)) continue;
     for (const TurningLink& t : turningLinks(sdh, s)) {
+      step_of.push_back(&s - steps.data());
       RotationQuery q;
       q.moving = link_ids[t.link];
       q.fixed = object_id;
@@ -121,7 +124,7 @@ json runGraspBench(const GraspBenchOptions& o) {
   }
   std::vector<Motion> motions(queries.size());
   const auto te = Clock::now();
-  exact_backend->rotate(queries, motions);
+  const size_t asked = rotateTogether(*exact_backend, queries, step_of, steps.size(), motions);
   const double exact_ms = msSince(te);
 
   // stepping: 1 degree at a time, every turning link collided with the object at every step, one thread
@@ -173,7 +176,7 @@ json runGraspBench(const GraspBenchOptions& o) {
             {"contact_queries", r.timing.contact_queries}}},
           {"closing",
            {{"steps", steps.size()},
-            {"exact_queries", queries.size()},
+            {"exact_queries", asked},
             {"exact_ms", exact_ms},
             {"stepping_checks", checks},
             {"stepping_ms", stepping_ms},

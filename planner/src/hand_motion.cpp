@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "settle/rotate_together.h"
+
 namespace settle::detail {
 namespace {
 
@@ -91,8 +93,14 @@ std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& mot
   }
   std::vector<Motion> out(tq.size() + rq.size());
   if (!tq.empty()) backend_.translate(tq, std::span<Motion>(out.data(), tq.size()));
-  if (!rq.empty()) backend_.rotate(rq, std::span<Motion>(out.data() + tq.size(), rq.size()));
-  queries += tq.size() + rq.size();
+  queries += tq.size();
+  if (!rq.empty()) {
+    // only each motion's first contact counts: its links turn together
+    std::vector<size_t> motion_of(rq.size());
+    for (size_t i = 0; i < rq.size(); ++i) motion_of[i] = slots[tq.size() + i].motion;
+    queries += rotateTogether(backend_, rq, motion_of, motions.size(),
+                              std::span<Motion>(out.data() + tq.size(), rq.size()));
+  }
 
   std::vector<HandMotionResult> result(motions.size());
   for (size_t m = 0; m < motions.size(); ++m) result[m].amount = result[m].object_amount = motions[m].limit;

@@ -13,10 +13,13 @@ namespace settle::geo {
 /// Calls leaf(turning prims, count, turning bound, static prims, count, static bound) for every pair of leaves that
 /// may meet within `best` (read again after every call: leaf lowers it as it finds contacts). pad grows every node
 /// box (on top of the hierarchies' own inflation) to cover contacts the primitives accept a little off their features.
+/// `region` (in the turning hierarchy's frame) holds every contact there can be: turning nodes outside it are dropped
+/// by one box test, before any cylindrical bound (a short turn sweeps a small region).
 template <class Leaf>
 SETTLE_HD void dualTraverse(const BvhView& turning, const BvhView& fixed, const CylFrame& f, double pad,
-                            const double& best, Leaf&& leaf) {
+                            const Box3<double>& region, const double& best, Leaf&& leaf) {
   if (turning.node_count == 0 || fixed.node_count == 0) return;
+  if (!boxesOverlap(turning.nodes[0].box, region)) return;
   struct Entry {
     uint32_t a, b;  // turning and static node
     double least;   // the least turn at which they can meet
@@ -52,6 +55,7 @@ SETTLE_HD void dualTraverse(const BvhView& turning, const BvhView& fixed, const 
       Entry k = e;
       if (split_a) {
         k.a = side == 0 ? e.a + 1 : na.index;
+        if (!boxesOverlap(turning.nodes[k.a].box, region)) continue;
         k.ba = cylBoundOfBox(f, turning.nodes[k.a].box, pad, true);
       } else {
         k.b = side == 0 ? e.b + 1 : nb.index;

@@ -31,12 +31,6 @@ struct KdTreeView {
   uint32_t prim_count = 0;          // primitives indexed (not slots)
 };
 
-template <class T>
-SETTLE_HD bool boxesOverlap(const Box3<T>& a, const Box3<double>& b) {
-  return !(a.hi.x < T(b.lo.x) || a.lo.x > T(b.hi.x) || a.hi.y < T(b.lo.y) || a.lo.y > T(b.hi.y) ||
-           a.hi.z < T(b.lo.z) || a.lo.z > T(b.hi.z));
-}
-
 /// Most restarts before a traversal gives up and tests every primitive (it never should; a guard, not a path).
 constexpr int kMaxRestarts = 1 << 14;
 /// Deepest tree the builder makes; box queries keep a stack of this size.

@@ -176,6 +176,17 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
   bool hit = false;
   // Vertex circles of the moving mesh against the fixed triangles; the arcs share their end's cos and sin.
   ArcEnd end = arcEnd(best);
+  // The region the moving mesh sweeps up to the best angle so far, in the fixed frame (the arcs of its box's corners
+  // hold it: a rotation is linear, so a point of the box stays a convex combination of the turned corners), grown by
+  // the tolerance: every contact lies in it.
+  const Box3<double> box_m = movingBoxInFixed(moving, m2f);
+  auto sweptRegion = [&] {
+    if (end.limit != best) end = arcEnd(best);
+    Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
+    for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
+    return inflated(swept, tol);
+  };
+  if (!boxesOverlap(sweptRegion(), fixed.tri_tree.bounds)) return {best, false};  // a link far from the object
   for (uint32_t i = 0; i < moving.vertex_count && best > 0.0; ++i) {
     if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) continue;  // it turns into its own solid
     const V3<double> p = m2f.apply(moving.vertices[i]);
@@ -198,16 +209,13 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
   bool fixed_done = false;
   if constexpr (UsesDualTree<Search>::value) {
     if (best > 0.0 && canRotateDual(fixed, moving)) {
-      rotateVerticesDual(fixed, moving, f2m, c_m, -a_m, tol, best, hit);
+      rotateVerticesDual(fixed, moving, f2m, c_m, -a_m, sweptRegion(), tol, best, hit);
       fixed_done = true;
     }
   }
   if (best > 0.0 && !fixed_done) {
-    const Box3<double> box_f = movingBoxInFixed(moving, m2f);
-    Box3<double> swept = arcBox(circleOf(boxCorner(box_f, 0), c_f, a_f), best);
-    for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_f, k), c_f, a_f), best));
     const V3<double> back = -a_m;
-    Search::box(fixed.vertex_tree, fixed.vertex_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+    Search::box(fixed.vertex_tree, fixed.vertex_count, sweptRegion(), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count && best > 0.0; ++j) {
         const V3<double> qf = fixed.vertices[prims[j]];
         if (!vertexCanLead(fixed, prims[j], cross(qf - c_f, a_f))) continue;  // -(a x r): its turn seen from the mesh
@@ -227,16 +235,8 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     });
   }
   // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles; none when
-  // no fixed feature edge lies in the whole mesh's swept box (the arcs of its box's corners hold it: a rotation is
-  // linear, so a point of the box stays a convex combination of the turned corners).
-  bool edges_near = false;
-  if (best > 0.0 && moving.edge_count > 0) {
-    if (end.limit != best) end = arcEnd(best);
-    const Box3<double> box_m = movingBoxInFixed(moving, m2f);
-    Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
-    for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
-    edges_near = fixedEdgesWithin<Search>(fixed, inflated(swept, tol));
-  }
+  // no fixed feature edge lies in the whole mesh's swept region.
+  const bool edges_near = best > 0.0 && moving.edge_count > 0 && fixedEdgesWithin<Search>(fixed, sweptRegion());
   for (uint32_t i = 0; i < moving.edge_count && best > 0.0 && edges_near; ++i) {
     if (end.limit != best) end = arcEnd(best);
     const EdgeSeg<double>& em = moving.edges[i];

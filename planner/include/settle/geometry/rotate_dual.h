@@ -31,12 +31,13 @@ SETTLE_HD bool canRotateDual(const MeshView& turning, const MeshView& still) {
 }
 
 /// Vertices of `turning` (carried by `xf` into the frame of `still`, turning about (c, a) there) against the
-/// triangles of `still`; lowers best, sets hit.
+/// triangles of `still`; only those in `region` (turning's frame) can meet them. Lowers best, sets hit.
 SETTLE_HD void rotateVerticesDual(const MeshView& turning, const MeshView& still, const Rigid<double>& xf,
-                                  V3<double> c, V3<double> a, double tol, double& best, bool& hit) {
+                                  V3<double> c, V3<double> a, const Box3<double>& region, double tol, double& best,
+                                  bool& hit) {
   if (turning.vertex_count == 0 || still.tri_count == 0) return;
   const CylFrame f = cylFrame(c, a, xf);
-  dualTraverse(turning.vertex_bvh, still.tri_bvh, f, tol, best,
+  dualTraverse(turning.vertex_bvh, still.tri_bvh, f, tol, region, best,
                [&](const uint32_t* verts, uint32_t nv, const CylBound&, const uint32_t* tris, uint32_t nt,
                    const CylBound& bt) {
                  for (uint32_t i = 0; i < nv && best > 0.0; ++i) {

@@ -73,6 +73,12 @@ SETTLE_HD Box3<T> inflated(Box3<T> b, T r) {
 
 /// The corners of a box.
 template <class T>
+SETTLE_HD bool boxesOverlap(const Box3<T>& a, const Box3<double>& b) {
+  return !(a.hi.x < T(b.lo.x) || a.lo.x > T(b.hi.x) || a.hi.y < T(b.lo.y) || a.lo.y > T(b.hi.y) ||
+           a.hi.z < T(b.lo.z) || a.lo.z > T(b.hi.z));
+}
+
+template <class T>
 SETTLE_HD V3<T> boxCorner(const Box3<T>& b, int i) {
   return {(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z};
 }

@@ -1,0 +1,18 @@
+#pragma once
+// Rotation queries that turn together: the links of a hand about one joint (or the whole hand about a contact), each
+// a query against one fixed mesh, where only the first contact of the group matters.
+#include <span>
+
+#include "settle/backend.h"
+
+namespace settle {
+
+/// Answers rotation queries in groups (group[i] < groups: the group of query i) so that for every group the least
+/// angle among its queries' hits is its first contact, exactly as the queries asked one by one would give it. The
+/// queries go in rounds of growing limits (a fraction of each query's own), and a group with a hit in a round is
+/// asked no more: the rest of its queries report no hit, at that round's limit. Returns the queries the backend
+/// answered, all rounds together.
+size_t rotateTogether(QueryBackend& backend, std::span<const RotationQuery> queries, std::span<const size_t> group,
+                      size_t groups, std::span<Motion> out);
+
+}  // namespace settle
