@@ -88,6 +88,17 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
                                              double tol) {
   double best = limit;
   bool hit = false;
+  // The region the moving mesh sweeps up to the best distance so far, in the fixed frame, grown by the tolerance:
+  // every contact lies in it.
+  const Box3<double> box_m = movingBoxInFixed(moving, m2f);
+  auto sweptRegion = [&] {
+    Box3<double> swept = box_m;
+    const double reach = best < 1e300 ? best : 1e300;
+    growBox(swept, box_m.lo + reach * d_f);
+    growBox(swept, box_m.hi + reach * d_f);
+    return inflated(swept, tol);
+  };
+  if (!boxesOverlap(sweptRegion(), fixed.tri_tree.bounds)) return {best, false};  // a link far from the object
   // Vertices of the moving mesh cast along d against the fixed triangles.
   for (uint32_t i = 0; i < moving.vertex_count && best > 0.0; ++i) {
     if (!vertexCanLead(moving, i, d_m)) continue;  // it moves into its own solid
@@ -104,12 +115,8 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
   }
   // Vertices of the fixed mesh that the moving mesh can sweep over, cast backwards against the moving triangles.
   if (best > 0.0) {
-    Box3<double> swept = movingBoxInFixed(moving, m2f);
-    const double reach = best < 1e300 ? best : 1e300;
-    growBox(swept, swept.lo + reach * d_f);
-    growBox(swept, swept.hi + reach * d_f);
     const V3<double> back = -d_m;
-    Search::box(fixed.vertex_tree, fixed.vertex_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+    Search::box(fixed.vertex_tree, fixed.vertex_count, sweptRegion(), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count && best > 0.0; ++j) {
         if (!vertexCanLead(fixed, prims[j], -d_f)) continue;
         const V3<double> q = f2m.apply(fixed.vertices[prims[j]]);
@@ -126,15 +133,8 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
     });
   }
   // Edge against edge: each moving feature edge's swept parallelogram, boxed, against the fixed feature edges; none
-  // when no fixed feature edge lies in the whole mesh's swept box.
-  bool edges_near = false;
-  if (best > 0.0 && moving.edge_count > 0) {
-    Box3<double> swept = movingBoxInFixed(moving, m2f);
-    const double reach = best < 1e300 ? best : 1e300;
-    growBox(swept, swept.lo + reach * d_f);
-    growBox(swept, swept.hi + reach * d_f);
-    edges_near = fixedEdgesWithin<Search>(fixed, inflated(swept, tol));
-  }
+  // when no fixed feature edge lies in the whole mesh's swept region.
+  const bool edges_near = best > 0.0 && moving.edge_count > 0 && fixedEdgesWithin<Search>(fixed, sweptRegion());
   for (uint32_t i = 0; i < moving.edge_count && best > 0.0 && edges_near; ++i) {
     const EdgeSeg<double>& em = moving.edges[i];
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
