@@ -15,11 +15,20 @@ double cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
 }
 
-// An orthonormal basis (u, v) of the plane with normal n.
-void planeBasis(const Vec3& n, Vec3& u, Vec3& v) {
-  u = n.unitOrthogonal();
-  v = n.cross(u);
-}
+// A plane through `origin` with normal n and an orthonormal basis (u, v) of it: where points meet 2D hulls.
+struct PlaneFrame {
+  Vec3 origin, u, v;
+  PlaneFrame(const Vec3& n, const Vec3& o) : origin(o), u(n.unitOrthogonal()), v(n.cross(u)) {}
+  Vec2 flat(const Vec3& p) const { return {(p - origin).dot(u), (p - origin).dot(v)}; }
+  std::vector<Vec2> flat(const std::vector<Vec3>& ps) const {
+    std::vector<Vec2> out;
+    out.reserve(ps.size());
+    for (const Vec3& p : ps) out.push_back(flat(p));
+    return out;
+  }
+  Vec3 lift(const Vec2& q) const { return origin + q.x() * u + q.y() * v; }
+  Vec3 along(const Vec2& d) const { return d.x() * u + d.y() * v; }  // a direction in the plane
+};
 
 Vec2 centroid(const std::vector<Vec2>& hull) {
   if (hull.size() < 3) {
@@ -55,11 +64,7 @@ Support largestSupport(const std::vector<Vec3>& points, const Vec3& down, double
     s.normal = n;
     for (const Vec3& p : points)
       if (std::abs((p - p0).dot(n)) <= tol) s.points.push_back(p);
-    Vec3 u, v;
-    planeBasis(n, u, v);
-    std::vector<Vec2> flat;
-    for (const Vec3& p : s.points) flat.push_back({(p - p0).dot(u), (p - p0).dot(v)});
-    s.area = polygonArea(convexHull2d(flat));
+    s.area = polygonArea(convexHull2d(PlaneFrame(n, p0).flat(s.points)));
     if (s.area > best.area + 1e-12 || (best.area < 0)) best = s;
   };
   const size_t n = points.size();
@@ -203,12 +208,9 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
   const Support primary = largestSupport(below, gravity, params.plane_tolerance);
   s.plane_point = primary.point;
   s.plane_normal = primary.normal;
-  Vec3 u, v;
-  planeBasis(primary.normal, u, v);
-  std::vector<Vec2> flat;
-  for (const Vec3& p : primary.points) flat.push_back({(p - primary.point).dot(u), (p - primary.point).dot(v)});
-  const std::vector<Vec2> hull = convexHull2d(flat);
-  for (const Vec2& h : hull) s.hull.push_back(primary.point + h.x() * u + h.y() * v);
+  const PlaneFrame frame(primary.normal, primary.point);
+  const std::vector<Vec2> hull = convexHull2d(frame.flat(primary.points));
+  for (const Vec2& h : hull) s.hull.push_back(frame.lift(h));
   Vec3 projected;
   if (!projectAlong(com, gravity, primary.point, primary.normal, projected)) {
     s.failure_direction = gravity;
@@ -216,7 +218,7 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
     return s;
   }
   s.com_projection = projected;
-  const Vec2 p2((projected - primary.point).dot(u), (projected - primary.point).dot(v));
+  const Vec2 p2 = frame.flat(projected);
   const Vec2 c2 = centroid(hull);
   const double tilt = std::acos(std::clamp(primary.normal.dot(-gravity), -1.0, 1.0));
   // Inside, and far enough inside that a small tilt does not tip it: the edge is atan(d / h) away.
@@ -245,7 +247,7 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
     if (f2.norm() < 1e-12) f2 = Vec2(-along.y(), along.x());
   }
   if (f2.norm() < 1e-12) f2 = Vec2(1, 0);
-  s.failure_direction = (f2.x() * u + f2.y() * v).normalized();
+  s.failure_direction = frame.along(f2).normalized();
   // Re-apply with the failure direction as gravity: a second support on that side (a wall), judged together with the
   // first under the true gravity.
   std::vector<Vec3> side;
@@ -254,21 +256,19 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
         std::abs((c.point - primary.point).dot(primary.normal)) > params.plane_tolerance)
       side.push_back(c.point);
   if (!side.empty()) {
-    Vec3 gu, gv;
-    planeBasis(gravity, gu, gv);
-    std::vector<Vec2> all;
-    for (const Vec3& p : primary.points) all.push_back({p.dot(gu), p.dot(gv)});
-    for (const Vec3& p : side) all.push_back({p.dot(gu), p.dot(gv)});
+    const PlaneFrame level(gravity, Vec3::Zero());
+    std::vector<Vec2> all = level.flat(primary.points);
+    for (const Vec3& p : side) all.push_back(level.flat(p));
     const std::vector<Vec2> both = convexHull2d(all);
     const double lean_height = std::abs((com - primary.point).dot(gravity));
     if (both.size() >= 3 &&
-        insideDistance(both, Vec2(com.dot(gu), com.dot(gv))) > std::tan(params.tipping_angle) * lean_height) {
+        insideDistance(both, level.flat(com)) > std::tan(params.tipping_angle) * lean_height) {
       s.stable = true;
       s.leaning = true;
       s.gravity = s.failure_direction;
       s.hull.clear();
       const double h = primary.point.dot(gravity);
-      for (const Vec2& q : both) s.hull.push_back(q.x() * gu + q.y() * gv + h * gravity);
+      for (const Vec2& q : both) s.hull.push_back(level.along(q) + h * gravity);
       s.com_projection = com + gravity * (h - com.dot(gravity));
       s.plane_point = primary.point;
       s.plane_normal = -gravity;
@@ -304,15 +304,13 @@ void requireRoundedEdges(Stability& s, const Contacts& contacts, const std::vect
                          const StabilityParams& params) {
   if (!s.stable || params.edge_radius <= 0 || s.hull.size() < 3 || level.size() != contacts.size()) return;
   const Vec3 n = s.plane_normal.normalized();
-  Vec3 u, v;
-  planeBasis(n, u, v);
-  auto flatten = [&](const Vec3& p) { return Vec2((p - s.plane_point).dot(u), (p - s.plane_point).dot(v)); };
-  std::vector<Vec2> flat, hull;
-  for (const Contact& c : contacts) flat.push_back(flatten(c.point));
-  for (const Vec3& h : s.hull) hull.push_back(flatten(h));
+  const PlaneFrame frame(n, s.plane_point);
+  std::vector<Vec2> flat;
+  for (const Contact& c : contacts) flat.push_back(frame.flat(c.point));
+  const std::vector<Vec2> hull = frame.flat(s.hull);
   double turn = 0;  // the hull's sense in this basis (a leaning pose's was made in another)
   for (size_t i = 0; i < hull.size(); ++i) turn += cross2(Vec2::Zero(), hull[i], hull[(i + 1) % hull.size()]);
-  const Vec2 p = flatten(s.com_projection);
+  const Vec2 p = frame.flat(s.com_projection);
   const double needed = std::tan(params.tipping_angle) * std::abs((s.com - s.plane_point).dot(n));
   double worst = 0;
   Vec2 out = Vec2::Zero();
@@ -327,7 +325,7 @@ void requireRoundedEdges(Stability& s, const Contacts& contacts, const std::vect
     out = turn > 0 ? Vec2(e.y(), -e.x()) : Vec2(-e.y(), e.x());
   }
   if (worst > 0)
-    failAcross(s, (out.x() * u + out.y() * v).normalized(),
+    failAcross(s, frame.along(out).normalized(),
                "the centre of mass projects too near a support edge on a wire or sharp edge of the area");
 }
 
@@ -393,15 +391,13 @@ double levelMargin(const Stability& s, const Contacts& contacts, const std::vect
   }
   if (points.size() < 3) return 0;
   // onto the support plane (along its normal; along gravity for a leaning pose, whose plane is level)
-  Vec3 u, v;
-  planeBasis(n, u, v);
-  std::vector<Vec2> flat;
-  for (const Vec3& p : points) flat.push_back({(p - s.plane_point).dot(u), (p - s.plane_point).dot(v)});
+  const PlaneFrame frame(n, s.plane_point);
+  const std::vector<Vec2> flat = frame.flat(points);
   Stability level_support = s;
   level_support.leaning = false;
   level_support.gravity = g;
   level_support.hull.clear();
-  for (const Vec2& h : convexHull2d(flat)) level_support.hull.push_back(s.plane_point + h.x() * u + h.y() * v);
+  for (const Vec2& h : convexHull2d(flat)) level_support.hull.push_back(frame.lift(h));
   return level_support.hull.size() < 3 ? 0.0 : std::max(0.0, tippingMargin(level_support));
 }
 
@@ -460,15 +456,12 @@ double placementQuality(const Stability& s) { return placementQuality(s, tipping
 double placementQuality(const Stability& s, double level_margin) {
   if (!s.stable || s.hull.size() < 3) return 0;
   const Vec3 n = s.plane_normal.normalized();
-  Vec3 u, v;
-  planeBasis(n, u, v);
-  std::vector<Vec2> hull;
-  for (const Vec3& p : s.hull) hull.push_back({(p - s.plane_point).dot(u), (p - s.plane_point).dot(v)});
-  hull = convexHull2d(hull);
+  const PlaneFrame frame(n, s.plane_point);
+  const std::vector<Vec2> hull = convexHull2d(frame.flat(s.hull));
   const double area = polygonArea(hull);
   const double height = std::abs((s.com - s.plane_point).dot(n));
   const double compact = std::sqrt(area) / (std::sqrt(area) + height);
-  const Vec2 p((s.com_projection - s.plane_point).dot(u), (s.com_projection - s.plane_point).dot(v));
+  const Vec2 p = frame.flat(s.com_projection);
   const double dc = insideDistance(hull, centroid(hull));
   const double centric = dc > 0 ? std::clamp(insideDistance(hull, p) / dc, 0.0, 1.0) : 0.0;
   const double steady = std::min(1.0, std::tan(std::clamp(level_margin, 0.0, M_PI / 4)));
