@@ -46,14 +46,11 @@ double crossing(btBvhTriangleMeshShape& bvh, const btVector3& from, const btVect
 
 std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth) {
   btBvhTriangleMeshShape bvh(mesh.array.get(), true, true);
-  const auto vertex = [&](int i) {
-    return btVector3(mesh.vertices[size_t(3 * i)], mesh.vertices[size_t(3 * i + 1)], mesh.vertices[size_t(3 * i + 2)]);
-  };
   const int triangles = int(mesh.indices.size() / 3);
   std::vector<btVector3> apexes(static_cast<size_t>(triangles));
   for (int t = 0; t < triangles; ++t) {
     const int* idx = &mesh.indices[size_t(3 * t)];
-    const btVector3 a = vertex(idx[0]), b = vertex(idx[1]), c = vertex(idx[2]);
+    const btVector3 a = mesh.vertex(idx[0]), b = mesh.vertex(idx[1]), c = mesh.vertex(idx[2]);
     const btVector3 centroid = (a + b + c) / 3;
     btVector3 normal = (b - a).cross(c - a);
     if (!(normal.length2() > 0)) {
@@ -66,7 +63,7 @@ std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth) {
     double h = depth * std::min(1.0, crossing(bvh, centroid, centroid - normal * btScalar(2 * depth), t));
     // the edges start just inside the corners, on this triangle, so that they touch no neighbour where they begin
     btVector3 corners[3];
-    for (int k = 0; k < 3; ++k) corners[k] = vertex(idx[k]).lerp(centroid, btScalar(0.05));
+    for (int k = 0; k < 3; ++k) corners[k] = mesh.vertex(idx[k]).lerp(centroid, btScalar(0.05));
     for (int halving = 0; halving < 10; ++halving) {
       const btVector3 apex = centroid - normal * btScalar(h);
       bool inside = true;
@@ -268,13 +265,10 @@ ObjectShapes::ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, Ob
   }
   const std::vector<btVector3> apexes = tetrahedronApexes(*arrays_, depth);
   tetrahedra_ = std::make_unique<btCompoundShape>(true, int(apexes.size()));
-  const auto vertex = [&](int i) {
-    const std::vector<btScalar>& v = arrays_->vertices;
-    return btVector3(v[size_t(3 * i)], v[size_t(3 * i + 1)], v[size_t(3 * i + 2)]);
-  };
   for (size_t t = 0; t < apexes.size(); ++t) {
     const int* idx = &arrays_->indices[3 * t];
-    pieces_.push_back(std::make_unique<btBU_Simplex1to4>(vertex(idx[0]), vertex(idx[1]), vertex(idx[2]), apexes[t]));
+    pieces_.push_back(std::make_unique<btBU_Simplex1to4>(arrays_->vertex(idx[0]), arrays_->vertex(idx[1]),
+                                                           arrays_->vertex(idx[2]), apexes[t]));
     pieces_.back()->setMargin(btScalar(margin));
     tetrahedra_->addChildShape(btTransform::getIdentity(), pieces_.back().get());
   }

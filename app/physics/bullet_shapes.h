@@ -58,6 +58,9 @@ struct MeshArrays {
 
   MeshArrays(const Mesh& mesh, const Pose& to_local);
   ~MeshArrays();
+  btVector3 vertex(int i) const {
+    return btVector3(vertices[size_t(3 * i)], vertices[size_t(3 * i + 1)], vertices[size_t(3 * i + 2)]);
+  }
 };
 
 /// The apex of each triangle's tetrahedron in a decomposition of a closed surface into tetrahedra, below the
