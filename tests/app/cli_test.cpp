@@ -16,6 +16,7 @@
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
 #include "settle/shapes.h"
+#include "test_support.h"
 
 namespace settle::test {
 namespace {
@@ -28,8 +29,7 @@ Outcome settle(const std::string& args) { return runSettle(args); }
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("settle_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = test::freshTempDir("settle_cli");
     cube_ = (dir_ / "cube.obj").string();
     plane_ = (dir_ / "plane.obj").string();
     saveMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.1}), cube_);

@@ -15,6 +15,7 @@
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
 #include "settle/shapes.h"
+#include "test_support.h"
 
 namespace settle::test {
 namespace {
@@ -24,8 +25,7 @@ namespace fs = std::filesystem;
 class PlaceCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("settle_place_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = test::freshTempDir("settle_place_cli");
     cube_ = path("cube.obj");
     plane_ = path("plane.obj");
     slope_ = path("slope.obj");

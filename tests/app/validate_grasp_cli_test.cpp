@@ -16,6 +16,7 @@
 #include "settle/io/grasps_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/shapes.h"
+#include "test_support.h"
 
 namespace settle::test {
 namespace {
@@ -26,8 +27,7 @@ class ValidateGraspCli : public ::testing::Test {
  protected:
   // one planning run for all the tests: a 5 x 6 x 12 cm box and the bundled hand
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("settle_validate_grasp_" + std::to_string(::getpid())));
-    fs::create_directories(*dir_);
+    dir_ = new fs::path(test::freshTempDir("settle_validate_grasp"));
     saveMesh(makeBox({-0.025, -0.03, -0.06}, {0.025, 0.03, 0.06}), path("box.obj"));
     planned_ = new CliOutcome(runSettle("grasp --object " + path("box.obj") +
                                         " --triangles 0 --top 3 --backend cpu --out " + path("g.json")));

@@ -17,6 +17,7 @@
 #include "settle/error.h"
 #include "settle/io/mesh_io.h"
 #include "settle/shapes.h"
+#include "test_support.h"
 
 namespace settle {
 namespace {
@@ -47,8 +48,7 @@ TEST(CudaAbsent, AvailableIsFalseAndBackendRefuses) {
 class CudaAbsentCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("settle_cuda_absent_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = test::freshTempDir("settle_cuda_absent");
     cube_ = (dir_ / "cube.obj").string();
     plane_ = (dir_ / "plane.obj").string();
     saveMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.1}), cube_);

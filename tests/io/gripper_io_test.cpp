@@ -57,9 +57,7 @@ struct Warnings {
 class GripperIo : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("settle_gripper_io_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = freshTempDir("settle_gripper_io");
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
