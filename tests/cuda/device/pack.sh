@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Packs what the GPU machine needs into .device/pack.tar.xz (git-ignored): the binaries of build-cuda, every shared
 # library they load that is not glibc (libOSMesa replaced by a stub: the device machine has no Mesa and the GPU run
-# renders nothing), and the test data. Run here after `cmake --build build-cuda --target settle cuda_backend_test`;
+# renders nothing), and the test data (the YCB objects, the areas, the SDH). Run here after `cmake --build build-cuda --target settle cuda_backend_test`;
 # then, with the device tool: run(command="bash tests/cuda/device/gpu_run.sh", carry=[".device"]).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../../.." && pwd)"
@@ -22,6 +22,7 @@ done | sort -u | while read -r lib; do
 done
 cp "$root"/../shared/data/objects/ycb/*.obj "$stage/data/objects/ycb/"
 cp "$root"/../shared/data/areas/*.stl "$stage/data/areas/"
+mkdir -p "$stage/data/grippers" && cp -r "$root"/../shared/data/grippers/schunk_description "$stage/data/grippers/"
 du -sh "$stage"/*
 tar -C "$stage" -cf - . | xz -T2 -6 > "$root/.device/pack.tar.xz"
 rm -rf "$stage"
