@@ -83,6 +83,7 @@ json runGraspBench(const GraspBenchOptions& o) {
   auto backend = app::makeBackend(o.backend, bo);
   GraspParams p;
   p.turns = o.turns;
+  p.max_turns = o.turns;  // one pass: the workload stays fixed
   Trace trace;
   const GraspResult r = planGrasps(object, sdh, p, *backend, &trace);
 

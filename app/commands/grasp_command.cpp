@@ -32,7 +32,7 @@ struct GraspOptions {
   std::string out, trace, snapshot, backend = "auto", presets, com = "volume";
   double scale = 1.0;
   std::string up = "z";
-  int triangles = 1000, turns = 1, top = 10, max_candidates = 0, base_steps = 4;
+  int triangles = 1000, turns = 1, max_turns = GraspParams{}.max_turns, top = 10, max_candidates = 0, base_steps = 4;
   double friction = 0.2, min_weight = GraspParams{}.min_weight;
 };
 
@@ -54,6 +54,9 @@ void printSummary(const GraspResult& r) {
   std::printf("  %-28s %zu hand translations, %zu hand and finger rotations (%zu, %zu link queries)\n", "motions",
               r.timing.hand_translations, r.timing.hand_rotations, r.timing.translations, r.timing.rotations);
   std::printf("  %-28s %d (%d rejected as weak)\n", "force-closure grasps", r.force_closure, r.weak);
+  if (r.passes > 1)
+    std::printf("  %-28s %d per patch (%d passes: fewer than the grasps asked for with fewer turns)\n", "turns",
+                r.turns, r.passes);
   std::printf("  %-28s %.1f ms (quality %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.quality_ms);
   if (r.grasps.empty()) return;
   std::printf("  %4s  %9s  %9s  %7s  %8s  %9s  %5s  %s\n", "rank", "epsilon", "volume", "weight", "contacts",
@@ -96,6 +99,7 @@ void runGrasp(GraspOptions o) {
 
   GraspParams p;
   p.turns = o.turns;
+  p.max_turns = o.max_turns;
   p.top = o.top;
   p.max_candidates = o.max_candidates;
   p.base_steps = o.base_steps;
@@ -223,6 +227,9 @@ void addGraspCommand(CLI::App& root) {
   cmd->add_option("--triangles", o->triangles, "simplify the object to this many triangles first (0: as it is)");
   cmd->add_option("--presets", o->presets, "positioning presets to try, comma-separated (default: all the hand's)");
   cmd->add_option("--turns", o->turns, "approaches per surface patch, turned about the approach axis")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-turns", o->max_turns,
+                  "with fewer than --top grasps, plan again with twice the turns, up to this many (1: one pass)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--base-steps", o->base_steps, "base rotations after the approach, at most")
       ->check(CLI::NonNegativeNumber);

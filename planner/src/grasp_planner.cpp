@@ -569,17 +569,29 @@ GraspResult planGrasps(const Mesh& object, const Gripper& gripper, const GraspPa
   if (gripper.hand.empty())
     throw Error((gripper.source.empty() ? gripper.name : gripper.source) + ": the gripper has no hand description "
                 "(fingers, palm): give a hand file");
-  if (params.base_steps < 0 || params.turns < 1 || params.top < 1 || params.contacts_per_link < 1 ||
+  if (params.base_steps < 0 || params.turns < 1 || params.max_turns < 1 || params.top < 1 || params.contacts_per_link < 1 ||
       !(params.patch_angle > 0) || !(params.friction >= 0) || !(params.min_weight >= 0) ||
       !std::isfinite(params.min_weight))
-    throw Error("grasp: base steps >= 0, turns >= 1, top >= 1, contacts per link >= 1, patch angle > 0, "
+    throw Error("grasp: base steps >= 0, turns >= 1, max turns >= 1, top >= 1, contacts per link >= 1, patch angle > 0, "
                 "friction >= 0 and a finite min weight >= 0 are required");
   bool geometry = false;
   for (const GripperLink& l : gripper.links) geometry = geometry || !l.mesh.triangles.empty();
   if (!geometry) throw Error(gripper.name + ": no link has geometry");
   if (trace) trace->planner = "grasp";
-  Planner planner(object, gripper, params, backend, trace, obstacle);
-  GraspResult r = planner.run(progress);
+  GraspParams pass = params;
+  GraspResult r;
+  GraspTiming all;
+  for (int passes = 1;; ++passes) {
+    if (trace) trace->nodes.clear();  // each pass plans every approach of the one before again
+    Planner planner(object, gripper, pass, backend, trace, obstacle);
+    r = planner.run(progress);
+    all += r.timing;
+    r.turns = pass.turns;
+    r.passes = passes;
+    if (static_cast<int>(r.grasps.size()) >= params.top || 2 * pass.turns > params.max_turns) break;
+    pass.turns *= 2;
+  }
+  r.timing = all;
   r.backend = backend.name();
   r.object = object.name;
   r.gripper = gripper.name;

@@ -1,5 +1,5 @@
-// settle.grasps/1: a round trip compares equal field by field, files written before `weight` and `weak` still read,
-// and bad files name the file and the key.
+// settle.grasps/1: a round trip compares equal field by field, files written before `weight`, `weak`, `turns` and
+// `passes` still read, and bad files name the file and the key.
 
 #include <filesystem>
 #include <fstream>
@@ -28,6 +28,8 @@ GraspResult someGrasps() {
   r.base_reached = 80;
   r.force_closure = 12;
   r.weak = 3;
+  r.turns = 4;
+  r.passes = 3;
   r.timing.total_ms = 1234.5;
   r.timing.rotations_ms = 1000.25;
   r.timing.nodes = 999;
@@ -72,6 +74,8 @@ TEST_F(GraspsIoTest, RoundTrip) {
   EXPECT_EQ(b.gripper, a.gripper);
   EXPECT_EQ(b.force_closure, a.force_closure);
   EXPECT_EQ(b.weak, a.weak);
+  EXPECT_EQ(b.turns, a.turns);
+  EXPECT_EQ(b.passes, a.passes);
   EXPECT_EQ(b.timing.total_ms, a.timing.total_ms);
   EXPECT_EQ(b.timing.rotations, a.timing.rotations);
   ASSERT_EQ(b.grasps.size(), a.grasps.size());
@@ -101,9 +105,13 @@ TEST_F(GraspsIoTest, RoundTrip) {
 TEST_F(GraspsIoTest, FilesWithoutWeightReadWithDefaults) {
   json j = toJson(someGrasps());
   j.erase("weak");
+  j.erase("turns");
+  j.erase("passes");
   for (json& g : j["grasps"]) g["quality"].erase("weight");
   const GraspResult r = graspsFromJson(j, "old.json");
   EXPECT_EQ(r.weak, 0);
+  EXPECT_EQ(r.turns, 1);
+  EXPECT_EQ(r.passes, 1);
   ASSERT_EQ(r.grasps.size(), 2u);
   EXPECT_EQ(r.grasps[0].quality.weight, 0.0);
   EXPECT_EQ(r.grasps[1].quality.epsilon, someGrasps().grasps[1].quality.epsilon);
@@ -124,6 +132,7 @@ TEST_F(GraspsIoTest, BadFilesNameFileAndKey) {
   };
   expectError([](json& j) { j["grasps"][1]["quality"]["weight"] = "heavy"; }, "grasps[1].quality.weight");
   expectError([](json& j) { j["weak"] = 1.5; }, "weak");
+  expectError([](json& j) { j["turns"] = "four"; }, "turns");
   expectError([](json& j) { j["grasps"][0].erase("base_pose"); }, "grasps[0]");
   expectError([](json& j) { j["schema"] = "settle.grasps/0"; }, "schema");
 }

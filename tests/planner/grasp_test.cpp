@@ -114,6 +114,7 @@ class GraspBox : public ::testing::Test {
 TEST_F(GraspBox, FindsForceClosureGraspsWithoutPenetration) {
   GraspParams p;
   p.top = 50;
+  p.max_turns = 1;  // one pass
   auto backend = makeCpuBackend({1e-6, 0});
   Trace trace;
   const GraspResult r = planGrasps(box_, hand_, p, *backend, &trace);
@@ -139,6 +140,45 @@ TEST_F(GraspBox, FindsForceClosureGraspsWithoutPenetration) {
     // scores are ranked
     if (g.rank > 0) EXPECT_LE(g.quality.score, r.grasps[g.rank - 1].quality.score);
   }
+}
+
+// Fewer grasps than asked for: the planner plans again with twice the turns, the first pass's approaches among
+// them, until it has enough or reaches max_turns; the counts add up over the passes, the trace is the last pass's.
+TEST_F(GraspBox, PlansAgainWithMoreTurnsWhenTooFewGraspsAreKept) {
+  auto backend = makeCpuBackend({1e-6, 0});
+  GraspParams one;
+  one.top = 50;
+  one.max_turns = 1;
+  const GraspResult r1 = planGrasps(box_, hand_, one, *backend);
+  ASSERT_GE(r1.grasps.size(), 1u);
+  ASSERT_LT(r1.grasps.size(), 50u);
+  EXPECT_EQ(r1.passes, 1);
+  EXPECT_EQ(r1.turns, 1);
+
+  GraspParams more = one;
+  more.max_turns = 4;
+  Trace trace;
+  const GraspResult r4 = planGrasps(box_, hand_, more, *backend, &trace);
+  EXPECT_EQ(r4.passes, 3);
+  EXPECT_EQ(r4.turns, 4);
+  EXPECT_EQ(r4.candidates, 6 * 3 * 4);  // faces, presets, turns
+  EXPECT_GT(r4.grasps.size(), r1.grasps.size());
+  EXPECT_GE(r4.grasps[0].quality.score, r1.grasps[0].quality.score);  // the first pass's best is planned again
+  int roots = 0;
+  for (const TraceNode& n : trace.nodes) roots += n.parent < 0;
+  EXPECT_EQ(roots, r4.candidates);
+  EXPECT_GT(r4.timing.nodes, trace.nodes.size());  // all three passes' nodes
+  EXPECT_GT(r4.timing.total_ms, 0);
+
+  // enough grasps at once: one pass
+  GraspParams enough = more;
+  enough.top = 1;
+  const GraspResult r = planGrasps(box_, hand_, enough, *backend);
+  EXPECT_EQ(r.passes, 1);
+  EXPECT_EQ(r.turns, 1);
+  GraspParams bad = more;
+  bad.max_turns = 0;
+  EXPECT_THROW(planGrasps(box_, hand_, bad, *backend), Error);
 }
 
 // Force-closure grasps that carry the object's weight only under a squeeze of more than 1 / min_weight weights are

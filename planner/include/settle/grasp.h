@@ -24,6 +24,10 @@ namespace settle {
 struct GraspParams {
   double patch_angle = 0.35;   // radians (20 degrees): triangles this close in normal form one surface patch
   int turns = 1;               // approaches per patch, turned evenly about the approach axis (1: aligned only)
+  // Where fewer than `top` grasps are kept, plan again with twice the turns (the first pass's approaches among them),
+  // up to this many turns (at most `turns`: one pass). With one turn the project's hand keeps 3 grasps on the Banana
+  // and 4 on the CrackerBox; 21 with four turns and 16 with two.
+  int max_turns = 4;
   int base_steps = 4;          // base rotations after the approach translation, at most
   std::vector<std::string> presets;  // positioning presets to try (empty: all the hand's, or none if it has none)
   CentreOfMass com = CentreOfMass::VolumeCentroid;  // the torque origin of the quality
@@ -59,6 +63,13 @@ struct GraspTiming {
   double total_ms = 0, translations_ms = 0, rotations_ms = 0, contacts_ms = 0, quality_ms = 0;
   size_t translations = 0, rotations = 0, contact_queries = 0, nodes = 0;  // queries are per link and mesh pair
   size_t hand_translations = 0, hand_rotations = 0;  // motions of the hand or of a finger joint
+  GraspTiming& operator+=(const GraspTiming& o) {
+    total_ms += o.total_ms, translations_ms += o.translations_ms, rotations_ms += o.rotations_ms;
+    contacts_ms += o.contacts_ms, quality_ms += o.quality_ms;
+    translations += o.translations, rotations += o.rotations, contact_queries += o.contact_queries;
+    nodes += o.nodes, hand_translations += o.hand_translations, hand_rotations += o.hand_rotations;
+    return *this;
+  }
 };
 
 struct GraspResult {
@@ -67,6 +78,8 @@ struct GraspResult {
   int base_reached = 0;      // of them, with the base resting on the object
   int force_closure = 0;     // grasps with epsilon > 0
   int weak = 0;              // of them, rejected for a weight below GraspParams::min_weight
+  int turns = 1;             // approaches per patch of the pass that gave the grasps (see GraspParams::max_turns)
+  int passes = 1;            // planning passes (the timing and counts are of all of them)
   GraspTiming timing;
   std::vector<Grasp> grasps;  // best first (by quality.score), force-closure ones of weight >= min_weight only
 };

@@ -53,6 +53,8 @@ json toJson(const GraspResult& r) {
           {"base_reached", r.base_reached},
           {"force_closure", r.force_closure},
           {"weak", r.weak},
+          {"turns", r.turns},
+          {"passes", r.passes},
           {"timing_ms",
            {{"total", finite(t.total_ms, "timing_ms.total")},
             {"translations", finite(t.translations_ms, "timing_ms.translations")},
@@ -82,6 +84,9 @@ GraspResult graspsFromJson(const json& j, const std::string& file) {
   out.force_closure = r.integer(r.at(j, "", "force_closure"), "force_closure");
   // weight and weak came after the first files: absent, none counted
   if (j.contains("weak")) out.weak = r.integer(j["weak"], "weak");
+  // so did turns and passes: absent, one pass of one turn
+  if (j.contains("turns")) out.turns = r.integer(j["turns"], "turns");
+  if (j.contains("passes")) out.passes = r.integer(j["passes"], "passes");
   const json& t = r.at(j, "", "timing_ms");
   out.timing.total_ms = r.number(r.at(t, "timing_ms", "total"), "timing_ms.total");
   out.timing.translations_ms = r.number(r.at(t, "timing_ms", "translations"), "timing_ms.translations");
