@@ -9,9 +9,10 @@
 // links the planner reports touching). With tetrahedra kept inside the surface (physics/bullet_shapes.h) and grasps
 // whose fingers cross each other rejected, session 5 measured 92% with the SDH (59 of 64) and 97% with the
 // project's hand (64 of 66); with fingers that stop at each other, 91% (58 of 64) and 97% (65 of 67). Session 6
-// planned again with more turns where fewer than ten grasps were kept: the project's hand then has ten on every
-// object and holds 75 of 80 (94%; Banana 9 of 10 where it had 3, CrackerBox 7 of 10 where it had 4), and its floor
-// went from 0.95 to 0.92. The floors leave room for Bullet's step-to-step noise (a grasp or two an object).
+// tried planning again with more turns where fewer than ten grasps were kept (GraspParams::max_turns 4): ten grasps
+// on nearly every object, but the project's hand held 75 of 80 (94%) and the SDH 62 of 77 (81%; Banana 3 of 10,
+// CrackerBox 4 of 7), so it stays an option. The floors leave room for Bullet's step-to-step noise (a grasp or two
+// an object).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -120,7 +121,7 @@ TEST_P(GraspIntegration, EveryYcbObjectHasForceClosureGraspsThatHoldInTheShakeTe
 INSTANTIATE_TEST_SUITE_P(Sdh, GraspIntegration, ::testing::Values(GripperCase{"schunk_sdh", 0.85}),
                          [](const auto& info) { return std::string(info.param.name); });
 #else
-INSTANTIATE_TEST_SUITE_P(SettleHand, GraspIntegration, ::testing::Values(GripperCase{"settle_hand", 0.92}),
+INSTANTIATE_TEST_SUITE_P(SettleHand, GraspIntegration, ::testing::Values(GripperCase{"settle_hand", 0.95}),
                          [](const auto& info) { return std::string(info.param.name); });
 #endif
 

@@ -26,8 +26,9 @@ struct GraspParams {
   int turns = 1;               // approaches per patch, turned evenly about the approach axis (1: aligned only)
   // Where fewer than `top` grasps are kept, plan again with twice the turns (the first pass's approaches among them),
   // up to this many turns (at most `turns`: one pass). With one turn the project's hand keeps 3 grasps on the Banana
-  // and 4 on the CrackerBox; 21 with four turns and 16 with two.
-  int max_turns = 4;
+  // and 4 on the CrackerBox; 21 with four turns and 16 with two. Not the default: the grasps it adds hold less often
+  // in the shake test (SDH: 4 of 13; the top-10 share fell from 91% to 81%, the project's hand's from 97% to 94%).
+  int max_turns = 1;
   int base_steps = 4;          // base rotations after the approach translation, at most
   std::vector<std::string> presets;  // positioning presets to try (empty: all the hand's, or none if it has none)
   CentreOfMass com = CentreOfMass::VolumeCentroid;  // the torque origin of the quality
