@@ -569,11 +569,11 @@ GraspResult planGrasps(const Mesh& object, const Gripper& gripper, const GraspPa
   if (gripper.hand.empty())
     throw Error((gripper.source.empty() ? gripper.name : gripper.source) + ": the gripper has no hand description "
                 "(fingers, palm): give a hand file");
-  if (params.base_steps < 0 || params.turns < 1 || params.max_turns < 1 || params.top < 1 || params.contacts_per_link < 1 ||
-      !(params.patch_angle > 0) || !(params.friction >= 0) || !(params.min_weight >= 0) ||
-      !std::isfinite(params.min_weight))
-    throw Error("grasp: base steps >= 0, turns >= 1, max turns >= 1, top >= 1, contacts per link >= 1, patch angle > 0, "
-                "friction >= 0 and a finite min weight >= 0 are required");
+  if (params.base_steps < 0 || params.turns < 1 || params.max_turns < 1 || params.top < 1 ||
+      params.contacts_per_link < 1 || !(params.patch_angle > 0) || !(params.friction >= 0) ||
+      !(params.min_weight >= 0) || !std::isfinite(params.min_weight))
+    throw Error("grasp: base steps >= 0, turns >= 1, max turns >= 1, top >= 1, contacts per link >= 1, "
+                "patch angle > 0, friction >= 0 and a finite min weight >= 0 are required");
   bool geometry = false;
   for (const GripperLink& l : gripper.links) geometry = geometry || !l.mesh.triangles.empty();
   if (!geometry) throw Error(gripper.name + ": no link has geometry");
