@@ -19,7 +19,7 @@ add_library(settle_core
   src/grasp_approach.cpp
   src/grasp_planner.cpp
   src/hand_motion.cpp
-  src/rotate_together.cpp
+  src/grouped_queries.cpp
   src/mesh_intersection.cpp
   src/self_collision.cpp
 )

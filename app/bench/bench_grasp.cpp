@@ -15,7 +15,7 @@
 #include "settle/grasp.h"
 #include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
-#include "settle/rotate_together.h"
+#include "settle/grouped_queries.h"
 #include "settle/simplify.h"
 
 namespace settle::bench {

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "settle/rotate_together.h"
+#include "settle/grouped_queries.h"
 
 namespace settle::detail {
 namespace {
@@ -92,15 +92,20 @@ std::vector<HandMotionResult> HandBodies::run(const std::vector<HandMotion>& mot
     }
   }
   std::vector<Motion> out(tq.size() + rq.size());
-  if (!tq.empty()) backend_.translate(tq, std::span<Motion>(out.data(), tq.size()));
-  queries += tq.size();
-  if (!rq.empty()) {
-    // only each motion's first contact counts: its links turn together
-    std::vector<size_t> motion_of(rq.size());
-    for (size_t i = 0; i < rq.size(); ++i) motion_of[i] = slots[tq.size() + i].motion;
-    queries += rotateTogether(backend_, rq, motion_of, motions.size(),
-                              std::span<Motion>(out.data() + tq.size(), rq.size()));
+  // only each motion's first contact counts: its links move together (but with an obstacle the approach needs the
+  // object's first contact as well, past the obstacle's: HandMotionResult::object_amount)
+  std::vector<size_t> motion_of(slots.size());
+  for (size_t i = 0; i < slots.size(); ++i) motion_of[i] = slots[i].motion;
+  const std::span<Motion> t_out(out.data(), tq.size()), r_out(out.data() + tq.size(), rq.size());
+  if (obstacle_ < 0) {
+    queries += translateTogether(backend_, tq, std::span<const size_t>(motion_of.data(), tq.size()), motions.size(),
+                                 t_out);
+  } else if (!tq.empty()) {
+    backend_.translate(tq, t_out);
+    queries += tq.size();
   }
+  queries += rotateTogether(backend_, rq, std::span<const size_t>(motion_of.data() + tq.size(), rq.size()),
+                            motions.size(), r_out);
 
   std::vector<HandMotionResult> result(motions.size());
   for (size_t m = 0; m < motions.size(); ++m) result[m].amount = result[m].object_amount = motions[m].limit;

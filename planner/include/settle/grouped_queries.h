@@ -1,6 +1,6 @@
 #pragma once
-// Rotation queries that turn together: the links of a hand about one joint (or the whole hand about a contact), each
-// a query against one fixed mesh, where only the first contact of the group matters.
+// Queries in groups where only each group's first contact matters: the links of a hand turning about one joint (or
+// the whole hand about a contact, or translating along its approach), each link a query against one fixed mesh.
 #include <span>
 
 #include "settle/backend.h"
@@ -14,5 +14,9 @@ namespace settle {
 /// answered, all rounds together.
 size_t rotateTogether(QueryBackend& backend, std::span<const RotationQuery> queries, std::span<const size_t> group,
                       size_t groups, std::span<Motion> out);
+
+/// The same for translations (distances instead of angles).
+size_t translateTogether(QueryBackend& backend, std::span<const TranslationQuery> queries,
+                         std::span<const size_t> group, size_t groups, std::span<Motion> out);
 
 }  // namespace settle

@@ -1,0 +1,150 @@
+// Rotation queries that turn together (grouped_queries.h): each group's first contact must be the least of its
+// queries asked one by one, whichever round finds it.
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "backend_fixture.h"
+#include "settle/error.h"
+#include "settle/grouped_queries.h"
+
+namespace settle::test {
+namespace {
+
+class GroupedQueries : public BackendTest {};
+
+// The group's answer as a share of each query's limit (the motion's, whatever a link's rate); 2 for none.
+template <class Query>
+double groupAnswer(const std::vector<Query>& queries, const std::vector<size_t>& group, const std::vector<Motion>& m,
+                   size_t g, double (*limit)(const Query&), bool& hit) {
+  double best = 2;
+  hit = false;
+  for (size_t i = 0; i < queries.size(); ++i)
+    if (group[i] == g && m[i].hit) best = std::min(best, m[i].amount / limit(queries[i])), hit = true;
+  return best;
+}
+
+// Groups of one to five boxes (a hand's links) turning about one axis next to a fixed box and a plane, with first
+// contacts spread over every round (a few degrees, most of the limit, none), against each query asked alone.
+TEST_P(GroupedQueries, EachRotationGroupGetsTheLeastFirstContactOfItsQueries) {
+  std::vector<MeshId> links;
+  for (int i = 0; i < 4; ++i)
+    links.push_back(backend_->addMesh(makeBox({0, 0, 0}, {0.02 + 0.01 * i, 0.03, 0.015 + 0.005 * i})));
+  const MeshId post = backend_->addMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.2}));
+  const MeshId floor = backend_->addMesh(makePlane(1.0));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<RotationQuery> queries;
+  std::vector<size_t> group;
+  const size_t groups = 150;
+  for (size_t g = 0; g < groups; ++g) {
+    const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Vec3 point(0.12 * u(rng), 0.12 * u(rng), 0.1 + 0.1 * u(rng));
+    const double limit = g % 3 == 0 ? 0.3 : M_PI;
+    const int n = 1 + static_cast<int>(g % 5);
+    for (int k = 0; k < n; ++k) {
+      RotationQuery q;
+      q.moving = links[(g + k) % links.size()];
+      q.fixed = k % 2 == 0 ? post : floor;
+      q.moving_pose = translation(0.12 * u(rng), 0.12 * u(rng), 0.1 + 0.1 * u(rng)) *
+                      rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
+      q.axis_point = point;
+      q.axis = axis;
+      q.max_angle = limit * (k == 1 ? 0.5 : 1.0);  // a follower turning at half the rate
+      queries.push_back(q);
+      group.push_back(g);
+    }
+  }
+  std::vector<Motion> alone(queries.size()), together(queries.size());
+  backend_->rotate(queries, alone);
+  const size_t asked = rotateTogether(*backend_, queries, group, groups, together);
+
+  auto limit = [](const RotationQuery& q) { return q.max_angle; };
+  int early = 0, late = 0, free = 0;
+  for (size_t g = 0; g < groups; ++g) {
+    bool hit_alone, hit_together;
+    const double a = groupAnswer<RotationQuery>(queries, group, alone, g, limit, hit_alone);
+    const double t = groupAnswer<RotationQuery>(queries, group, together, g, limit, hit_together);
+    ASSERT_EQ(hit_alone, hit_together) << "group " << g;
+    if (!hit_alone) {
+      ++free;
+      continue;
+    }
+    EXPECT_NEAR(t, a, 1e-12) << "group " << g;
+    early += a < 1.0 / 32;
+    late += a > 0.5;
+  }
+  // the case mix reaches every round, and rounds spared queries
+  EXPECT_GE(early, 10);
+  EXPECT_GE(late, 5);
+  EXPECT_GE(free, 5);
+  EXPECT_LT(asked, 4 * queries.size());
+  EXPECT_GE(asked, queries.size());
+}
+
+// Boxes moving together toward a post and a floor (a hand's links along its approach), some without a limit.
+TEST_P(GroupedQueries, EachTranslationGroupGetsTheLeastFirstContactOfItsQueries) {
+  std::vector<MeshId> links;
+  for (int i = 0; i < 3; ++i) links.push_back(backend_->addMesh(makeBox({0, 0, 0}, {0.02 + 0.01 * i, 0.03, 0.02})));
+  const MeshId post = backend_->addMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.2}));
+  const MeshId floor = backend_->addMesh(makePlane(1.0));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<TranslationQuery> queries;
+  std::vector<size_t> group;
+  const size_t groups = 150;
+  for (size_t g = 0; g < groups; ++g) {
+    const Vec3 d = Vec3(u(rng), u(rng), u(rng) - 0.5).normalized();
+    const double limit = g % 4 == 0 ? INFINITY : 0.05 + 0.3 * (0.5 + 0.5 * u(rng));
+    for (int k = 0; k < 1 + static_cast<int>(g % 4); ++k) {
+      TranslationQuery q;
+      q.moving = links[(g + k) % links.size()];
+      q.fixed = k % 2 == 0 ? post : floor;
+      q.moving_pose = translation(0.15 * u(rng), 0.15 * u(rng), 0.12 + 0.1 * u(rng)) *
+                      rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
+      q.direction = d;
+      q.max_distance = limit;
+      queries.push_back(q);
+      group.push_back(g);
+    }
+  }
+  std::vector<Motion> alone(queries.size()), together(queries.size());
+  backend_->translate(queries, alone);
+  const size_t asked = translateTogether(*backend_, queries, group, groups, together);
+  int near = 0, far = 0, endless = 0;
+  for (size_t g = 0; g < groups; ++g) {
+    // the least distance of each side, and whether any hit
+    double a = INFINITY, t = INFINITY;
+    for (size_t i = 0; i < queries.size(); ++i) {
+      if (group[i] != g) continue;
+      if (alone[i].hit) a = std::min(a, alone[i].amount);
+      if (together[i].hit) t = std::min(t, together[i].amount);
+    }
+    ASSERT_EQ(std::isfinite(a), std::isfinite(t)) << "group " << g;
+    if (!std::isfinite(a)) continue;
+    EXPECT_NEAR(t, a, 1e-12) << "group " << g;
+    const double limit = queries[std::find(group.begin(), group.end(), g) - group.begin()].max_distance;
+    if (!std::isfinite(limit)) ++endless;
+    else if (a <= limit / 2) ++near;
+    else ++far;
+  }
+  // every round has its cases, and a query without a limit is asked once
+  EXPECT_GE(near, 10);
+  EXPECT_GE(far, 5);
+  EXPECT_GE(endless, 5);
+  EXPECT_LT(asked, 2 * queries.size());
+}
+
+TEST_P(GroupedQueries, MismatchedSpansAreAnError) {
+  const MeshId box = backend_->addMesh(makeBox({0, 0, 0}, {0.1, 0.1, 0.1}));
+  std::vector<RotationQuery> q(2, RotationQuery{box, box});
+  std::vector<size_t> group{0, 1};
+  std::vector<Motion> out(2);
+  EXPECT_THROW(rotateTogether(*backend_, q, std::vector<size_t>{0}, 2, out), Error);
+  EXPECT_THROW(rotateTogether(*backend_, q, group, 1, out), Error);  // group 1 of 1
+}
+
+SETTLE_BACKENDS(GroupedQueries);
+
+}  // namespace
+}  // namespace settle::test
