@@ -18,6 +18,9 @@ namespace settle::test {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The hull is of joggled input (qhull's QJ, by about 1e-11 of the input's size): epsilons and volumes to 1e-10 of
+// the exact ones.
+constexpr double kJoggle = 1e-10;
 
 // Hyperplanes a . x = 1 through 6 affinely independent wrenches with every wrench on the origin's side
 // (a . w <= 1). For a hull with the origin strictly inside, these are exactly its facet planes, found without qhull.
@@ -144,8 +147,8 @@ TEST(WrenchSpaceQuality, CrossPolytope) {
   GraspQualityParams p;
   const GraspQuality q = wrenchSpaceQuality(w, p);
   EXPECT_TRUE(q.force_closure);
-  EXPECT_NEAR(q.epsilon, 1 / std::sqrt(6.0), 1e-12);
-  EXPECT_NEAR(q.volume, 64.0 / 720.0, 1e-12);
+  EXPECT_NEAR(q.epsilon, 1 / std::sqrt(6.0), kJoggle);
+  EXPECT_NEAR(q.volume, 64.0 / 720.0, kJoggle);
   EXPECT_NEAR(q.score, q.epsilon + p.volume_weight * std::pow(q.volume, 1.0 / 6), 1e-15);
 }
 
@@ -159,8 +162,8 @@ TEST(WrenchSpaceQuality, Hypercube) {
   }
   const GraspQuality q = wrenchSpaceQuality(w);
   EXPECT_TRUE(q.force_closure);
-  EXPECT_NEAR(q.epsilon, 1, 1e-12);
-  EXPECT_NEAR(q.volume, 64, 1e-9);
+  EXPECT_NEAR(q.epsilon, 1, kJoggle);
+  EXPECT_NEAR(q.volume, 64, 64 * 10 * kJoggle);  // the joggle moves 64 corners
 }
 
 TEST(WrenchSpaceQuality, OriginOutsideOrOnBoundary) {
@@ -250,8 +253,8 @@ TEST(GraspQuality, FrictionlessCubeByHand) {
   p.friction = 0;
   const GraspQuality q = quietQuality(c, Vec3::Zero(), r, p);
   EXPECT_TRUE(q.force_closure);
-  EXPECT_NEAR(q.epsilon, d / 3, 1e-12);
-  EXPECT_NEAR(q.volume, 8.0 / 720.0 * std::pow(4 * k, 3), 1e-12);
+  EXPECT_NEAR(q.epsilon, d / 3, kJoggle);
+  EXPECT_NEAR(q.volume, 8.0 / 720.0 * std::pow(4 * k, 3), kJoggle);
   const std::vector<Wrench> w = primitiveWrenches(c, Vec3::Zero(), r, p);
   EXPECT_NEAR(bruteForceEpsilon(supportingPlanes(w)), d / 3, 1e-12);
   // The weight: a pure force is a mix of the three rectangles with each one's torque (its own coordinate) zero, so
@@ -270,7 +273,7 @@ void expectMatchesBruteForce(const std::vector<GraspContact>& c, double r) {
   EXPECT_NEAR(q.epsilon, bruteForceEpsilon(planes), 1e-9);
   EXPECT_NEAR(q.weight, bruteForceWeight(planes), 1e-9);
   EXPECT_GE(q.weight, q.epsilon);
-  EXPECT_LE(q.epsilon, sampledSupportMin(w, 20000, 7) + 1e-12);
+  EXPECT_LE(q.epsilon, sampledSupportMin(w, 20000, 7) + kJoggle);
   const auto [volume, sigma] = monteCarloVolume(w, planes, 200000, 11);
   EXPECT_NEAR(q.volume, volume, 4 * sigma + 1e-12);
   EXPECT_GT(q.volume, 0);
@@ -350,7 +353,7 @@ TEST(GraspQuality, MoreFrictionNeverLowersQuality) {
       p.friction = mu;
       const GraspQuality q = graspQuality(onSphere(dirs), Vec3::Zero(), 1, p);
       EXPECT_TRUE(q.force_closure) << mu;
-      EXPECT_GE(q.epsilon, last_eps - 1e-12) << mu;
+      EXPECT_GE(q.epsilon, last_eps - kJoggle) << mu;
       EXPECT_GT(q.volume, last_volume) << mu;
       last_eps = q.epsilon;
       last_volume = q.volume;
@@ -404,11 +407,11 @@ TEST(GraspQuality, CubeFaceCentresByHand) {
     p.cone_edges = edges;
     const GraspQuality q = quietQuality(cubeFaceCentres(), Vec3::Zero(), r, p);
     EXPECT_TRUE(q.force_closure) << edges;
-    EXPECT_NEAR(q.epsilon, expected, 1e-12) << edges;
+    EXPECT_NEAR(q.epsilon, expected, kJoggle) << edges;
     EXPECT_GT(q.volume, 0);
     const std::vector<Wrench> w = primitiveWrenches(cubeFaceCentres(), Vec3::Zero(), r, p);
     EXPECT_TRUE(isFacetPlane(w, diagonal_torque, expected)) << edges;
-    EXPECT_LE(q.epsilon, sampledSupportMin(w, 20000, 3) + 1e-12);
+    EXPECT_LE(q.epsilon, sampledSupportMin(w, 20000, 3) + kJoggle);
     if (edges == 4) {
       EXPECT_NEAR(bruteForceEpsilon(supportingPlanes(w)), expected, 1e-12);
     }
