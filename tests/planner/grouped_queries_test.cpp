@@ -11,7 +11,19 @@
 namespace settle::test {
 namespace {
 
-class GroupedQueries : public BackendTest {};
+// Boxes of a few sizes (a hand's links) beside a post and above a floor.
+class GroupedQueries : public BackendTest {
+ protected:
+  void SetUp() override {
+    BackendTest::SetUp();
+    for (int i = 0; i < 4; ++i)
+      links_.push_back(backend_->addMesh(makeBox({0, 0, 0}, {0.02 + 0.01 * i, 0.03, 0.015 + 0.005 * i})));
+    post_ = backend_->addMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.2}));
+    floor_ = backend_->addMesh(makePlane(1.0));
+  }
+  std::vector<MeshId> links_;
+  MeshId post_ = 0, floor_ = 0;
+};
 
 // The group's answer as a share of each query's limit (the motion's, whatever a link's rate); 2 for none.
 template <class Query>
@@ -27,11 +39,6 @@ double groupAnswer(const std::vector<Query>& queries, const std::vector<size_t>&
 // Groups of one to five boxes (a hand's links) turning about one axis next to a fixed box and a plane, with first
 // contacts spread over every round (a few degrees, most of the limit, none), against each query asked alone.
 TEST_P(GroupedQueries, EachRotationGroupGetsTheLeastFirstContactOfItsQueries) {
-  std::vector<MeshId> links;
-  for (int i = 0; i < 4; ++i)
-    links.push_back(backend_->addMesh(makeBox({0, 0, 0}, {0.02 + 0.01 * i, 0.03, 0.015 + 0.005 * i})));
-  const MeshId post = backend_->addMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.2}));
-  const MeshId floor = backend_->addMesh(makePlane(1.0));
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<RotationQuery> queries;
@@ -44,8 +51,8 @@ TEST_P(GroupedQueries, EachRotationGroupGetsTheLeastFirstContactOfItsQueries) {
     const int n = 1 + static_cast<int>(g % 5);
     for (int k = 0; k < n; ++k) {
       RotationQuery q;
-      q.moving = links[(g + k) % links.size()];
-      q.fixed = k % 2 == 0 ? post : floor;
+      q.moving = links_[(g + k) % links_.size()];
+      q.fixed = k % 2 == 0 ? post_ : floor_;
       q.moving_pose = translation(0.12 * u(rng), 0.12 * u(rng), 0.1 + 0.1 * u(rng)) *
                       rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
       q.axis_point = point;
@@ -84,10 +91,6 @@ TEST_P(GroupedQueries, EachRotationGroupGetsTheLeastFirstContactOfItsQueries) {
 
 // Boxes moving together toward a post and a floor (a hand's links along its approach), some without a limit.
 TEST_P(GroupedQueries, EachTranslationGroupGetsTheLeastFirstContactOfItsQueries) {
-  std::vector<MeshId> links;
-  for (int i = 0; i < 3; ++i) links.push_back(backend_->addMesh(makeBox({0, 0, 0}, {0.02 + 0.01 * i, 0.03, 0.02})));
-  const MeshId post = backend_->addMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.2}));
-  const MeshId floor = backend_->addMesh(makePlane(1.0));
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<TranslationQuery> queries;
@@ -98,8 +101,8 @@ TEST_P(GroupedQueries, EachTranslationGroupGetsTheLeastFirstContactOfItsQueries)
     const double limit = g % 4 == 0 ? INFINITY : 0.05 + 0.3 * (0.5 + 0.5 * u(rng));
     for (int k = 0; k < 1 + static_cast<int>(g % 4); ++k) {
       TranslationQuery q;
-      q.moving = links[(g + k) % links.size()];
-      q.fixed = k % 2 == 0 ? post : floor;
+      q.moving = links_[(g + k) % links_.size()];
+      q.fixed = k % 2 == 0 ? post_ : floor_;
       q.moving_pose = translation(0.15 * u(rng), 0.15 * u(rng), 0.12 + 0.1 * u(rng)) *
                       rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
       q.direction = d;
