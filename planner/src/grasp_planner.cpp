@@ -509,7 +509,7 @@ GraspResult Planner::run(const GraspProgress& progress) {
       continue;
     }
     if (g.quality.force_closure) {
-      // fingers close one joint at a time against the object only: one may have closed through another
+      // fingers stop at each other while closing (still links): this is the guard, as the surface check above
       const auto [a, b] = detail::crossingLinks(gripper_, t.poses, self_pairs_, cross_tol_);
       if (a >= 0) {
         if (trace_ && t.node >= 0) trace_->nodes[t.node].outcome = TraceOutcome::Rejected,
