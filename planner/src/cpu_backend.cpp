@@ -1,12 +1,14 @@
 // The CPU backends: the kd-tree search (the fast path) and brute force (the reference), one template over the
 // search policy, each query of a batch on its own TBB task.
 #include <memory>
+#include <vector>
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "backend_internal.h"
+#include "grouped_rounds.h"
 #include "settle/error.h"
 #include "settle/mesh_data.h"
 
@@ -32,31 +34,13 @@ class HostBackend final : public QueryBackend {
   void translate(std::span<const TranslationQuery> queries, std::span<Motion> out) override {
     if (out.size() != queries.size()) throw Error("translate: output size differs from the batch");
     for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
-    forEach(queries.size(), [&](size_t i) {
-      const TranslationQuery& q = queries[i];
-      const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
-      const Vec3 d_f = q.fixed_pose.linear().transpose() * q.direction;
-      const Vec3 d_m = q.moving_pose.linear().transpose() * q.direction;
-      const geo::FirstContact r = geo::translateFirstContact<Search>(
-          view(q.moving), view(q.fixed), detail::toRigid(m2f), detail::toRigid(m2f.inverse()), detail::toV3(d_f),
-          detail::toV3(d_m), q.max_distance, options_.tolerance);
-      out[i] = {r.hit ? r.amount : q.max_distance, r.hit};
-    });
+    forEach(queries.size(), [&](size_t i) { out[i] = answer(queries[i]); });
   }
 
   void rotate(std::span<const RotationQuery> queries, std::span<Motion> out) override {
     if (out.size() != queries.size()) throw Error("rotate: output size differs from the batch");
     for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
-    forEach(queries.size(), [&](size_t i) {
-      const RotationQuery& q = queries[i];
-      const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
-      const Pose fi = q.fixed_pose.inverse(), mi = q.moving_pose.inverse();
-      const geo::FirstContact r = geo::rotateFirstContact<Search>(
-          view(q.moving), view(q.fixed), detail::toRigid(m2f), detail::toRigid(m2f.inverse()),
-          detail::toV3(fi * q.axis_point), detail::toV3(fi.linear() * q.axis), detail::toV3(mi * q.axis_point),
-          detail::toV3(mi.linear() * q.axis), q.max_angle, options_.tolerance);
-      out[i] = {r.hit ? r.amount : q.max_angle, r.hit};
-    });
+    forEach(queries.size(), [&](size_t i) { out[i] = answer(queries[i]); });
   }
 
   void contacts(std::span<const ContactQuery> queries, std::span<Contacts> out) override {
@@ -73,8 +57,60 @@ class HostBackend final : public QueryBackend {
     });
   }
 
+ protected:
+  // A group on its own task, its queries one after another: a link that touches early shortens the search of every
+  // link after it, which one batch a round cannot do (`settle bench grasp`: rotations 3.0 -> 2.5 s on one thread).
+  size_t rotateGrouped(std::span<const RotationQuery> queries, std::span<const size_t> group, size_t groups,
+                       std::span<Motion> out) override {
+    return byGroup(queries, group, groups, out, detail::kRotationRounds);
+  }
+  size_t translateGrouped(std::span<const TranslationQuery> queries, std::span<const size_t> group, size_t groups,
+                          std::span<Motion> out) override {
+    return byGroup(queries, group, groups, out, detail::kTranslationRounds);
+  }
+
  private:
   const geo::MeshView& view(MeshId id) const { return meshes_[id]->view(); }
+
+  Motion answer(const TranslationQuery& q) const {
+    const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
+    const Vec3 d_f = q.fixed_pose.linear().transpose() * q.direction;
+    const Vec3 d_m = q.moving_pose.linear().transpose() * q.direction;
+    const geo::FirstContact r = geo::translateFirstContact<Search>(
+        view(q.moving), view(q.fixed), detail::toRigid(m2f), detail::toRigid(m2f.inverse()), detail::toV3(d_f),
+        detail::toV3(d_m), q.max_distance, options_.tolerance);
+    return {r.hit ? r.amount : q.max_distance, r.hit};
+  }
+
+  Motion answer(const RotationQuery& q) const {
+    const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
+    const Pose fi = q.fixed_pose.inverse(), mi = q.moving_pose.inverse();
+    const geo::FirstContact r = geo::rotateFirstContact<Search>(
+        view(q.moving), view(q.fixed), detail::toRigid(m2f), detail::toRigid(m2f.inverse()),
+        detail::toV3(fi * q.axis_point), detail::toV3(fi.linear() * q.axis), detail::toV3(mi * q.axis_point),
+        detail::toV3(mi.linear() * q.axis), q.max_angle, options_.tolerance);
+    return {r.hit ? r.amount : q.max_angle, r.hit};
+  }
+
+  template <class Query>
+  size_t byGroup(std::span<const Query> queries, std::span<const size_t> group, size_t groups, std::span<Motion> out,
+                 std::span<const double> rounds) {
+    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    // the members of each group, in the order given
+    std::vector<size_t> start(groups + 1, 0), members(queries.size());
+    for (size_t g : group) ++start[g + 1];
+    for (size_t g = 0; g < groups; ++g) start[g + 1] += start[g];
+    std::vector<size_t> fill(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < queries.size(); ++i) members[fill[group[i]]++] = i;
+    std::vector<size_t> asked(groups, 0);
+    forEach(groups, [&](size_t g) {
+      const std::span<const size_t> mine(members.data() + start[g], start[g + 1] - start[g]);
+      asked[g] = detail::firstContactOfGroup(queries, mine, rounds, out, [&](const Query& q) { return answer(q); });
+    });
+    size_t total = 0;
+    for (size_t a : asked) total += a;
+    return total;
+  }
 
   template <class F>
   void forEach(size_t n, F&& f) {

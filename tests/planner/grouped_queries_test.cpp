@@ -1,5 +1,7 @@
 // Rotation queries that turn together (grouped_queries.h): each group's first contact must be the least of its
-// queries asked one by one, whichever round finds it.
+// queries asked one by one, whichever round finds it, both ways a backend answers groups: the CPU backends' group at a
+// time (its queries one after another, each limited by the group's best so far) and the default, one batch a round
+// (what the CUDA backend runs), reached here through a backend that forwards only the batches.
 #include <algorithm>
 #include <random>
 #include <vector>
@@ -11,18 +13,61 @@
 namespace settle::test {
 namespace {
 
+// Passes the batches on and nothing else: groups go through QueryBackend's default rounds.
+class BatchesOnly final : public QueryBackend {
+ public:
+  explicit BatchesOnly(QueryBackend& inner) : QueryBackend({inner.tolerance(), 0}), inner_(inner) {}
+  std::string name() const override { return "batches of " + inner_.name(); }
+  MeshId addMesh(const Mesh& mesh) override { return inner_.addMesh(mesh); }
+  void translate(std::span<const TranslationQuery> q, std::span<Motion> out) override { inner_.translate(q, out); }
+  void rotate(std::span<const RotationQuery> q, std::span<Motion> out) override { inner_.rotate(q, out); }
+  void contacts(std::span<const ContactQuery> q, std::span<Contacts> out) override { inner_.contacts(q, out); }
+
+ private:
+  QueryBackend& inner_;
+};
+
 // Boxes of a few sizes (a hand's links) beside a post and above a floor.
 class GroupedQueries : public BackendTest {
  protected:
   void SetUp() override {
     BackendTest::SetUp();
+    batches_ = std::make_unique<BatchesOnly>(*backend_);
     for (int i = 0; i < 4; ++i)
       links_.push_back(backend_->addMesh(makeBox({0, 0, 0}, {0.02 + 0.01 * i, 0.03, 0.015 + 0.005 * i})));
     post_ = backend_->addMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.2}));
     floor_ = backend_->addMesh(makePlane(1.0));
   }
+  // Groups of one to five boxes (a hand's links) turning about one axis next to a fixed box and a plane, with first
+  // contacts spread over every round (a few degrees, most of the limit, none).
+  size_t turningGroups(std::vector<RotationQuery>& queries, std::vector<size_t>& group) const {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const size_t groups = 150;
+    for (size_t g = 0; g < groups; ++g) {
+      const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const Vec3 point(0.12 * u(rng), 0.12 * u(rng), 0.1 + 0.1 * u(rng));
+      const double limit = g % 3 == 0 ? 0.3 : M_PI;
+      const int n = 1 + static_cast<int>(g % 5);
+      for (int k = 0; k < n; ++k) {
+        RotationQuery q;
+        q.moving = links_[(g + k) % links_.size()];
+        q.fixed = k % 2 == 0 ? post_ : floor_;
+        q.moving_pose = translation(0.12 * u(rng), 0.12 * u(rng), 0.1 + 0.1 * u(rng)) *
+                        rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
+        q.axis_point = point;
+        q.axis = axis;
+        q.max_angle = limit * (k == 1 ? 0.5 : 1.0);  // a follower turning at half the rate
+        queries.push_back(q);
+        group.push_back(g);
+      }
+    }
+    return groups;
+  }
+
   std::vector<MeshId> links_;
   MeshId post_ = 0, floor_ = 0;
+  std::unique_ptr<BatchesOnly> batches_;
 };
 
 // The group's answer as a share of each query's limit (the motion's, whatever a link's rate); 2 for none.
@@ -36,57 +81,76 @@ double groupAnswer(const std::vector<Query>& queries, const std::vector<size_t>&
   return best;
 }
 
-// Groups of one to five boxes (a hand's links) turning about one axis next to a fixed box and a plane, with first
-// contacts spread over every round (a few degrees, most of the limit, none), against each query asked alone.
+// Each group's answer against its queries asked alone.
 TEST_P(GroupedQueries, EachRotationGroupGetsTheLeastFirstContactOfItsQueries) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1, 1);
   std::vector<RotationQuery> queries;
   std::vector<size_t> group;
-  const size_t groups = 150;
-  for (size_t g = 0; g < groups; ++g) {
-    const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
-    const Vec3 point(0.12 * u(rng), 0.12 * u(rng), 0.1 + 0.1 * u(rng));
-    const double limit = g % 3 == 0 ? 0.3 : M_PI;
-    const int n = 1 + static_cast<int>(g % 5);
-    for (int k = 0; k < n; ++k) {
-      RotationQuery q;
-      q.moving = links_[(g + k) % links_.size()];
-      q.fixed = k % 2 == 0 ? post_ : floor_;
-      q.moving_pose = translation(0.12 * u(rng), 0.12 * u(rng), 0.1 + 0.1 * u(rng)) *
-                      rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
-      q.axis_point = point;
-      q.axis = axis;
-      q.max_angle = limit * (k == 1 ? 0.5 : 1.0);  // a follower turning at half the rate
-      queries.push_back(q);
-      group.push_back(g);
-    }
-  }
-  std::vector<Motion> alone(queries.size()), together(queries.size());
+  const size_t groups = turningGroups(queries, group);
+  std::vector<Motion> alone(queries.size());
   backend_->rotate(queries, alone);
-  const size_t asked = rotateTogether(*backend_, queries, group, groups, together);
+  for (QueryBackend* way : {static_cast<QueryBackend*>(backend_.get()), static_cast<QueryBackend*>(batches_.get())}) {
+    SCOPED_TRACE(way->name());
+    std::vector<Motion> together(queries.size());
+    const size_t asked = rotateTogether(*way, queries, group, groups, together);
 
-  auto limit = [](const RotationQuery& q) { return q.max_angle; };
-  int early = 0, late = 0, free = 0;
-  for (size_t g = 0; g < groups; ++g) {
-    bool hit_alone, hit_together;
-    const double a = groupAnswer<RotationQuery>(queries, group, alone, g, limit, hit_alone);
-    const double t = groupAnswer<RotationQuery>(queries, group, together, g, limit, hit_together);
-    ASSERT_EQ(hit_alone, hit_together) << "group " << g;
-    if (!hit_alone) {
-      ++free;
-      continue;
+    auto limit = [](const RotationQuery& q) { return q.max_angle; };
+    int early = 0, late = 0, free = 0;
+    for (size_t g = 0; g < groups; ++g) {
+      bool hit_alone, hit_together;
+      const double a = groupAnswer<RotationQuery>(queries, group, alone, g, limit, hit_alone);
+      const double t = groupAnswer<RotationQuery>(queries, group, together, g, limit, hit_together);
+      ASSERT_EQ(hit_alone, hit_together) << "group " << g;
+      if (!hit_alone) {
+        ++free;
+        continue;
+      }
+      EXPECT_NEAR(t, a, 1e-12) << "group " << g;
+      early += a < 1.0 / 32;
+      late += a > 0.5;
     }
-    EXPECT_NEAR(t, a, 1e-12) << "group " << g;
-    early += a < 1.0 / 32;
-    late += a > 0.5;
+    // the case mix reaches every round, and rounds spared queries
+    EXPECT_GE(early, 10);
+    EXPECT_GE(late, 5);
+    EXPECT_GE(free, 5);
+    EXPECT_LT(asked, 4 * queries.size());
+    EXPECT_GE(asked, queries.size());
   }
-  // the case mix reaches every round, and rounds spared queries
-  EXPECT_GE(early, 10);
-  EXPECT_GE(late, 5);
-  EXPECT_GE(free, 5);
-  EXPECT_LT(asked, 4 * queries.size());
-  EXPECT_GE(asked, queries.size());
+}
+
+// A group at a time asks a query only as far as the group's best so far: a link whose first contact comes after an
+// earlier link's, in the same round, is not searched that far (the batched rounds find it).
+TEST_P(GroupedQueries, AGroupAtATimeSearchesLaterQueriesOnlyAsFarAsItsBest) {
+  std::vector<RotationQuery> queries;
+  std::vector<size_t> group;
+  const size_t groups = turningGroups(queries, group);
+  std::vector<Motion> alone(queries.size()), one_by_one(queries.size()), batched(queries.size());
+  backend_->rotate(queries, alone);
+  rotateTogether(*backend_, queries, group, groups, one_by_one);
+  rotateTogether(*batches_, queries, group, groups, batched);
+  int cut = 0;
+  for (size_t g = 0; g < groups; ++g) {
+    // the round of the group's first contact, and the first query that hit in it
+    size_t first = queries.size();
+    double least = 2;
+    for (size_t i = 0; i < queries.size(); ++i)
+      if (group[i] == g && alone[i].hit) least = std::min(least, alone[i].amount / queries[i].max_angle);
+    if (least > 1) continue;
+    double round = 1;
+    for (double r : {1.0 / 2, 1.0 / 8, 1.0 / 32})
+      if (least <= r) round = r;
+    for (size_t i = 0; i < queries.size() && first == queries.size(); ++i)
+      if (group[i] == g && alone[i].hit && alone[i].amount <= round * queries[i].max_angle) first = i;
+    for (size_t i = first + 1; i < queries.size(); ++i) {
+      if (group[i] != g || !alone[i].hit) continue;
+      const double share = alone[i].amount / queries[i].max_angle;
+      if (share <= round && share > alone[first].amount / queries[first].max_angle * (1 + 1e-9)) {
+        ++cut;
+        EXPECT_TRUE(batched[i].hit) << "group " << g << " query " << i;
+        EXPECT_FALSE(one_by_one[i].hit) << "group " << g << " query " << i;
+      }
+    }
+  }
+  EXPECT_GE(cut, 3);  // the case arises
 }
 
 // Boxes moving together toward a post and a floor (a hand's links along its approach), some without a limit.
@@ -111,31 +175,38 @@ TEST_P(GroupedQueries, EachTranslationGroupGetsTheLeastFirstContactOfItsQueries)
       group.push_back(g);
     }
   }
-  std::vector<Motion> alone(queries.size()), together(queries.size());
+  std::vector<Motion> alone(queries.size());
   backend_->translate(queries, alone);
-  const size_t asked = translateTogether(*backend_, queries, group, groups, together);
-  int near = 0, far = 0, endless = 0;
-  for (size_t g = 0; g < groups; ++g) {
-    // the least distance of each side, and whether any hit
-    double a = INFINITY, t = INFINITY;
-    for (size_t i = 0; i < queries.size(); ++i) {
-      if (group[i] != g) continue;
-      if (alone[i].hit) a = std::min(a, alone[i].amount);
-      if (together[i].hit) t = std::min(t, together[i].amount);
+  for (QueryBackend* way : {static_cast<QueryBackend*>(backend_.get()), static_cast<QueryBackend*>(batches_.get())}) {
+    SCOPED_TRACE(way->name());
+    std::vector<Motion> together(queries.size());
+    const size_t asked = translateTogether(*way, queries, group, groups, together);
+    int near = 0, far = 0, endless = 0;
+    for (size_t g = 0; g < groups; ++g) {
+      // the least distance of each side, and whether any hit
+      double a = INFINITY, t = INFINITY;
+      for (size_t i = 0; i < queries.size(); ++i) {
+        if (group[i] != g) continue;
+        if (alone[i].hit) a = std::min(a, alone[i].amount);
+        if (together[i].hit) t = std::min(t, together[i].amount);
+      }
+      ASSERT_EQ(std::isfinite(a), std::isfinite(t)) << "group " << g;
+      if (!std::isfinite(a)) continue;
+      EXPECT_NEAR(t, a, 1e-12) << "group " << g;
+      const double limit = queries[std::find(group.begin(), group.end(), g) - group.begin()].max_distance;
+      if (!std::isfinite(limit))
+        ++endless;
+      else if (a <= limit / 2)
+        ++near;
+      else
+        ++far;
     }
-    ASSERT_EQ(std::isfinite(a), std::isfinite(t)) << "group " << g;
-    if (!std::isfinite(a)) continue;
-    EXPECT_NEAR(t, a, 1e-12) << "group " << g;
-    const double limit = queries[std::find(group.begin(), group.end(), g) - group.begin()].max_distance;
-    if (!std::isfinite(limit)) ++endless;
-    else if (a <= limit / 2) ++near;
-    else ++far;
+    // every round has its cases, and a query without a limit is asked once
+    EXPECT_GE(near, 10);
+    EXPECT_GE(far, 5);
+    EXPECT_GE(endless, 5);
+    EXPECT_LT(asked, 2 * queries.size());
   }
-  // every round has its cases, and a query without a limit is asked once
-  EXPECT_GE(near, 10);
-  EXPECT_GE(far, 5);
-  EXPECT_GE(endless, 5);
-  EXPECT_LT(asked, 2 * queries.size());
 }
 
 TEST_P(GroupedQueries, MismatchedSpansAreAnError) {

@@ -68,6 +68,20 @@ class QueryBackend {
 
  protected:
   explicit QueryBackend(BackendOptions options) : options_(options) {}
+
+  // Queries in groups of which only each group's least first contact counts (grouped_queries.h, which checks the
+  // spans and calls these). The default asks the whole batch in rounds of growing limits, one batch a round; a backend
+  // that runs each group on its own may instead ask a group's queries one after another, each limited by the group's
+  // best so far. Return the queries answered.
+  virtual size_t rotateGrouped(std::span<const RotationQuery> queries, std::span<const size_t> group, size_t groups,
+                               std::span<Motion> out);
+  virtual size_t translateGrouped(std::span<const TranslationQuery> queries, std::span<const size_t> group,
+                                  size_t groups, std::span<Motion> out);
+  friend size_t rotateTogether(QueryBackend&, std::span<const RotationQuery>, std::span<const size_t>, size_t,
+                               std::span<Motion>);
+  friend size_t translateTogether(QueryBackend&, std::span<const TranslationQuery>, std::span<const size_t>, size_t,
+                                  std::span<Motion>);
+
   BackendOptions options_;
 };
 

@@ -10,8 +10,9 @@ namespace settle {
 /// Answers rotation queries in groups (group[i] < groups: the group of query i) so that for every group the least
 /// angle among its queries' hits is its first contact, exactly as the queries asked one by one would give it. The
 /// queries go in rounds of growing limits (a fraction of each query's own), and a group with a hit in a round is
-/// asked no more: the rest of its queries report no hit, at that round's limit. Returns the queries the backend
-/// answered, all rounds together.
+/// asked no more: the rest of its queries report no hit, at the limit they were asked with (that round's, or less
+/// where the backend answers a group's queries one after another, each only as far as the group's best so far: the
+/// CPU backends do). Returns the queries the backend answered, all rounds together.
 size_t rotateTogether(QueryBackend& backend, std::span<const RotationQuery> queries, std::span<const size_t> group,
                       size_t groups, std::span<Motion> out);
 
