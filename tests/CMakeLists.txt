@@ -23,6 +23,7 @@ settle_add_test(geometry_test SOURCES planner/trig_roots_test.cpp planner/primit
 settle_add_test(base_test SOURCES planner/translate_test.cpp planner/rotate_test.cpp planner/contacts_test.cpp LIBS settle_core LABELS unit)
 settle_add_test(rotate_dual_test SOURCES planner/rotate_dual_test.cpp LIBS settle_core LABELS unit)
 settle_add_test(grouped_queries_test SOURCES planner/grouped_queries_test.cpp LIBS settle_core LABELS unit)
+target_include_directories(grouped_queries_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 settle_add_test(vertex_cone_test SOURCES planner/vertex_cone_test.cpp ../app/bench/fcl_stepping.cpp LIBS settle_core settle_io fcl LABELS unit)
 target_include_directories(vertex_cone_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
 settle_add_test(placement_test SOURCES planner/placement_test.cpp LIBS settle_core LABELS unit)

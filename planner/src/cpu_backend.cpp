@@ -62,7 +62,7 @@ class HostBackend final : public QueryBackend {
   // link after it, which one batch a round cannot do (`settle bench grasp`: rotations 3.0 -> 2.5 s on one thread).
   size_t rotateGrouped(std::span<const RotationQuery> queries, std::span<const size_t> group, size_t groups,
                        std::span<Motion> out) override {
-    return byGroup(queries, group, groups, out, detail::kRotationRounds);
+    return byGroup(queries, group, groups, out, detail::kRotationRoundsOneByOne);
   }
   size_t translateGrouped(std::span<const TranslationQuery> queries, std::span<const size_t> group, size_t groups,
                           std::span<Motion> out) override {

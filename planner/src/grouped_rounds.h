@@ -22,6 +22,10 @@ inline double limitOf(const TranslationQuery& q) { return q.max_distance; }
 // most (a finger turning all the way sweeps far). Translations: the hand's approach meets the object at 0.29 to 0.46
 // of its limit (10% to 90%): 0.69 -> 0.45 s with one half-way round.
 inline constexpr double kRotationRounds[] = {1.0 / 32, 1.0 / 8, 1.0 / 2, 1.0};
+// A group answered one query after another (firstContactOfGroup) needs fewer rounds: a query after a hit searches only
+// as far as that hit already. Measured the same way, alternating: rotations 1.2-1.4 s with the rounds above,
+// 1.03-1.15 s with these (1/16, 1/4, 1/2, 1: 1.11-1.21 s; 1/4, 1: 1.11-1.16 s).
+inline constexpr double kRotationRoundsOneByOne[] = {1.0 / 8, 1.0 / 2, 1.0};
 inline constexpr double kTranslationRounds[] = {1.0 / 2, 1.0};
 
 inline void checkGroups(size_t queries, std::span<const size_t> group, size_t groups, size_t answers) {

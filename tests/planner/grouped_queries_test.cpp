@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "backend_fixture.h"
+#include "grouped_rounds.h"
 #include "settle/error.h"
 #include "settle/grouped_queries.h"
 
@@ -118,15 +119,14 @@ TEST_P(GroupedQueries, EachRotationGroupGetsTheLeastFirstContactOfItsQueries) {
 }
 
 // A group at a time asks a query only as far as the group's best so far: a link whose first contact comes after an
-// earlier link's, in the same round, is not searched that far (the batched rounds find it).
+// earlier link's, in the same round (so that the round's limit alone would find it), is not searched that far.
 TEST_P(GroupedQueries, AGroupAtATimeSearchesLaterQueriesOnlyAsFarAsItsBest) {
   std::vector<RotationQuery> queries;
   std::vector<size_t> group;
   const size_t groups = turningGroups(queries, group);
-  std::vector<Motion> alone(queries.size()), one_by_one(queries.size()), batched(queries.size());
+  std::vector<Motion> alone(queries.size()), one_by_one(queries.size());
   backend_->rotate(queries, alone);
   rotateTogether(*backend_, queries, group, groups, one_by_one);
-  rotateTogether(*batches_, queries, group, groups, batched);
   int cut = 0;
   for (size_t g = 0; g < groups; ++g) {
     // the round of the group's first contact, and the first query that hit in it
@@ -136,8 +136,8 @@ TEST_P(GroupedQueries, AGroupAtATimeSearchesLaterQueriesOnlyAsFarAsItsBest) {
       if (group[i] == g && alone[i].hit) least = std::min(least, alone[i].amount / queries[i].max_angle);
     if (least > 1) continue;
     double round = 1;
-    for (double r : {1.0 / 2, 1.0 / 8, 1.0 / 32})
-      if (least <= r) round = r;
+    for (double r : detail::kRotationRoundsOneByOne)
+      if (least <= r) round = std::min(round, r);
     for (size_t i = 0; i < queries.size() && first == queries.size(); ++i)
       if (group[i] == g && alone[i].hit && alone[i].amount <= round * queries[i].max_angle) first = i;
     for (size_t i = first + 1; i < queries.size(); ++i) {
@@ -145,7 +145,6 @@ TEST_P(GroupedQueries, AGroupAtATimeSearchesLaterQueriesOnlyAsFarAsItsBest) {
       const double share = alone[i].amount / queries[i].max_angle;
       if (share <= round && share > alone[first].amount / queries[first].max_angle * (1 + 1e-9)) {
         ++cut;
-        EXPECT_TRUE(batched[i].hit) << "group " << g << " query " << i;
         EXPECT_FALSE(one_by_one[i].hit) << "group " << g << " query " << i;
       }
     }

@@ -10,7 +10,7 @@ log="$OUT/planners.log"
 {
   nvidia-smi --query-gpu=name --format=csv,noheader
   echo "nproc $(nproc)"
-  for b in cpu cuda cpu cuda; do
+  for b in cpu cuda; do
     echo "== bench place --backend $b"
     timeout 100 "$sd/bin/settle" bench place --data "$sd/data" --bullet-positions 0 --backend $b 2>&1 | grep -E "planner|nodes"
   done
