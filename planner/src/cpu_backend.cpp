@@ -1,5 +1,5 @@
 // The CPU backends: the kd-tree search (the fast path) and brute force (the reference), one template over the
-// search policy, each query of a batch on its own TBB task.
+// search policy, each query of a batch (or each group of grouped queries) on its own TBB task.
 #include <memory>
 #include <vector>
 
@@ -59,7 +59,8 @@ class HostBackend final : public QueryBackend {
 
  protected:
   // A group on its own task, its queries one after another: a link that touches early shortens the search of every
-  // link after it, which one batch a round cannot do (`settle bench grasp`: rotations 3.0 -> 2.5 s on one thread).
+  // link after it, which one batch a round cannot do (`settle bench grasp`: rotations 1.65-1.78 -> 1.21-1.27 s with
+  // the rounds retuned, tests/bench/RESULTS.md).
   size_t rotateGrouped(std::span<const RotationQuery> queries, std::span<const size_t> group, size_t groups,
                        std::span<Motion> out) override {
     return byGroup(queries, group, groups, out, detail::kRotationRoundsOneByOne);
