@@ -61,13 +61,13 @@ size_t QueryBackend::translateGrouped(std::span<const TranslationQuery> queries,
 
 size_t rotateTogether(QueryBackend& backend, std::span<const RotationQuery> queries, std::span<const size_t> group,
                       size_t groups, std::span<Motion> out) {
-  detail::checkGroups(queries.size(), group, groups, out.size());
+  detail::checkGroups(queries, group, groups, out.size());
   return backend.rotateGrouped(queries, group, groups, out);
 }
 
 size_t translateTogether(QueryBackend& backend, std::span<const TranslationQuery> queries,
                          std::span<const size_t> group, size_t groups, std::span<Motion> out) {
-  detail::checkGroups(queries.size(), group, groups, out.size());
+  detail::checkGroups(queries, group, groups, out.size());
   return backend.translateGrouped(queries, group, groups, out);
 }
 

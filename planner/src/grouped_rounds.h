@@ -5,6 +5,7 @@
 #include <cmath>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "settle/backend.h"
 #include "settle/error.h"
@@ -28,12 +29,22 @@ inline constexpr double kRotationRounds[] = {1.0 / 32, 1.0 / 8, 1.0 / 2, 1.0};
 inline constexpr double kRotationRoundsOneByOne[] = {1.0 / 8, 1.0 / 2, 1.0};
 inline constexpr double kTranslationRounds[] = {1.0 / 2, 1.0};
 
-inline void checkGroups(size_t queries, std::span<const size_t> group, size_t groups, size_t answers) {
-  if (group.size() != queries || answers != queries)
-    throw Error("grouped queries: " + std::to_string(queries) + " queries, " + std::to_string(group.size()) +
+/// The spans must match, and a group's queries must all have finite limits or none: a group is one motion, and a
+/// share of a limit is how the rounds compare its queries.
+template <class Query>
+void checkGroups(std::span<const Query> queries, std::span<const size_t> group, size_t groups, size_t answers) {
+  if (group.size() != queries.size() || answers != queries.size())
+    throw Error("grouped queries: " + std::to_string(queries.size()) + " queries, " + std::to_string(group.size()) +
                 " groups given, " + std::to_string(answers) + " answers");
-  for (size_t g : group)
+  std::vector<signed char> finite(groups, -1);
+  for (size_t i = 0; i < queries.size(); ++i) {
+    const size_t g = group[i];
     if (g >= groups) throw Error("grouped queries: group " + std::to_string(g) + " of " + std::to_string(groups));
+    const signed char f = std::isfinite(limitOf(queries[i])) ? 1 : 0;
+    if (finite[g] >= 0 && finite[g] != f)
+      throw Error("grouped queries: group " + std::to_string(g) + " mixes finite and infinite limits");
+    finite[g] = f;
+  }
 }
 
 /// One group's queries (members: their indices), in the rounds, one query after another: each is asked only as far as

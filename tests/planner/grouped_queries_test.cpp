@@ -215,6 +215,11 @@ TEST_P(GroupedQueries, MismatchedSpansAreAnError) {
   std::vector<Motion> out(2);
   EXPECT_THROW(rotateTogether(*backend_, q, std::vector<size_t>{0}, 2, out), Error);
   EXPECT_THROW(rotateTogether(*backend_, q, group, 1, out), Error);  // group 1 of 1
+  // one motion: its queries' limits are all finite or none (shares of them are compared)
+  std::vector<TranslationQuery> t(2, TranslationQuery{box, box});
+  t[0].max_distance = 0.1;
+  EXPECT_THROW(translateTogether(*backend_, t, std::vector<size_t>{0, 0}, 1, out), Error);
+  EXPECT_NO_THROW(translateTogether(*backend_, t, group, 2, out));
 }
 
 SETTLE_BACKENDS(GroupedQueries);

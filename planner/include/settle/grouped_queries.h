@@ -12,7 +12,8 @@ namespace settle {
 /// queries go in rounds of growing limits (a fraction of each query's own), and a group with a hit in a round is
 /// asked no more: the rest of its queries report no hit, at the limit they were asked with (that round's, or less
 /// where the backend answers a group's queries one after another, each only as far as the group's best so far: the
-/// CPU backends do). Returns the queries the backend answered, all rounds together.
+/// CPU backends do). Returns the queries the backend answered, all rounds together. Throws settle::Error when the
+/// spans differ in size, a group is out of range, or a group mixes finite and infinite limits (a group is one motion).
 size_t rotateTogether(QueryBackend& backend, std::span<const RotationQuery> queries, std::span<const size_t> group,
                       size_t groups, std::span<Motion> out);
 
