@@ -39,6 +39,13 @@ class GroupedQueries : public BackendTest {
     post_ = backend_->addMesh(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.2}));
     floor_ = backend_->addMesh(makePlane(1.0));
   }
+  // A box anywhere within `spread` across and 0.1 up or down of `height`, turned any way.
+  static Pose scatteredPose(std::mt19937& rng, double spread, double height) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Vec3 at(spread * u(rng), spread * u(rng), height + 0.1 * u(rng));
+    return translation(at.x(), at.y(), at.z()) * rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
+  }
+
   // Groups of one to five boxes (a hand's links) turning about one axis next to a fixed box and a plane, with first
   // contacts spread over every round (a few degrees, most of the limit, none).
   size_t turningGroups(std::vector<RotationQuery>& queries, std::vector<size_t>& group) const {
@@ -54,8 +61,7 @@ class GroupedQueries : public BackendTest {
         RotationQuery q;
         q.moving = links_[(g + k) % links_.size()];
         q.fixed = k % 2 == 0 ? post_ : floor_;
-        q.moving_pose = translation(0.12 * u(rng), 0.12 * u(rng), 0.1 + 0.1 * u(rng)) *
-                        rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
+        q.moving_pose = scatteredPose(rng, 0.12, 0.1);
         q.axis_point = point;
         q.axis = axis;
         q.max_angle = limit * (k == 1 ? 0.5 : 1.0);  // a follower turning at half the rate
@@ -166,8 +172,7 @@ TEST_P(GroupedQueries, EachTranslationGroupGetsTheLeastFirstContactOfItsQueries)
       TranslationQuery q;
       q.moving = links_[(g + k) % links_.size()];
       q.fixed = k % 2 == 0 ? post_ : floor_;
-      q.moving_pose = translation(0.15 * u(rng), 0.15 * u(rng), 0.12 + 0.1 * u(rng)) *
-                      rotation(M_PI * u(rng), Vec3(u(rng), u(rng), u(rng)));
+      q.moving_pose = scatteredPose(rng, 0.15, 0.12);
       q.direction = d;
       q.max_distance = limit;
       queries.push_back(q);
