@@ -8,7 +8,12 @@
 // wire are no longer rated stable. Most failures left are cans (MasterChefCan 2 of 10) rolling off inclined wires.
 // Session 5 made Bullet's object tetrahedra stay inside its surface (Bullet's own stuck out by up to 4 mm, little
 // feet that caught on the wires): the same placements then hold 20 of 48 (42%; MasterChefCan 1 of 10), and the
-// floor follows. Counter top 95% and bus bin 92% with the new shape.
+// floor follows. Counter top 95% and bus bin 92% with the new shape. Session 7 looked at the MasterChefCan's top
+// placements in the rack: lying tilted about 19 degrees on two wires with its rim against the side wires, a ladder
+// whose every contact normal pushes it down the slope (with friction 0.5-0.6 it needs 28-37 degrees to stand), which
+// Bullet slides flat. Equilibrium with friction (balance) rejects it, but on for every pose it leaves the Banana no
+// placement, and every can pose has wire contacts steeper than 80 degrees, so no steepness threshold singles out
+// walls: it needs contact normals of the wires' crests, or a rolling rule for round objects on wires.
 #include <gtest/gtest.h>
 
 #include <algorithm>
