@@ -26,7 +26,7 @@ settle_add_test(grouped_queries_test SOURCES planner/grouped_queries_test.cpp LI
 target_include_directories(grouped_queries_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 settle_add_test(vertex_cone_test SOURCES planner/vertex_cone_test.cpp ../app/bench/fcl_stepping.cpp LIBS settle_core settle_io fcl LABELS unit)
 target_include_directories(vertex_cone_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
-settle_add_test(placement_test SOURCES planner/placement_test.cpp LIBS settle_core LABELS unit)
+settle_add_test(placement_test SOURCES planner/placement_test.cpp planner/contact_normals_test.cpp LIBS settle_core LABELS unit)
 settle_add_test(static_equilibrium_test SOURCES planner/static_equilibrium_test.cpp LIBS settle_core LABELS unit)
 settle_add_test(placement_ranking_test SOURCES planner/placement_ranking_test.cpp LIBS settle_core LABELS unit)
 settle_add_test(property_test SOURCES planner/property_test.cpp ../app/bench/fcl_stepping.cpp LIBS settle_core settle_io fcl LABELS property)

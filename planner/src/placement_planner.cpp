@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "settle/contact_normals.h"
 #include "settle/error.h"
 #include "settle/initial_poses.h"
 #include "settle/placement.h"
@@ -66,6 +67,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
   // Support on a sharp edge of the area (a rim, a counter's edge, a wire) does not count toward steadiness: within
   // half a percent of the object's size of such an edge, a support point is on it.
   const AreaFaces area_faces(area, std::max(10 * backend.tolerance(), 0.005 * object_size));
+  const ObjectNormals object_normals(object);
   auto levelOf = [&](const Contacts& cs) {
     std::vector<bool> level(cs.size());
     for (size_t i = 0; i < cs.size(); ++i) level[i] = area_faces.onFace(cs[i].point);
@@ -192,11 +194,16 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
     tbb::parallel_for(size_t(0), ci.size(), [&](size_t k) {
       TraceNode& n = nodes[first + ci[k]];
       n.contacts = std::move(contacts[k]);
-      n.stability = analyseStability(n.contacts, n.pose * com_local, g, sp);
-      if (!n.stability->stable) return;
+      // Support on a wire, a post or a rim (not on a face of the area): the object's normals where it is smooth, and
+      // static equilibrium for what the plane heuristic rejects (a cradle between tines).
       const std::vector<bool> level = levelOf(n.contacts);
+      const bool sharp = std::find(level.begin(), level.end(), false) != level.end();
+      if (sharp) object_normals.useObjectSide(n.contacts, level, n.pose);
+      n.stability = analyseStability(n.contacts, n.pose * com_local, g, sp);
+      if (sharp) acceptBalanced(*n.stability, n.contacts, g, sp);
+      if (!n.stability->stable) return;
       requireRoundedEdges(*n.stability, n.contacts, level, sp);
-      if (params.balance) requireBalance(*n.stability, n.contacts, sp);
+      if (params.balance && !n.stability->cradled) requireBalance(*n.stability, n.contacts, sp);
       n.quality = n.stability->stable ? placementQuality(*n.stability, levelMargin(*n.stability, n.contacts, level, sp))
                                       : 0.0;
     });

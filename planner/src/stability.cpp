@@ -293,7 +293,7 @@ bool onSharpFeature(const Vec2& corner, const std::vector<Vec2>& flat, const std
 void failAcross(Stability& s, const Vec3& direction, const char* reason) {
   s.stable = false;
   if (s.leaning) s.gravity = -s.plane_normal.normalized();  // a leaning pose kept the wall's direction there
-  s.leaning = false;
+  s.leaning = s.cradled = false;
   s.failure_direction = direction;
   s.reason = reason;
 }
@@ -344,6 +344,37 @@ void requireBalance(Stability& s, const Contacts& contacts, const StabilityParam
   if (held) return;
   failAcross(s, weakest.norm() > 0.5 ? weakest : g,
              "no contact forces inside the friction cones balance the weight, tilted by the tipping angle");
+}
+
+void acceptBalanced(Stability& s, const Contacts& contacts, const Vec3& gravity, const StabilityParams& params) {
+  if (s.stable || contacts.empty()) return;
+  const Vec3 g = gravity.normalized();
+  std::vector<Vec3> pushing;  // the contacts that carry weight: their normals push against gravity
+  double lowest = -INFINITY;
+  for (const Contact& c : contacts)
+    if (c.normal.dot(-g) > 0.05) pushing.push_back(c.point), lowest = std::max(lowest, c.point.dot(g));
+  const PlaneFrame level(g, Vec3::Zero());
+  const std::vector<Vec2> hull = convexHull2d(level.flat(pushing));
+  if (hull.size() < 3) return;
+  double scale = 1e-6;  // the torque arm: the contacts' reach from the centre of mass
+  for (const Contact& c : contacts) scale = std::max(scale, (c.point - s.com).norm());
+  EquilibriumParams ep;
+  ep.friction = params.friction;
+  const bool held = params.tipping_angle > 0
+                        ? balanceMargin(contacts, s.com, g, scale, params.tipping_angle, ep) >= params.tipping_angle
+                        : balances(contacts, s.com, g, scale, ep);
+  if (!held) return;
+  s.stable = true;
+  s.cradled = true;
+  s.leaning = s.sliding = false;
+  s.gravity = g;
+  s.plane_normal = -g;
+  s.plane_point = lowest * g;
+  s.hull.clear();
+  for (const Vec2& q : hull) s.hull.push_back(level.along(q) + lowest * g);
+  s.com_projection = s.com + g * (lowest - s.com.dot(g));
+  s.failure_direction = Vec3::Zero();
+  s.reason.clear();
 }
 
 double tippingMargin(const Stability& s) {
@@ -401,16 +432,30 @@ double levelMargin(const Stability& s, const Contacts& contacts, const std::vect
   return level_support.hull.size() < 3 ? 0.0 : std::max(0.0, tippingMargin(level_support));
 }
 
+namespace {
+
+geo::Box3<double> boxOf(std::initializer_list<Vec3> points) {
+  auto v3 = [](const Vec3& p) { return geo::V3<double>{p.x(), p.y(), p.z()}; };
+  geo::Box3<double> b{v3(*points.begin()), v3(*points.begin())};
+  for (const Vec3& p : points) geo::growBox(b, v3(p));
+  return b;
+}
+
+}  // namespace
+
 AreaFaces::AreaFaces(const Mesh& area, double radius, double crease)
     : area_(area), radius_(radius), cos_crease_(std::cos(crease)) {
-  boxes_.reserve(area.triangles.size());
-  for (const auto& t : area.triangles) {
-    Eigen::AlignedBox3d b(area.vertices[t[0]]);
-    b.extend(area.vertices[t[1]]).extend(area.vertices[t[2]]);
-    boxes_.push_back(Eigen::AlignedBox3d(b.min() - Vec3::Constant(radius), b.max() + Vec3::Constant(radius)));
-  }
+  std::vector<geo::Box3<double>> boxes;
+  boxes.reserve(area.triangles.size());
+  for (const auto& t : area.triangles) boxes.push_back(boxOf({area.vertices[t[0]], area.vertices[t[1]], area.vertices[t[2]]}));
+  triangles_ = KdTree::build(boxes, radius);
+  boxes.clear();
   for (const MeshEdge& e : area.edges)
-    if (e.face[1] < 0) open_edges_.push_back({area.vertices[e.v[0]], area.vertices[e.v[1]]});
+    if (e.face[1] < 0) {
+      open_edge_ends_.push_back({area.vertices[e.v[0]], area.vertices[e.v[1]]});
+      boxes.push_back(boxOf({area.vertices[e.v[0]], area.vertices[e.v[1]]}));
+    }
+  open_edges_ = KdTree::build(boxes, radius);
 }
 
 namespace {
@@ -434,21 +479,29 @@ double triangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3&
 }  // namespace
 
 bool AreaFaces::onFace(const Vec3& p) const {
-  for (const auto& e : open_edges_)
-    if (segmentDistance(p, e[0], e[1]) <= radius_) return false;
-  bool any = false;
+  const geo::Box3<double> at = boxOf({p});
+  bool near_open_edge = false;
+  geo::queryBox(open_edges_.view(), at, [&](const uint32_t* prims, uint32_t count) {
+    for (uint32_t i = 0; i < count && !near_open_edge; ++i) {
+      const auto& e = open_edge_ends_[prims[i]];
+      near_open_edge = segmentDistance(p, e[0], e[1]) <= radius_;
+    }
+  });
+  if (near_open_edge) return false;
+  bool any = false, creased = false;
   std::vector<Vec3> normals;
-  for (size_t f = 0; f < boxes_.size(); ++f) {
-    if (!boxes_[f].contains(p)) continue;
-    const auto& t = area_.triangles[f];
-    if (triangleDistance(p, area_.vertices[t[0]], area_.vertices[t[1]], area_.vertices[t[2]]) > radius_) continue;
-    const Vec3& n = area_.face_normals[f];
-    for (const Vec3& m : normals)
-      if (n.dot(m) < cos_crease_) return false;
-    normals.push_back(n);
-    any = true;
-  }
-  return any;
+  geo::queryBox(triangles_.view(), at, [&](const uint32_t* prims, uint32_t count) {
+    for (uint32_t i = 0; i < count && !creased; ++i) {
+      const auto& t = area_.triangles[prims[i]];
+      if (triangleDistance(p, area_.vertices[t[0]], area_.vertices[t[1]], area_.vertices[t[2]]) > radius_) continue;
+      const Vec3& n = area_.face_normals[prims[i]];
+      for (const Vec3& m : normals)
+        if (n.dot(m) < cos_crease_) creased = true;
+      normals.push_back(n);
+      any = true;
+    }
+  });
+  return any && !creased;
 }
 
 double placementQuality(const Stability& s) { return placementQuality(s, tippingMargin(s)); }

@@ -65,6 +65,21 @@ TEST(BulletCheck, BoxOnAPlaneUnderOtherGravityHolds) {
   EXPECT_TRUE(r.held) << "moved " << r.moved << " turned " << r.turned;
 }
 
+TEST(BulletCheck, StaticFrictionHoldsInEveryDirectionOfTheContactPlane) {
+  // A cube on a slope gentler than friction (0.6, each body given its square root: 31 degrees) does not creep,
+  // whichever way the slope falls.
+  for (double azimuth : {0.0, 30.0, 60.0, 90.0}) {
+    const Vec3 downhill(std::cos(azimuth * kDeg), std::sin(azimuth * kDeg), 0);
+    const Vec3 g = std::cos(20 * kDeg) * kDown + std::sin(20 * kDeg) * downhill;
+    const HoldResult r = holdsInBullet(cube(), floorSlab(), Pose::Identity(), g, 1.0);
+    EXPECT_LT(r.moved, 0.002) << "slope falling at " << azimuth << " degrees";
+    EXPECT_LT(r.turned, 1 * kDeg) << "slope falling at " << azimuth << " degrees";
+  }
+  // Steeper than friction, it slides.
+  const Vec3 steep = std::cos(40 * kDeg) * kDown + std::sin(40 * kDeg) * Vec3(std::cos(0.5), std::sin(0.5), 0);
+  EXPECT_GT(holdsInBullet(cube(), floorSlab(), Pose::Identity(), steep, 1.0).moved, 0.05);
+}
+
 TEST(BulletCheck, BoxOnItsEdgeFalls) {
   // tilted 30 degrees about its bottom edge at x = -0.05: resting on that edge, the centre of mass outside it
   Pose tilt = Pose::Identity();

@@ -56,7 +56,9 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   // For looking into failures (the share is then not checked): SETTLE_INTEGRATION_OBJECTS=Banana,PowerDrill plans only
   // these, SETTLE_INTEGRATION_TOP=N keeps N placements, SETTLE_INTEGRATION_TIPPING=DEG sets the tipping angle,
   // SETTLE_INTEGRATION_EDGE_MM=MM the edge radius and SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check;
-  // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way.
+  // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way, and
+  // SETTLE_INTEGRATION_SELF also lets Bullet settle each placement and releases it again where Bullet came to rest:
+  // how far Bullet agrees with itself there.
   const char* only = std::getenv("SETTLE_INTEGRATION_OBJECTS");
   const char* top = std::getenv("SETTLE_INTEGRATION_TOP");
   const char* tip = std::getenv("SETTLE_INTEGRATION_TIPPING");
@@ -90,6 +92,13 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     for (const Placement& pl : r.placements) {
       const physics::HoldResult h = bullet.hold(pl.pose, r.gravity);
       ok += h.held;
+      if (std::getenv("SETTLE_INTEGRATION_SELF")) {
+        const physics::SettleResult s = bullet.settle(pl.pose, r.gravity, 5.0);
+        const physics::HoldResult h2 = bullet.hold(s.final_pose, r.gravity);
+        std::printf("  #%d planned pose %s; Bullet's rest (%s after %.2f s) released again: moved %.2f cm turned %.1f "
+                    "deg %s\n", pl.rank, h.held ? "held" : "FAILS", s.rested ? "still" : "not still", s.simulated_s,
+                    100 * h2.moved, h2.turned * 180 / M_PI, h2.held ? "held" : "FAILS");
+      }
       if (verbose) {
         double width = INFINITY;  // of the support hull: the least extent across one of its edges
         const auto& hull = pl.support_hull;

@@ -89,6 +89,7 @@ Trace someTrace() {
   s.gravity = Vec3(0, 0, -1);
   s.leaning = true;
   s.sliding = true;
+  s.cradled = true;
   s.reason = "centre of mass outside the hull";
   root.stability = s;
   root.quality = 0.25;
@@ -273,6 +274,7 @@ TEST_F(ResultsIoTest, TraceRoundTrip) {
       EXPECT_EQ(s.gravity, t.gravity);
       EXPECT_EQ(s.leaning, t.leaning);
       EXPECT_EQ(s.sliding, t.sliding);
+      EXPECT_EQ(s.cradled, t.cradled);
       EXPECT_EQ(s.reason, t.reason);
     }
     EXPECT_EQ(n.quality, m.quality);

@@ -161,6 +161,54 @@ TEST(Stability, BalanceAsksForForcesInsideTheFrictionCones) {
   EXPECT_FALSE(steep.stable);
 }
 
+// A can (radius 3 cm, axis along y, centre of mass on it at the origin) touching rods at the given angles from its
+// lowest line (radians, positive toward +x), at y = +-4 cm: each contact's normal points to the axis.
+Contacts canOnRods(std::initializer_list<double> angles) {
+  Contacts out;
+  for (double a : angles)
+    for (double y : {-0.04, 0.04}) {
+      const Vec3 radial(std::sin(a), 0, -std::cos(a));
+      out.push_back({0.03 * radial + Vec3(0, y, 0), -radial, ContactKind::VertexFace, 0, 0});
+    }
+  return out;
+}
+
+TEST(Stability, ACanCradledBetweenRodsAtDifferentHeightsBalances) {
+  StabilityParams p;
+  p.tipping_angle = 3 * M_PI / 180;
+  // One rod under the can, 10 degrees to the right of its lowest line, the other high on its left side: the plane
+  // of the contacts tilts 35 degrees, steeper than friction 0.5 holds, so the heuristic calls it sliding; forces
+  // along the two normals carry the weight (the can rolls onto the left rod and rests).
+  const Contacts cradle = canOnRods({10 * M_PI / 180, -80 * M_PI / 180});
+  Stability s = analyseStability(cradle, Vec3::Zero(), {0, 0, -1}, p);
+  ASSERT_FALSE(s.stable);
+  EXPECT_TRUE(s.sliding);
+  acceptBalanced(s, cradle, {0, 0, -1}, p);
+  ASSERT_TRUE(s.stable);
+  EXPECT_TRUE(s.cradled);
+  EXPECT_EQ(s.hull.size(), 4u);
+  EXPECT_LT((s.plane_normal - Vec3(0, 0, 1)).norm(), 1e-12);
+  EXPECT_NEAR(s.com_projection.z(), -0.03 * std::cos(10 * M_PI / 180), 1e-12);  // level, through the lowest contact
+  EXPECT_GT(placementQuality(s), 0.0);
+  // Both rods on one side: every normal passes through the axis and none within friction of the vertical.
+  const Contacts aside = canOnRods({-35 * M_PI / 180, -80 * M_PI / 180});
+  Stability off = analyseStability(aside, Vec3::Zero(), {0, 0, -1}, p);
+  acceptBalanced(off, aside, {0, 0, -1}, p);
+  EXPECT_FALSE(off.stable);
+  EXPECT_FALSE(off.cradled);
+  // Friction cannot stop a can rolling: with the lower rod 20 degrees to the left of its lowest line (inside the
+  // 26.6 degree cone) the weight's torque about that rod rolls it off to the right.
+  const Contacts rolls = canOnRods({-20 * M_PI / 180, -80 * M_PI / 180});
+  Stability rolling = analyseStability(rolls, Vec3::Zero(), {0, 0, -1}, p);
+  acceptBalanced(rolling, rolls, {0, 0, -1}, p);
+  EXPECT_FALSE(rolling.stable);
+  // Gravity tilted past 10 degrees to the left rolls it off the lower rod.
+  p.tipping_angle = 15 * M_PI / 180;
+  Stability strict = analyseStability(cradle, Vec3::Zero(), {0, 0, -1}, p);
+  acceptBalanced(strict, cradle, {0, 0, -1}, p);
+  EXPECT_FALSE(strict.stable);
+}
+
 TEST(Stability, AreaFacesTellFacesFromEdgesAndCorners) {
   const Mesh block = makeBox({-0.1, -0.1, -0.05}, {0.1, 0.1, 0});
   const AreaFaces faces(block, 0.002);
@@ -270,6 +318,51 @@ TEST(Placement, TallBoxInAnOpenBoxEndsLeaningOnAWall) {
     leaning |= floor && wall;
   }
   EXPECT_TRUE(leaning);
+}
+
+// A rod of radius 3 mm (16 facets) along y, its axis at (x, z).
+Mesh rodAlongY(double x, double z) {
+  Mesh rod = makeCylinder(0.003, 0.3, 16);
+  Pose turn = Pose::Identity();
+  turn.linear() = Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()).toRotationMatrix();  // z -> y
+  turn.translation() = Vec3(x, -0.15, z);
+  return transformed(rod, turn);
+}
+
+TEST(Placement, ACanBetweenTwoRodsAtDifferentHeightsRestsCradled) {
+  // Rods 6 cm apart, one 3.5 cm higher: a can (radius 4 cm) lying across them rests on both, its centre of mass
+  // between them. The plane through its contacts tilts 30 degrees, steeper than friction 0.5 holds, and the higher
+  // contact lies in that plane (no wall to lean on): the heuristic alone finds no placement. The normals meet at the
+  // can's axis, within 24 degrees either side of the vertical: it balances.
+  Mesh rods = rodAlongY(-0.03, 0.02);
+  const Mesh other = rodAlongY(0.03, -0.015);
+  const uint32_t base = static_cast<uint32_t>(rods.vertices.size());
+  rods.vertices.insert(rods.vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (const auto& t : other.triangles) rods.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  finalizeMesh(rods);
+  Mesh can = makeCylinder(0.04, 0.12, 48);
+  Pose lying = Pose::Identity();
+  lying.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix();  // its axis along y
+  can = transformed(can, lying);
+  PlacementParams p;
+  p.spacing = 0.02;
+  p.com = CentreOfMass::VolumeCentroid;
+  Trace trace;
+  const PlacementResult r = plan(can, rods, p, &trace);
+  ASSERT_FALSE(r.placements.empty());
+  const Placement& best = r.placements.front();
+  EXPECT_TRUE(trace.nodes[best.trace_node].stability->cradled);
+  const Vec3 axis = best.pose * Vec3(0, 0, 0);  // a point of the can's axis (its mesh frame's origin line)
+  // resting on both rods: its axis 4.3 cm from each rod's (radii 4 + 0.3 cm), between them
+  const Vec3 dir = best.pose.linear() * Vec3(0, -1, 0);
+  auto distanceToRod = [&](double x, double z) {
+    const Vec3 d = Vec3(x, 0, z) - axis;
+    return (d - dir * dir.dot(d)).norm();
+  };
+  EXPECT_NEAR(distanceToRod(-0.03, 0.02), 0.043, 5e-4);
+  EXPECT_NEAR(distanceToRod(0.03, -0.015), 0.043, 5e-4);
+  EXPECT_GT(axis.x(), -0.03);
+  EXPECT_LT(axis.x(), 0.03);
 }
 
 TEST(Placement, TraceIsABinaryTreeFollowingFromItsSteps) {

@@ -25,8 +25,9 @@ struct PlacementParams {
                                 // a fraction of a millimetre above the rest)
   double edge_radius = 0.001;   // metres: support on a wire or sharp edge of the area tips about a crest this far
                                 // inside (Bullet's two collision margins round every edge by 1 mm; a 4 mm wire by 2)
-  bool balance = false;         // also ask for static equilibrium with friction under the tipping angle's tilts
-                                // (off: merged contacts on a wire's facet edges carry averaged, tilted normals)
+  bool balance = false;         // ask every stable pose for static equilibrium with friction under the tipping
+                                // angle's tilts (a pose on wires, posts or rims that the heuristic rejects gets
+                                // it either way: acceptBalanced)
   int top = 10;                 // placements kept in the result
 };
 

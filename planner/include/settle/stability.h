@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "settle/contact.h"
+#include "settle/kdtree.h"
 #include "settle/mesh.h"
 #include "settle/trace.h"
 
@@ -40,6 +41,12 @@ void requireRoundedEdges(Stability& s, const Contacts& contacts, const std::vect
 /// stable pose becomes unstable, failing toward the tilt it cannot take (a contact on a rod's steep flank carries
 /// only what its cone allows, and a pose balanced on one rod takes no tilt across it).
 void requireBalance(Stability& s, const Contacts& contacts, const StabilityParams& params);
+
+/// Support on wires, posts or rims at different heights (a can cradled between two tines) is no plane: the heuristic
+/// calls it steep or narrow. For such an unstable `s`, static equilibrium with friction decides (mu = params.friction,
+/// gravity tilted by params.tipping_angle in every direction): balanced, it becomes stable and cradled, its hull that
+/// of the contacts that push against gravity, projected along it onto the level plane through the lowest of them.
+void acceptBalanced(Stability& s, const Contacts& contacts, const Vec3& gravity, const StabilityParams& params);
 
 /// The rating, each quotient in [0, 1], higher is better; the paper's two and a third for how far it must tip:
 ///   compactness = sqrt(A) / (sqrt(A) + h)   (h: height of the centre of mass over the support plane, A: hull area)
@@ -70,8 +77,8 @@ double levelMargin(const Stability& s, const Contacts& contacts, const std::vect
 /// Tells the points of an area (world frame) that lie on one of its faces from those on a sharp edge or corner of it
 /// (a rim, the edge of a counter or shelf an object would hang over, a wire): a point is on a face when the area's
 /// triangles within `radius` of it all face within `crease` of one another and no open (boundary) edge of the area
-/// comes within `radius`. Brute force over the triangles' bounding boxes: meant for the few stable poses, not for
-/// every node. Keeps a reference to `area`, which must outlive it.
+/// comes within `radius`. Every contact of every node asks (kd-trees over the triangles and the open edges). Keeps a
+/// reference to `area`, which must outlive it.
 class AreaFaces {
  public:
   AreaFaces(const Mesh& area, double radius, double crease = 20.0 * 3.14159265358979323846 / 180.0);
@@ -79,8 +86,8 @@ class AreaFaces {
 
  private:
   const Mesh& area_;
-  std::vector<Eigen::AlignedBox3d> boxes_;  // per triangle, grown by radius
-  std::vector<std::array<Vec3, 2>> open_edges_;
+  KdTree triangles_, open_edges_;  // boxes grown by radius
+  std::vector<std::array<Vec3, 2>> open_edge_ends_;
   double radius_, cos_crease_;
 };
 

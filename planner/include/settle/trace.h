@@ -42,6 +42,7 @@ struct Stability {
   Vec3 gravity = Vec3::Zero();         // the gravity the analysis ended with (the failure direction when re-applied)
   bool leaning = false;                // held by a second support found along the failure direction
   bool sliding = false;                // the support plane is steeper than friction holds
+  bool cradled = false;                // no plane holds it, but forces within friction at its contacts do
   std::string reason;                  // why unstable, for people
 };
 

@@ -48,6 +48,7 @@ json stabilityJson(const std::optional<Stability>& s, const std::string& key) {
           {"gravity", vec(s->gravity, key + ".gravity")},
           {"leaning", s->leaning},
           {"sliding", s->sliding},
+          {"cradled", s->cradled},
           {"reason", s->reason}};
 }
 
@@ -86,6 +87,7 @@ std::optional<Stability> readStability(const Reader& r, const json& j, const std
   s.gravity = r.vec(r.at(j, key, "gravity"), key + ".gravity");
   s.leaning = r.boolean(r.at(j, key, "leaning"), key + ".leaning");
   s.sliding = r.boolean(r.at(j, key, "sliding"), key + ".sliding");
+  if (j.contains("cradled")) s.cradled = r.boolean(j["cradled"], key + ".cradled");  // absent in older traces
   s.reason = r.string(r.at(j, key, "reason"), key + ".reason");
   return s;
 }
