@@ -360,10 +360,7 @@ void acceptBalanced(Stability& s, const Contacts& contacts, const Vec3& gravity,
   for (const Contact& c : contacts) scale = std::max(scale, (c.point - s.com).norm());
   EquilibriumParams ep;
   ep.friction = params.friction;
-  const bool held = params.tipping_angle > 0
-                        ? balanceMargin(contacts, s.com, g, scale, params.tipping_angle, ep) >= params.tipping_angle
-                        : balances(contacts, s.com, g, scale, ep);
-  if (!held) return;
+  if (!balancesTilted(contacts, s.com, g, scale, params.tipping_angle, ep)) return;
   s.stable = true;
   s.cradled = true;
   s.leaning = s.sliding = false;

@@ -86,6 +86,23 @@ bool balances(const Contacts& contacts, const Vec3& com, const Vec3& gravity, do
   return balanced(coneWrenches(contacts, com, scale, params), gravity.normalized(), params.tolerance);
 }
 
+bool balancesTilted(const Contacts& contacts, const Vec3& com, const Vec3& gravity, double scale, double tilt,
+                    const EquilibriumParams& params) {
+  checkParams(scale, params);
+  if (contacts.empty() || !(gravity.norm() > 0)) return false;
+  const Matrix6X a = coneWrenches(contacts, com, scale, params);
+  const Vec3 g = gravity.normalized();
+  if (!balanced(a, g, params.tolerance)) return false;  // where most poses that are not at rest fail, at once
+  if (!(tilt > 0)) return true;
+  const Vec3 u = g.unitOrthogonal(), v = g.cross(u);
+  for (int k = 0; k < params.directions; ++k) {
+    const double az = 2 * M_PI * k / params.directions;
+    const Vec3 side = std::cos(az) * u + std::sin(az) * v;
+    if (!balanced(a, std::cos(tilt) * g + std::sin(tilt) * side, params.tolerance)) return false;
+  }
+  return true;
+}
+
 double balanceMargin(const Contacts& contacts, const Vec3& com, const Vec3& gravity, double scale, double cap,
                      const EquilibriumParams& params, Vec3* weakest) {
   checkParams(scale, params);

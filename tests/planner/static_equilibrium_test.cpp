@@ -34,6 +34,19 @@ TEST(StaticEquilibrium, ABoxOnTwoRodsBalancesOnlyWithItsCentreOfMassBetweenThem)
   EXPECT_EQ(balanceMargin(rods, {0.06, 0, 0.03}, kDown, 0.2, 45 * kDeg), 0.0);
 }
 
+TEST(StaticEquilibrium, BalancedTiltedAgreesWithTheMargin) {
+  const Contacts rods = onRods({-0.04, 0.04});
+  for (double x : {0.0, 0.01, 0.02, 0.03, 0.035, 0.06}) {
+    const Vec3 com(x, 0, 0.03);
+    const double margin = balanceMargin(rods, com, kDown, 0.2, 45 * kDeg);
+    for (double tilt : {0.0, 3.0, 10.0, 20.0, 30.0}) {
+      if (std::abs(margin - tilt * kDeg) < 0.2 * kDeg) continue;  // the margin's bisection is 0.05 degrees coarse
+      EXPECT_EQ(balancesTilted(rods, com, kDown, 0.2, tilt * kDeg), margin >= tilt * kDeg && margin > 0)
+          << "centre of mass at x = " << x << ", tilt " << tilt << " deg, margin " << margin / kDeg << " deg";
+    }
+  }
+}
+
 TEST(StaticEquilibrium, ABoxBalancedOnOneRodIsAKnifeEdge) {
   const Contacts rod = onRods({0.0});
   const Vec3 com(0, 0, 0.03);

@@ -27,6 +27,11 @@ struct EquilibriumParams {
 bool balances(const Contacts& contacts, const Vec3& com, const Vec3& gravity, double scale,
               const EquilibriumParams& params = {});
 
+/// Whether they balance it untilted and with gravity tilted by `tilt` (radians) toward each of `directions` azimuths:
+/// balanceMargin(..., tilt) >= tilt, without searching for the margin itself.
+bool balancesTilted(const Contacts& contacts, const Vec3& com, const Vec3& gravity, double scale, double tilt,
+                    const EquilibriumParams& params = {});
+
 /// The least angle (radians, at most `cap`) by which gravity can tilt, over `directions` azimuths, before the contacts
 /// no longer balance the weight: a tipping margin with friction and without a support plane. 0 when they do not
 /// balance it untilted. weakest, if given, is set to the horizontal direction (perpendicular to gravity) of the
