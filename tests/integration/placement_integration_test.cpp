@@ -13,7 +13,15 @@
 // whose every contact normal pushes it down the slope (with friction 0.5-0.6 it needs 28-37 degrees to stand), which
 // Bullet slides flat. Equilibrium with friction (balance) rejects it, but on for every pose it leaves the Banana no
 // placement, and every can pose has wire contacts steeper than 80 degrees, so no steepness threshold singles out
-// walls: it needs contact normals of the wires' crests, or a rolling rule for round objects on wires.
+// walls: it needs contact normals of the wires' crests, or a rolling rule for round objects on wires. Session 8 added
+// both (cradles: equilibrium with friction, torques included, for poses on wires that the plane heuristic rejects,
+// with the object's normals where it is smooth): every object now has a placement (the Banana had none that held
+// before either), 23 of 52 hold (44%). Most failures left move a few millimetres and turn 5 to 10 degrees, and
+// Bullet itself does that on wires: released again where Bullet let a placement come to rest (SETTLE_INTEGRATION_SELF),
+// the CrackerBox's held 5 of 9; the CrackerBox settled from 12 drops on a synthetic grid of 2 mm rods and released
+// again held 8 of 12 (7 without the 1 mm release lift, 5 with two friction directions, 3 of 10 with 100 solver
+// iterations, 2 of 11 as GImpact's triangles). The 1 cm and 5 degree rule then cannot confirm 90% of any planner's
+// wire placements.
 #include <gtest/gtest.h>
 
 #include <algorithm>
