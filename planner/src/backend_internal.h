@@ -1,5 +1,6 @@
 #pragma once
 // Conversions between the Eigen host types and the plain geometry types, shared by the backends.
+#include <initializer_list>
 #include <vector>
 
 #include "settle/backend.h"
@@ -9,6 +10,12 @@ namespace settle::detail {
 
 inline geo::V3<double> toV3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 inline Vec3 toVec3(const geo::V3<double>& v) { return {v.x, v.y, v.z}; }
+
+inline geo::Box3<double> boxOf(std::initializer_list<geo::V3<double>> points) {
+  geo::Box3<double> b{*points.begin(), *points.begin()};
+  for (const auto& p : points) geo::growBox(b, p);
+  return b;
+}
 
 inline geo::Rigid<double> toRigid(const Pose& pose) {
   geo::Rigid<double> r;

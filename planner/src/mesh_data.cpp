@@ -3,16 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "backend_internal.h"
+
 namespace settle {
 namespace {
 
-geo::V3<double> toV3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-geo::Box3<double> boxOf(std::initializer_list<geo::V3<double>> points) {
-  geo::Box3<double> b{*points.begin(), *points.begin()};
-  for (const auto& p : points) geo::growBox(b, p);
-  return b;
-}
+using detail::boxOf;
+using detail::toV3;
 
 /// The cone of face normals around each vertex of a watertight mesh (geo::VertexCone); none for any other mesh, whose
 /// surface need not bound a solid.

@@ -6,6 +6,8 @@
 
 #include "settle/static_equilibrium.h"
 
+#include "backend_internal.h"
+
 namespace settle {
 namespace {
 
@@ -429,28 +431,19 @@ double levelMargin(const Stability& s, const Contacts& contacts, const std::vect
   return level_support.hull.size() < 3 ? 0.0 : std::max(0.0, tippingMargin(level_support));
 }
 
-namespace {
-
-geo::Box3<double> boxOf(std::initializer_list<Vec3> points) {
-  auto v3 = [](const Vec3& p) { return geo::V3<double>{p.x(), p.y(), p.z()}; };
-  geo::Box3<double> b{v3(*points.begin()), v3(*points.begin())};
-  for (const Vec3& p : points) geo::growBox(b, v3(p));
-  return b;
-}
-
-}  // namespace
-
 AreaFaces::AreaFaces(const Mesh& area, double radius, double crease)
     : area_(area), radius_(radius), cos_crease_(std::cos(crease)) {
   std::vector<geo::Box3<double>> boxes;
   boxes.reserve(area.triangles.size());
-  for (const auto& t : area.triangles) boxes.push_back(boxOf({area.vertices[t[0]], area.vertices[t[1]], area.vertices[t[2]]}));
+  using detail::toV3;
+  const auto& v = area.vertices;
+  for (const auto& t : area.triangles) boxes.push_back(detail::boxOf({toV3(v[t[0]]), toV3(v[t[1]]), toV3(v[t[2]])}));
   triangles_ = KdTree::build(boxes, radius);
   boxes.clear();
   for (const MeshEdge& e : area.edges)
     if (e.face[1] < 0) {
-      open_edge_ends_.push_back({area.vertices[e.v[0]], area.vertices[e.v[1]]});
-      boxes.push_back(boxOf({area.vertices[e.v[0]], area.vertices[e.v[1]]}));
+      open_edge_ends_.push_back({v[e.v[0]], v[e.v[1]]});
+      boxes.push_back(detail::boxOf({toV3(v[e.v[0]]), toV3(v[e.v[1]])}));
     }
   open_edges_ = KdTree::build(boxes, radius);
 }
@@ -476,7 +469,7 @@ double triangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3&
 }  // namespace
 
 bool AreaFaces::onFace(const Vec3& p) const {
-  const geo::Box3<double> at = boxOf({p});
+  const geo::Box3<double> at = detail::boxOf({detail::toV3(p)});
   bool near_open_edge = false;
   geo::queryBox(open_edges_.view(), at, [&](const uint32_t* prims, uint32_t count) {
     for (uint32_t i = 0; i < count && !near_open_edge; ++i) {
