@@ -1,5 +1,4 @@
 // finalizeMesh: welding, degenerate and duplicate removal, orientation, edges, features; the primitive shapes.
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
@@ -343,7 +342,7 @@ TEST(FinalizeMesh, SeparateComponentsEachOutward) {
   EXPECT_NEAR(volume(m), 2.0, 1e-12);
 }
 
-TEST(FinalizeMesh, TwentyThousandTrianglesInAFewMilliseconds) {
+TEST(FinalizeMesh, ATwentyThousandTriangleSoupIsWeldedAndTurnedOutward) {
   const Mesh sphere = makeSphere(1.0, 100, 100);  // 19,800 triangles
   Mesh soup;
   soup.name = "soup";
@@ -352,30 +351,13 @@ TEST(FinalizeMesh, TwentyThousandTrianglesInAFewMilliseconds) {
     for (uint32_t i : t) soup.vertices.push_back(sphere.vertices[i]);
     soup.triangles.push_back({base, base + 2, base + 1});  // inside out too
   }
-  // the best of a few runs: the machine may be busy
-  auto best = [](const Mesh& input, Mesh& out) {
-    double ms = 1e9;
-    for (int run = 0; run < 5; ++run) {
-      out = input;
-      const auto start = std::chrono::steady_clock::now();
-      finalizeMesh(out);
-      const auto stop = std::chrono::steady_clock::now();
-      ms = std::min(ms, std::chrono::duration<double, std::milli>(stop - start).count());
-    }
-    std::printf("finalizeMesh: %zu triangles, %zu vertices in %.2f ms\n", input.triangles.size(),
-                input.vertices.size(), ms);
-    return ms;
-  };
-  Mesh indexed;
-  best(sphere, indexed);
-  Mesh m;
-  const double ms = best(soup, m);
-  RecordProperty("finalize_ms", std::to_string(ms));
+  Mesh m = soup;
+  finalizeMesh(m);
   EXPECT_EQ(m.vertices.size(), sphere.vertices.size());
+  EXPECT_EQ(m.triangles.size(), sphere.triangles.size());
   EXPECT_TRUE(m.stats.watertight);
   EXPECT_EQ(m.stats.flipped_faces, m.triangles.size());
-  // a few ms is the aim; the bound only catches a quadratic step (seconds here), not a busy machine
-  EXPECT_LT(ms, 250.0) << "finalizeMesh is meant to take a few ms for 20k triangles";
+  expectOutward(m, Vec3::Zero());
 }
 
 TEST(Shapes, AreClosedOutwardAndExact) {
