@@ -25,7 +25,7 @@ struct PlaceOptions {
   std::string scene, object, area, object_pose, gravity;
   std::string out, trace, snapshot;
   std::string backend = "auto", com = "vertex";
-  double spacing = 0.09, friction = 0.5, tipping = 3.0, support = 0.0005;
+  double spacing = 0.09, friction = 0.5, tipping = 3.0, support = 0.001;
   int depth = 5, orientations = 0, top = 10;
   int triangles = 1000, area_triangles = 0;
   double scale = 1.0;

@@ -20,9 +20,10 @@ struct PlacementParams {
   CentreOfMass com = CentreOfMass::VertexMean;
   double friction = 0.5;        // a support plane steeper than atan(friction) does not hold
   double tipping_angle = 3.0;   // degrees: stable only if it must tilt at least this much to tip over its support
-  double support = 0.0005;      // contacts for the stability analysis: surfaces this share of the object's size apart
+  double support = 0.001;       // contacts for the stability analysis: surfaces this share of the object's size apart
                                 // (a scan's or a simplified mesh's flat base touches at a few vertices and hovers
-                                // a fraction of a millimetre above the rest)
+                                // a fraction of a millimetre above the rest: the MustardBottle's, simplified, rocks
+                                // from rim point to rim point at 0.0005)
   double edge_radius = 0.001;   // metres: support on a wire or sharp edge of the area tips about a crest this far
                                 // inside (Bullet's two collision margins round every edge by 1 mm; a 4 mm wire by 2)
   bool balance = false;         // ask every stable pose for static equilibrium with friction under the tipping
