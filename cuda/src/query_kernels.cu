@@ -35,6 +35,7 @@ __device__ Slice sliceOf(const MeshView& m, int s, int n) {
   r.view.vertex_count = at(m.vertex_count, s + 1) - r.vertex0;
   r.view.edges = m.edges + r.edge0;
   r.view.edge_count = at(m.edge_count, s + 1) - r.edge0;
+  r.view.edge_bvh.node_count = 0;  // its leaves index the whole edge array: a slice walks its own edges
   r.view.vertex_tree.node_count = 0;
   r.view.vertex_bvh.node_count = 0;
   return r;

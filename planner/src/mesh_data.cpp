@@ -64,6 +64,7 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
   boxes.clear();
   for (const auto& e : edges_) boxes.push_back(boxOf({e.p, e.q}));
   edge_tree_ = KdTree::build(boxes, tolerance);
+  edge_bvh_ = Bvh::build(boxes, tolerance);
   boxes.clear();
   for (const auto& v : vertices_) boxes.push_back({v, v});
   vertex_tree_ = KdTree::build(boxes, tolerance);
@@ -81,6 +82,7 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
   view_.vertex_tree = vertex_tree_.view();
   view_.tri_bvh = tri_bvh_.view();
   view_.vertex_bvh = vertex_bvh_.view();
+  view_.edge_bvh = edge_bvh_.view();
   view_.bounds = vertices_.empty() ? geo::Box3<double>{} : geo::Box3<double>{vertices_[0], vertices_[0]};
   for (const auto& v : vertices_) geo::growBox(view_.bounds, v);
 }

@@ -287,5 +287,57 @@ TEST(RotateDual, ArcBoxHoldsTheArc) {
   }
 }
 
+// turnClusters drops a cluster only when its swept ball misses the box asked about: every vertex (and every point of
+// every edge) whose sampled arc enters the box must reach a leaf, and on these cases most do not need to.
+TEST(RotateDual, TurnClustersKeepEveryPrimitiveThatEntersTheBox) {
+  const MeshData m(makeCylinder(0.03, 0.1, 24), kTol);
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.05, 2 * M_PI);
+  size_t entering = 0, visited = 0, total = 0;
+  for (int i = 0; i < 200; ++i) {
+    const geo::Rigid<double> m2f = rigid(randomPose(rng, 0.1));
+    const V3<double> c = v3(0.1 * Vec3(u(rng), u(rng), u(rng))), a = v3(Vec3(u(rng), u(rng), u(rng)).normalized());
+    const V3<double> lo = v3(0.1 * Vec3(u(rng), u(rng), u(rng)));
+    const geo::Box3<double> target{lo, lo + V3<double>{0.05, 0.05, 0.05}};
+    const double best = lim(rng);
+    auto inside = [&](V3<double> p) {
+      return p.x >= target.lo.x && p.y >= target.lo.y && p.z >= target.lo.z && p.x <= target.hi.x &&
+             p.y <= target.hi.y && p.z <= target.hi.z;
+    };
+    auto enters = [&](V3<double> p) {  // p in the moving frame
+      const geo::Circle<double> k = geo::circleOf(m2f.apply(p), c, a);
+      for (int s = 0; s <= 400; ++s)
+        if (inside(k.at(best * s / 400.0))) return true;
+      return false;
+    };
+    auto check = [&](const geo::BvhView& bvh, uint32_t count, auto&& points_of) {
+      std::vector<char> seen(count, 0);
+      geo::turnClusters(
+          bvh, m2f, c, a, 0.0, best, [&](const geo::Box3<double>& reach) { return geo::boxesOverlap(reach, target); },
+          [&](const uint32_t* prims, uint32_t n) {
+            for (uint32_t k = 0; k < n; ++k) seen[prims[k]] = 1;
+          });
+      for (uint32_t j = 0; j < count; ++j) {
+        bool in = false;
+        for (const V3<double>& p : points_of(j)) in = in || enters(p);
+        entering += in;
+        visited += seen[j];
+        ++total;
+        if (in) EXPECT_TRUE(seen[j]) << "case " << i << ": primitive " << j << " enters the box but was dropped";
+      }
+    };
+    check(m.view().vertex_bvh, m.view().vertex_count,
+          [&](uint32_t j) { return std::vector<V3<double>>{m.view().vertices[j]}; });
+    check(m.view().edge_bvh, m.view().edge_count, [&](uint32_t j) {
+      const geo::EdgeSeg<double>& e = m.view().edges[j];
+      std::vector<V3<double>> pts;
+      for (int s = 0; s <= 10; ++s) pts.push_back(e.p + (s / 10.0) * (e.q - e.p));
+      return pts;
+    });
+  }
+  EXPECT_GT(entering, total / 40) << "too few primitives enter the boxes for the check to mean anything";
+  EXPECT_LT(visited, total / 2) << "the clusters should drop most primitives here";
+}
+
 }  // namespace
 }  // namespace settle

@@ -5,6 +5,7 @@
 // so far to reach the static one; so a whole cluster of arcs is culled at once, where the restart traversal walks
 // each arc on its own. Depth-first with a fixed stack (about 11 KB: 98 entries of two bounds), the nearer child
 // (least turn) first, so that the best angle shrinks early.
+#include "settle/geometry/arc_box.h"
 #include "settle/geometry/cylinder_bounds.h"
 #include "settle/geometry/bvh_view.h"
 
@@ -72,6 +73,35 @@ SETTLE_HD void dualTraverse(const BvhView& turning, const BvhView& fixed, const 
       stack[top++] = kids[0];
     } else {
       for (int i = 0; i < n; ++i) stack[top++] = kids[i];
+    }
+  }
+}
+
+/// The clusters of a hierarchy (boxes in the turning frame, carried into the static one by m2f) turning about (c, a)
+/// there, up to the best angle so far: a cluster's box lies within a ball, and the ball's swept box (the arc box of
+/// its centre, grown by its radius and pad) holds every point the cluster passes. Calls leaf(prims, count) for each
+/// leaf whose clusters all pass keep(swept box); a cluster that fails is dropped with all below it. Depth-first, the
+/// left child first; best is read again at every node (leaf lowers it).
+template <class Keep, class Leaf>
+SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
+                            const double& best, Keep&& keep, Leaf&& leaf) {
+  if (bvh.node_count == 0) return;
+  ArcEnd end = arcEnd(best);
+  uint32_t stack[kMaxBvhDepth + 2];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0 && best > 0.0) {
+    const uint32_t id = stack[--top];
+    const BvhNode& n = bvh.nodes[id];
+    if (end.limit != best) end = arcEnd(best);
+    const V3<double> mid = 0.5 * (n.box.lo + n.box.hi);
+    const double radius = 0.5 * norm(n.box.hi - n.box.lo);
+    if (!keep(inflated(arcBox(circleOf(m2f.apply(mid), c, a), end), radius + pad))) continue;
+    if (n.count > 0) {
+      leaf(bvh.prims + n.index, n.count);
+    } else {
+      stack[top++] = n.index;
+      stack[top++] = id + 1;
     }
   }
 }

@@ -9,6 +9,8 @@
 // that point's leaf.
 #include <cstdint>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "settle/geometry/arc_box.h"
 #include "settle/geometry/cylinder_bounds.h"
@@ -171,7 +173,12 @@ SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<double>& c, cons
   return false;
 }
 
-/// Calls visit(prims, count) for every leaf whose cell overlaps box. Primitives in several leaves come more than once.
+/// Whether visit, called with (prims, count), answers "stop here" (a bool) rather than nothing.
+template <class Visit>
+constexpr bool kVisitStops = std::is_same_v<decltype(std::declval<Visit&>()((const uint32_t*)nullptr, 0u)), bool>;
+
+/// Calls visit(prims, count) for every leaf whose cell overlaps box, until a visit that returns bool returns true.
+/// Primitives in several leaves come more than once.
 template <class T, class Visit>
 SETTLE_HD void queryBox(const KdTreeView& tree, const Box3<T>& box, Visit&& visit) {
   if (tree.node_count == 0 || !boxesOverlap(box, tree.bounds)) return;
@@ -189,7 +196,11 @@ SETTLE_HD void queryBox(const KdTreeView& tree, const Box3<T>& box, Visit&& visi
       node = go_left ? node + 1 : nd.index;
     }
     const KdNode& leaf = tree.nodes[node];
-    visit(tree.prims + leaf.index, leaf.count);
+    if constexpr (kVisitStops<Visit>) {
+      if (visit(tree.prims + leaf.index, leaf.count)) return;
+    } else {
+      visit(tree.prims + leaf.index, leaf.count);
+    }
   }
 }
 

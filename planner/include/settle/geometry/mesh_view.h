@@ -25,9 +25,10 @@ struct MeshView {
   const EdgeSeg<double>* edges = nullptr;  // feature edges only (see MeshEdge::feature)
   uint32_t vertex_count = 0, tri_count = 0, edge_count = 0;
   KdTreeView tri_tree, edge_tree, vertex_tree;
-  // The same boxes again, for the rotation search of fixed vertices (rotate_dual.h). A device copy of the view must
-  // carry these too, or set their node_count to 0 (the search then takes the per-arc kd-tree path).
-  BvhView tri_bvh, vertex_bvh;
+  // The same boxes again, for the rotation search: of fixed vertices (rotate_dual.h) and of moving edges, a cluster
+  // at a time (queries.h). A device copy of the view must carry these too, or set their node_count to 0 (the search
+  // then takes the per-arc kd-tree path, or every edge one by one).
+  BvhView tri_bvh, vertex_bvh, edge_bvh;
   Box3<double> bounds;  // of the vertices
 };
 

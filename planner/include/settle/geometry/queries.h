@@ -11,7 +11,9 @@
 namespace settle::geo {
 
 struct KdSearch {
-  static constexpr bool kDualTree = true;  // a rotation's fixed vertices take the dual-tree search (rotate_dual.h)
+  // a rotation walks the hierarchies: its fixed vertices by the dual-tree search (rotate_dual.h), its moving
+  // vertices and edges a cluster at a time (turnClusters)
+  static constexpr bool kHierarchies = true;
   template <class V>
   SETTLE_HD static bool ray(const KdTreeView& t, uint32_t, V3<double> o, V3<double> d, double limit, V&& visit) {
     return traverseRay(t, o, d, limit, visit);
@@ -26,12 +28,13 @@ struct KdSearch {
   }
 };
 
-/// Whether a Search policy asks for the dual-tree rotation search; policies without kDualTree (wrappers offering
-/// only ray, arc and box) keep the per-arc search below.
+/// Whether a Search policy asks for the rotation search over the hierarchies; policies without kHierarchies (brute
+/// force, the reference, and wrappers offering only ray, arc and box) keep the per-feature search below, so the
+/// reference shares none of the hierarchies' culls.
 template <class...> struct VoidOf { using type = void; };
-template <class S, class = void> struct UsesDualTree { static constexpr bool value = false; };
-template <class S> struct UsesDualTree<S, typename VoidOf<decltype(S::kDualTree)>::type> {
-  static constexpr bool value = S::kDualTree;
+template <class S, class = void> struct UsesHierarchies { static constexpr bool value = false; };
+template <class S> struct UsesHierarchies<S, typename VoidOf<decltype(S::kHierarchies)>::type> {
+  static constexpr bool value = S::kHierarchies;
 };
 
 struct BruteSearch {
@@ -47,7 +50,13 @@ struct BruteSearch {
   }
   template <class V>
   SETTLE_HD static void box(const KdTreeView&, uint32_t n, const Box3<double>&, V&& visit) {
-    for (uint32_t i = 0; i < n; ++i) visit(&i, 1u);
+    for (uint32_t i = 0; i < n; ++i) {
+      if constexpr (kVisitStops<V>) {
+        if (visit(&i, 1u)) return;
+      } else {
+        visit(&i, 1u);
+      }
+    }
   }
 };
 
@@ -72,10 +81,26 @@ SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& regio
   Search::box(fixed.edge_tree, fixed.edge_count, region, [&](const uint32_t* prims, uint32_t count) {
     for (uint32_t j = 0; j < count && !any; ++j) {
       const EdgeSeg<double>& f = fixed.edges[prims[j]];
-      Box3<double> fb{f.p, f.p};
-      growBox(fb, f.q);
-      any = boxesOverlap(fb, region);
+      any = segmentBoxOverlaps(f.p, f.q, region);
     }
+    return any;  // one is enough
+  });
+  return any;
+}
+
+/// Whether any triangle of `fixed` has its box within `region`.
+template <class Search>
+SETTLE_HD bool fixedTrianglesWithin(const MeshView& fixed, const Box3<double>& region) {
+  bool any = false;
+  Search::box(fixed.tri_tree, fixed.tri_count, region, [&](const uint32_t* prims, uint32_t count) {
+    for (uint32_t j = 0; j < count && !any; ++j) {
+      const Tri<double>& t = fixed.tris[prims[j]];
+      Box3<double> b{t.a, t.a};
+      growBox(b, t.b);
+      growBox(b, t.c);
+      any = boxesOverlap(b, region);
+    }
+    return any;  // one is enough
   });
   return any;
 }
@@ -152,10 +177,11 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
       growBox(swept, e.q + s0 * d_f);
       growBox(swept, e.p + s1 * d_f);
       growBox(swept, e.q + s1 * d_f);
-      Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+      swept = inflated(swept, tol);
+      Search::box(fixed.edge_tree, fixed.edge_count, swept, [&](const uint32_t* prims, uint32_t count) {
         for (uint32_t j = 0; j < count; ++j) {
           const EdgeSeg<double>& f = fixed.edges[prims[j]];
-          if (!edgeCanLead(f, -d_f, -d_f)) continue;
+          if (!segmentBoxOverlaps(f.p, f.q, swept) || !edgeCanLead(f, -d_f, -d_f)) continue;
           const double s = translateEdgeEdge(e, d_f, f, tol, best);
           if (s >= 0.0 && (!hit || s < best)) best = s, hit = true;
         }
@@ -187,8 +213,8 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     return inflated(swept, tol);
   };
   if (!boxesOverlap(sweptRegion(), fixed.tri_tree.bounds)) return {best, false};  // a link far from the object
-  for (uint32_t i = 0; i < moving.vertex_count && best > 0.0; ++i) {
-    if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) continue;  // it turns into its own solid
+  auto turnVertex = [&](uint32_t i) {
+    if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) return;  // it turns into its own solid
     const V3<double> p = m2f.apply(moving.vertices[i]);
     const Circle<double> circle = circleOf(p, c_f, a_f);
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
@@ -201,13 +227,28 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     if (end.limit != best) end = arcEnd(best);
     if (!Search::arc(fixed.tri_tree, fixed.tri_count, circle, end, visit))
       BruteSearch::arc(fixed.tri_tree, fixed.tri_count, circle, end, visit);
+  };
+  // A cluster of moving vertices (moving.vertex_bvh) whose swept ball meets no fixed triangle's box is dropped at
+  // once: on W0 of `settle bench base` 33 vertex arcs a query are searched where 339 were (tests/bench/RESULTS.md).
+  bool moving_done = false;
+  if constexpr (UsesHierarchies<Search>::value) {
+    if (moving.vertex_bvh.node_count > 0) {
+      turnClusters(
+          moving.vertex_bvh, m2f, c_f, a_f, tol, best,
+          [&](const Box3<double>& reach) { return fixedTrianglesWithin<Search>(fixed, reach); },
+          [&](const uint32_t* prims, uint32_t count) {
+            for (uint32_t k = 0; k < count && best > 0.0; ++k) turnVertex(prims[k]);
+          });
+      moving_done = true;
+    }
   }
+  for (uint32_t i = 0; i < moving.vertex_count && best > 0.0 && !moving_done; ++i) turnVertex(i);
   // Fixed vertices on circles the other way round, against the moving triangles. The kd-tree backend finds them by a
   // dual traversal of the two hierarchies (rotate_dual.h): most fixed vertices are far from the moving mesh's heights
   // and distances from the axis, and a whole cluster of them is dropped at once (on W0 of `settle bench base` 80 node
   // pairs and 7 pair tests a query, where the swept box held 69 vertex arcs and 2,500 pair tests).
   bool fixed_done = false;
-  if constexpr (UsesDualTree<Search>::value) {
+  if constexpr (UsesHierarchies<Search>::value) {
     if (best > 0.0 && canRotateDual(fixed, moving)) {
       rotateVerticesDual(fixed, moving, f2m, c_m, -a_m, sweptRegion(), tol, best, hit);
       fixed_done = true;
@@ -234,28 +275,45 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
       }
     });
   }
-  // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles; none when
-  // no fixed feature edge lies in the whole mesh's swept region.
+  // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles. None when no
+  // fixed feature edge lies in the whole mesh's swept region.
   const bool edges_near = best > 0.0 && moving.edge_count > 0 && fixedEdgesWithin<Search>(fixed, sweptRegion());
-  for (uint32_t i = 0; i < moving.edge_count && best > 0.0 && edges_near; ++i) {
-    if (end.limit != best) end = arcEnd(best);
+  auto turnEdge = [&](uint32_t i) {
     const EdgeSeg<double>& em = moving.edges[i];
+    // faces away from the turn (the velocities are the same in either frame, so no transform is needed to tell)
+    if (!edgeCanLead(em, cross(a_m, em.p - c_m), cross(a_m, em.q - c_m))) return;
+    if (end.limit != best) end = arcEnd(best);
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
-    const V3<double> vp = cross(a_f, e.p - c_f), vq = cross(a_f, e.q - c_f);
-    if (!edgeCanLead(e, vp, vq)) continue;  // its faces look away from the turn
     const CylinderSpan span = cylinderSpan(e.p, e.q, c_f, a_f);
     Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), end);
     growBox(swept, arcBox(circleOf(e.q, c_f, a_f), end));
-    Search::box(fixed.edge_tree, fixed.edge_count, inflated(swept, tol), [&](const uint32_t* prims, uint32_t count) {
+    swept = inflated(swept, tol);
+    Search::box(fixed.edge_tree, fixed.edge_count, swept, [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count; ++j) {
         const EdgeSeg<double>& f = fixed.edges[prims[j]];
+        if (!segmentBoxOverlaps(f.p, f.q, swept)) continue;  // a leaf's box holds several edges: 6 in 7 fall out here
         if (!edgeCanLead(f, -cross(a_f, f.p - c_f), -cross(a_f, f.q - c_f))) continue;
         if (!spanReaches(span, f.p, f.q, c_f, a_f, tol)) continue;  // never at the same radius and height
         const double ang = rotateEdgeEdge(e, c_f, a_f, f, tol, best);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
     });
+  };
+  // The moving edges a cluster at a time (moving.edge_bvh), as the vertices: a cluster whose swept ball holds no fixed
+  // feature edge is dropped with one lookup (on W0, 42 edges a query are turned where 601 were).
+  bool edges_done = !edges_near;
+  if constexpr (UsesHierarchies<Search>::value) {
+    if (!edges_done && moving.edge_bvh.node_count > 0) {
+      turnClusters(
+          moving.edge_bvh, m2f, c_f, a_f, tol, best,
+          [&](const Box3<double>& reach) { return fixedEdgesWithin<Search>(fixed, reach); },
+          [&](const uint32_t* prims, uint32_t count) {
+            for (uint32_t k = 0; k < count && best > 0.0; ++k) turnEdge(prims[k]);
+          });
+      edges_done = true;
+    }
   }
+  for (uint32_t i = 0; i < moving.edge_count && best > 0.0 && !edges_done; ++i) turnEdge(i);
   return {best, hit};
 }
 

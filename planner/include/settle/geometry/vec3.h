@@ -71,13 +71,20 @@ SETTLE_HD Box3<T> inflated(Box3<T> b, T r) {
   return {{b.lo.x - r, b.lo.y - r, b.lo.z - r}, {b.hi.x + r, b.hi.y + r, b.hi.z + r}};
 }
 
-/// The corners of a box.
 template <class T>
 SETTLE_HD bool boxesOverlap(const Box3<T>& a, const Box3<double>& b) {
   return !(a.hi.x < T(b.lo.x) || a.lo.x > T(b.hi.x) || a.hi.y < T(b.lo.y) || a.lo.y > T(b.hi.y) ||
            a.hi.z < T(b.lo.z) || a.lo.z > T(b.hi.z));
 }
 
+/// Whether the box of segment [p, q] overlaps b.
+template <class T>
+SETTLE_HD bool segmentBoxOverlaps(V3<T> p, V3<T> q, const Box3<T>& b) {
+  return !(maxT(p.x, q.x) < b.lo.x || minT(p.x, q.x) > b.hi.x || maxT(p.y, q.y) < b.lo.y ||
+           minT(p.y, q.y) > b.hi.y || maxT(p.z, q.z) < b.lo.z || minT(p.z, q.z) > b.hi.z);
+}
+
+/// The corners of a box.
 template <class T>
 SETTLE_HD V3<T> boxCorner(const Box3<T>& b, int i) {
   return {(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z};
