@@ -39,8 +39,8 @@ struct DeviceMesh {
   DeviceBuffer<geo::EdgeSeg<double>> edges;
   DeviceBuffer<geo::KdNode> nodes[3];
   DeviceBuffer<uint32_t> prims[3];
-  DeviceBuffer<geo::BvhNode> bvh_nodes[3];
-  DeviceBuffer<uint32_t> bvh_prims[3];
+  DeviceBuffer<geo::BvhNode> bvh_nodes[2];
+  DeviceBuffer<uint32_t> bvh_prims[2];
   geo::MeshView view;
 };
 
@@ -117,9 +117,8 @@ class CudaBackend final : public QueryBackend {
     d.view.tri_tree = uploadTree(data.triTree(), d.nodes[0], d.prims[0]);
     d.view.edge_tree = uploadTree(data.edgeTree(), d.nodes[1], d.prims[1]);
     d.view.vertex_tree = uploadTree(data.vertexTree(), d.nodes[2], d.prims[2]);
-    d.view.tri_bvh = uploadBvh(data.triBvh(), d.bvh_nodes[0], d.bvh_prims[0]);
-    d.view.vertex_bvh = uploadBvh(data.vertexBvh(), d.bvh_nodes[1], d.bvh_prims[1]);
-    d.view.edge_bvh = uploadBvh(data.edgeBvh(), d.bvh_nodes[2], d.bvh_prims[2]);
+    d.view.vertex_bvh = uploadBvh(data.vertexBvh(), d.bvh_nodes[0], d.bvh_prims[0]);
+    d.view.edge_bvh = uploadBvh(data.edgeBvh(), d.bvh_nodes[1], d.bvh_prims[1]);
     meshes_.push_back(std::move(d));
     std::vector<geo::MeshView> views;
     for (const DeviceMesh& m : meshes_) views.push_back(m.view);

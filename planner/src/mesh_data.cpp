@@ -60,7 +60,6 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
   boxes.reserve(tris_.size());
   for (const auto& t : tris_) boxes.push_back(boxOf({t.a, t.b, t.c}));
   tri_tree_ = KdTree::build(boxes, tolerance);
-  tri_bvh_ = Bvh::build(boxes, tolerance);
   boxes.clear();
   for (const auto& e : edges_) boxes.push_back(boxOf({e.p, e.q}));
   edge_tree_ = KdTree::build(boxes, tolerance);
@@ -80,7 +79,6 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
   view_.tri_tree = tri_tree_.view();
   view_.edge_tree = edge_tree_.view();
   view_.vertex_tree = vertex_tree_.view();
-  view_.tri_bvh = tri_bvh_.view();
   view_.vertex_bvh = vertex_bvh_.view();
   view_.edge_bvh = edge_bvh_.view();
   view_.bounds = vertices_.empty() ? geo::Box3<double>{} : geo::Box3<double>{vertices_[0], vertices_[0]};

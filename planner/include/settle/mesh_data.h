@@ -27,7 +27,6 @@ class MeshData {
   const KdTree& triTree() const { return tri_tree_; }
   const KdTree& edgeTree() const { return edge_tree_; }
   const KdTree& vertexTree() const { return vertex_tree_; }
-  const Bvh& triBvh() const { return tri_bvh_; }
   const Bvh& vertexBvh() const { return vertex_bvh_; }
   const Bvh& edgeBvh() const { return edge_bvh_; }
 
@@ -38,7 +37,7 @@ class MeshData {
   std::vector<geo::EdgeSeg<double>> edges_;
   std::vector<uint32_t> feature_edges_;
   KdTree tri_tree_, edge_tree_, vertex_tree_;
-  Bvh tri_bvh_, vertex_bvh_, edge_bvh_;
+  Bvh vertex_bvh_, edge_bvh_;
   geo::MeshView view_;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
-// A bounding-volume hierarchy over primitive boxes as flat arrays: the structure of the rotation search
-// (rotate_dual.h). Unlike the kd-tree each primitive sits in exactly one leaf, so a dual traversal never tests a pair
+// A bounding-volume hierarchy over primitive boxes as flat arrays: the structure of the rotation search a cluster at
+// a time (turn_clusters.h). Unlike the kd-tree each primitive sits in exactly one leaf, so no feature is turned
 // twice, and every node's box is the union of its primitives' inflated boxes.
 #include <cstdint>
 
@@ -20,10 +20,10 @@ struct BvhView {
   uint32_t node_count = 0;
 };
 
-/// Most primitives in a leaf: the rotation search keeps a leaf's per-primitive bounds in a fixed array.
+/// Most primitives in a leaf.
 constexpr int kBvhMaxLeaf = 8;
-/// Deepest hierarchy the builder makes (it falls back to median splits well before); a dual traversal's stack holds
-/// two of these depths.
+/// Deepest hierarchy the builder makes (it falls back to median splits well before); a traversal's stack holds one
+/// entry a level.
 constexpr int kMaxBvhDepth = 48;
 
 }  // namespace settle::geo

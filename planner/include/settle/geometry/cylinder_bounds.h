@@ -1,8 +1,7 @@
 #pragma once
-// Bounds in cylindrical coordinates about a rotation axis: height along it, distance from it, and angle about it.
-// A rotation keeps every point's height and distance, so two sets that never share one cannot meet while turning,
-// whatever the angle; the angles bound how far one set must turn before it can reach the other. These are the culls
-// of the rotation search (rotate_dual.h), for a whole kd-tree node at once and for single features.
+// Bounds in cylindrical coordinates about a rotation axis: height along it and distance from it. A rotation keeps
+// every point's height and distance, so two sets that never share one cannot meet while turning, whatever the angle:
+// culls of the rotation search (queries.h), for single edges and for whole clusters. And a fast arctangent.
 #include "settle/geometry/vec3.h"
 #include "settle/geometry/trig_roots.h"
 
@@ -46,32 +45,19 @@ SETTLE_HD bool spanReaches(const CylinderSpan& s, V3<double> p, V3<double> q, V3
 /// The support of a box of half-extents e along u: sum |u_k| e_k.
 SETTLE_HD double absDot(V3<double> u, V3<double> e) { return absT(u.x) * e.x + absT(u.y) * e.y + absT(u.z) * e.z; }
 
-/// A rotation axis seen from two frames: the frame it is given in (the static mesh's, "target") and the frame of the
-/// boxes that are carried into it by `to_target` ("source"). e1, e2 = a x e1 complete a right-handed frame, so that
-/// angles grow in the sense of the turn (Circle::at).
-struct CylFrame {
-  V3<double> c, a, e1, e2;        // target frame
-  V3<double> a_s, e1_s, e2_s;     // the same directions in the source frame
-  Rigid<double> to_target;
-};
-
-/// A frame whose source is the target itself (to_target is the identity).
-SETTLE_HD CylFrame cylFrame(V3<double> c, V3<double> a, const Rigid<double>& to_target) {
-  // e1: any unit vector normal to a, from the coordinate axis least aligned with it.
-  const double ax = absT(a.x), ay = absT(a.y), az = absT(a.z);
-  const V3<double> pick =
-      ax <= ay && ax <= az ? V3<double>{1, 0, 0} : (ay <= az ? V3<double>{0, 1, 0} : V3<double>{0, 0, 1});
-  const V3<double> e1 = normalized(pick - dot(pick, a) * a);
-  const V3<double> e2 = cross(a, e1);
-  return {c, a, e1, e2, to_target.rotateInverse(a), to_target.rotateInverse(e1), to_target.rotateInverse(e2),
-          to_target};
+/// The heights along the axis (c, a) and the distances from it that box b covers, grown by pad on every side: its
+/// supports along the axis, along the radial direction of its centre and along the tangent there.
+SETTLE_HD CylinderSpan boxSpan(V3<double> c, V3<double> a, const Box3<double>& b, double pad) {
+  const V3<double> ext = 0.5 * (b.hi - b.lo) + V3<double>{pad, pad, pad};
+  const V3<double> d = 0.5 * (b.lo + b.hi) - c;
+  const double h = dot(d, a), sh = absDot(a, ext);
+  const V3<double> radial = d - h * a;
+  const double r = norm(radial);
+  if (!(r > 0.0)) return {h - sh, h + sh, 0.0, norm(ext)};
+  const V3<double> u = (1.0 / r) * radial;
+  const double sr = absDot(u, ext), st = absDot(cross(a, u), ext);
+  return {h - sh, h + sh, maxT(0.0, r - sr), std::sqrt((r + sr) * (r + sr) + st * st)};
 }
-
-/// A set of points in cylindrical coordinates: heights [h_lo, h_hi], distances [r_lo, r_hi], angles within `half` of
-/// `theta` (half >= pi: any angle).
-struct CylBound {
-  double h_lo, h_hi, r_lo, r_hi, theta, half;
-};
 
 /// atan on [0, 1] to 2e-8 (Abramowitz & Stegun 4.4.49): the bounds need angles often and only to a known error,
 /// which kAngleSlack covers; libm's atan2 was a fifth of the rotation time.
@@ -92,64 +78,6 @@ SETTLE_HD double atan2Fast(double y, double x) {
   if (ay > ax) t = 0.5 * kPi<double>() - t;
   if (x < 0.0) t = kPi<double>() - t;
   return y < 0.0 ? -t : t;
-}
-
-/// Turns an angular half-width into a bound: the slack added, anything from pi on meaning every angle.
-SETTLE_HD double widen(double half) { return half + kAngleSlack; }
-
-/// The bound of box b (in the source frame when `moved`, else in the target frame), grown by pad on every side.
-/// The box's supports along the axis, the radial direction of its centre and the tangent there bound its heights and
-/// distances; its angles lie within atan(tangential / nearest radial) of the centre's when it keeps off the axis.
-SETTLE_HD CylBound cylBoundOfBox(const CylFrame& f, const Box3<double>& b, double pad, bool moved) {
-  const V3<double> mid = 0.5 * (b.lo + b.hi);
-  const V3<double> ext = 0.5 * (b.hi - b.lo) + V3<double>{pad, pad, pad};
-  const V3<double> d = (moved ? f.to_target.apply(mid) : mid) - f.c;
-  const V3<double> as = moved ? f.a_s : f.a, e1s = moved ? f.e1_s : f.e1, e2s = moved ? f.e2_s : f.e2;
-  const double h = dot(d, f.a), x = dot(d, f.e1), y = dot(d, f.e2);
-  const double sh = absDot(as, ext);
-  const double r = std::sqrt(x * x + y * y);
-  CylBound out{h - sh, h + sh, 0.0, 0.0, 0.0, 4.0};
-  if (r > 0.0) {
-    const double ir = 1.0 / r;
-    const double sr = absDot(ir * (x * e1s + y * e2s), ext);  // support along the radial direction
-    const double st = absDot(ir * (x * e2s - y * e1s), ext);  // and along the tangent a x radial
-    out.r_lo = maxT(0.0, r - sr);
-    out.r_hi = std::sqrt((r + sr) * (r + sr) + st * st);
-    const double near = r - sr;
-    if (near > 0.0) {
-      out.theta = atan2Fast(y, x);
-      out.half = widen(st <= near ? atanUnit(st / near) : 0.5 * kPi<double>() - atanUnit(near / st));
-    }
-  } else {
-    out.r_hi = norm(ext);
-  }
-  return out;
-}
-
-/// The bound of a single point (target frame): exact heights and distance, its angle to the slack.
-SETTLE_HD CylBound cylBoundOfPoint(const CylFrame& f, V3<double> p) {
-  const V3<double> d = p - f.c;
-  const double h = dot(d, f.a), x = dot(d, f.e1), y = dot(d, f.e2);
-  const double r = std::sqrt(x * x + y * y);
-  return {h, h, r, r, atan2Fast(y, x), r > 0.0 ? kAngleSlack : 4.0};
-}
-
-/// Whether the heights and distances of two bounds overlap: a necessary condition for them to meet while turning.
-SETTLE_HD bool cylOverlap(const CylBound& p, const CylBound& q) {
-  return p.h_lo <= q.h_hi && q.h_lo <= p.h_hi && p.r_lo <= q.r_hi && q.r_lo <= p.r_hi;
-}
-
-/// The least angle in [0, 2 pi) that the turning set p must turn before its angles meet those of the static set q.
-SETTLE_HD double cylLeastTurn(const CylBound& p, const CylBound& q) {
-  const double pi = kPi<double>();
-  const double reach = p.half + q.half;
-  if (reach >= pi) return 0.0;
-  double delta = q.theta - p.theta;  // in (-2 pi, 2 pi)
-  if (delta > pi) delta -= 2.0 * pi;
-  if (delta < -pi) delta += 2.0 * pi;
-  if (absT(delta) <= reach) return 0.0;
-  const double t = delta - reach;  // in (-2 pi, pi)
-  return t < 0.0 ? t + 2.0 * pi : t;
 }
 
 }  // namespace settle::geo

@@ -1,6 +1,6 @@
 #pragma once
 // A mesh as the base algorithms read it: flat arrays in the mesh's own frame, three kd-trees over them, and two
-// bounding-volume hierarchies over the same boxes.
+// bounding-volume hierarchies over its vertices and feature edges.
 #include "settle/geometry/bvh_view.h"
 #include "settle/geometry/cylinder_bounds.h"
 #include "settle/geometry/kdtree_view.h"
@@ -25,10 +25,10 @@ struct MeshView {
   const EdgeSeg<double>* edges = nullptr;  // feature edges only (see MeshEdge::feature)
   uint32_t vertex_count = 0, tri_count = 0, edge_count = 0;
   KdTreeView tri_tree, edge_tree, vertex_tree;
-  // The same boxes again, for the rotation search: of fixed vertices (rotate_dual.h) and of moving edges, a cluster
-  // at a time (queries.h). A device copy of the view must carry these too, or set their node_count to 0 (the search
-  // then takes the per-arc kd-tree path, or every edge one by one).
-  BvhView tri_bvh, vertex_bvh, edge_bvh;
+  // The vertex and edge boxes again as hierarchies, for the rotation search a cluster at a time (turn_clusters.h).
+  // A device copy of the view must carry these too, or set their node_count to 0 (the search then takes every vertex
+  // and edge one by one).
+  BvhView vertex_bvh, edge_bvh;
   Box3<double> bounds;  // of the vertices
 };
 

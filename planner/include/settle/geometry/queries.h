@@ -6,13 +6,12 @@
 // Frames: m2f maps the moving mesh's frame into the fixed mesh's frame, f2m back. Features of the moving mesh are
 // tested in the fixed frame, fixed vertices against moving faces in the moving frame.
 #include "settle/geometry/mesh_view.h"
-#include "settle/geometry/rotate_dual.h"
+#include "settle/geometry/turn_clusters.h"
 
 namespace settle::geo {
 
 struct KdSearch {
-  // a rotation walks the hierarchies: its fixed vertices by the dual-tree search (rotate_dual.h), its moving
-  // vertices and edges a cluster at a time (turnClusters)
+  // a rotation walks the hierarchies: vertices and edges a cluster at a time (turn_clusters.h)
   static constexpr bool kHierarchies = true;
   template <class V>
   SETTLE_HD static bool ray(const KdTreeView& t, uint32_t, V3<double> o, V3<double> d, double limit, V&& visit) {
@@ -88,13 +87,13 @@ SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& regio
   return any;
 }
 
-/// Whether any triangle of `fixed` has its box within `region`.
+/// Whether any triangle of `m` has its box within `region`.
 template <class Search>
-SETTLE_HD bool fixedTrianglesWithin(const MeshView& fixed, const Box3<double>& region) {
+SETTLE_HD bool trianglesWithin(const MeshView& m, const Box3<double>& region) {
   bool any = false;
-  Search::box(fixed.tri_tree, fixed.tri_count, region, [&](const uint32_t* prims, uint32_t count) {
+  Search::box(m.tri_tree, m.tri_count, region, [&](const uint32_t* prims, uint32_t count) {
     for (uint32_t j = 0; j < count && !any; ++j) {
-      const Tri<double>& t = fixed.tris[prims[j]];
+      const Tri<double>& t = m.tris[prims[j]];
       Box3<double> b{t.a, t.a};
       growBox(b, t.b);
       growBox(b, t.c);
@@ -235,7 +234,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     if (moving.vertex_bvh.node_count > 0) {
       turnClusters(
           moving.vertex_bvh, m2f, c_f, a_f, tol, best,
-          [&](const Box3<double>& reach) { return fixedTrianglesWithin<Search>(fixed, reach); },
+          [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept); },
           [&](const uint32_t* prims, uint32_t count) {
             for (uint32_t k = 0; k < count && best > 0.0; ++k) turnVertex(prims[k]);
           });
@@ -243,36 +242,53 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     }
   }
   for (uint32_t i = 0; i < moving.vertex_count && best > 0.0 && !moving_done; ++i) turnVertex(i);
-  // Fixed vertices on circles the other way round, against the moving triangles. The kd-tree backend finds them by a
-  // dual traversal of the two hierarchies (rotate_dual.h): most fixed vertices are far from the moving mesh's heights
-  // and distances from the axis, and a whole cluster of them is dropped at once (on W0 of `settle bench base` 80 node
-  // pairs and 7 pair tests a query, where the swept box held 69 vertex arcs and 2,500 pair tests).
+  // Fixed vertices on circles the other way round, against the moving triangles, seen from the moving mesh: only
+  // those in the moving mesh's swept region can meet it. A cluster of them (fixed.vertex_bvh) is dropped at once when
+  // its ball never shares a height along the axis and a distance from it with the moving mesh (the turn keeps both;
+  // most of a bin's vertices fail so), or sweeps past every moving triangle's box.
+  const V3<double> back = -a_m;
+  const Box3<double> region = sweptRegion();
+  auto turnFixedVertex = [&](uint32_t j) {
+    const V3<double> qf = fixed.vertices[j];
+    if (!boxHolds(region, qf)) return;
+    if (!vertexCanLead(fixed, j, cross(qf - c_f, a_f))) return;  // -(a x r): its turn seen from the mesh
+    const V3<double> q = f2m.apply(qf);
+    const Circle<double> circle = circleOf(q, c_m, back);
+    auto visit = [&](const uint32_t* tris, uint32_t n, double, double) {
+      for (uint32_t k = 0; k < n; ++k) {
+        const double ang = rotateVertexTriangle(q, c_m, back, moving.tris[tris[k]], tol, best);
+        if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
+      }
+      return hit ? best : -1.0;
+    };
+    if (end.limit != best) end = arcEnd(best);
+    if (!Search::arc(moving.tri_tree, moving.tri_count, circle, end, visit))
+      BruteSearch::arc(moving.tri_tree, moving.tri_count, circle, end, visit);
+  };
   bool fixed_done = false;
   if constexpr (UsesHierarchies<Search>::value) {
-    if (best > 0.0 && canRotateDual(fixed, moving)) {
-      rotateVerticesDual(fixed, moving, f2m, c_m, -a_m, sweptRegion(), tol, best, hit);
+    if (best > 0.0 && fixed.vertex_bvh.node_count > 0) {
+      const CylinderSpan span_m = boxSpan(c_m, back, moving.bounds, tol);
+      turnClusters(
+          fixed.vertex_bvh, f2m, c_m, back, tol, best,
+          [&](const BvhNode& n, const SweptBall& b) {
+            if (!boxesOverlap(n.box, region)) return false;
+            const V3<double> d = b.centre - c_m;
+            const double h = dot(d, back), r = norm(d - h * back);
+            if (h + b.radius < span_m.h_lo || h - b.radius > span_m.h_hi || r + b.radius < span_m.r_lo ||
+                r - b.radius > span_m.r_hi)
+              return false;
+            return trianglesWithin<Search>(moving, b.swept);
+          },
+          [&](const uint32_t* prims, uint32_t count) {
+            for (uint32_t k = 0; k < count && best > 0.0; ++k) turnFixedVertex(prims[k]);
+          });
       fixed_done = true;
     }
   }
   if (best > 0.0 && !fixed_done) {
-    const V3<double> back = -a_m;
-    Search::box(fixed.vertex_tree, fixed.vertex_count, sweptRegion(), [&](const uint32_t* prims, uint32_t count) {
-      for (uint32_t j = 0; j < count && best > 0.0; ++j) {
-        const V3<double> qf = fixed.vertices[prims[j]];
-        if (!vertexCanLead(fixed, prims[j], cross(qf - c_f, a_f))) continue;  // -(a x r): its turn seen from the mesh
-        const V3<double> q = f2m.apply(qf);
-        const Circle<double> circle = circleOf(q, c_m, back);
-        auto visit = [&](const uint32_t* tris, uint32_t n, double, double) {
-          for (uint32_t k = 0; k < n; ++k) {
-            const double ang = rotateVertexTriangle(q, c_m, back, moving.tris[tris[k]], tol, best);
-            if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
-          }
-          return hit ? best : -1.0;
-        };
-        if (end.limit != best) end = arcEnd(best);
-        if (!Search::arc(moving.tri_tree, moving.tri_count, circle, end, visit))
-          BruteSearch::arc(moving.tri_tree, moving.tri_count, circle, end, visit);
-      }
+    Search::box(fixed.vertex_tree, fixed.vertex_count, region, [&](const uint32_t* prims, uint32_t count) {
+      for (uint32_t k = 0; k < count && best > 0.0; ++k) turnFixedVertex(prims[k]);
     });
   }
   // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles. None when no
@@ -306,7 +322,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     if (!edges_done && moving.edge_bvh.node_count > 0) {
       turnClusters(
           moving.edge_bvh, m2f, c_f, a_f, tol, best,
-          [&](const Box3<double>& reach) { return fixedEdgesWithin<Search>(fixed, reach); },
+          [&](const BvhNode&, const SweptBall& b) { return fixedEdgesWithin<Search>(fixed, b.swept); },
           [&](const uint32_t* prims, uint32_t count) {
             for (uint32_t k = 0; k < count && best > 0.0; ++k) turnEdge(prims[k]);
           });

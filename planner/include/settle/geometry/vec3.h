@@ -77,6 +77,11 @@ SETTLE_HD bool boxesOverlap(const Box3<T>& a, const Box3<double>& b) {
            a.hi.z < T(b.lo.z) || a.lo.z > T(b.hi.z));
 }
 
+template <class T>
+SETTLE_HD bool boxHolds(const Box3<T>& b, V3<T> p) {
+  return p.x >= b.lo.x && p.y >= b.lo.y && p.z >= b.lo.z && p.x <= b.hi.x && p.y <= b.hi.y && p.z <= b.hi.z;
+}
+
 /// Whether the box of segment [p, q] overlaps b.
 template <class T>
 SETTLE_HD bool segmentBoxOverlaps(V3<T> p, V3<T> q, const Box3<T>& b) {

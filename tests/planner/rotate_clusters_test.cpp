@@ -1,6 +1,6 @@
-// The dual-tree rotation search (geometry/rotate_dual.h) against brute force on cases chosen to break its culls:
-// vertices exactly on the axis, arcs that wrap past 2 pi, starts in contact, axes through both meshes; and its
-// cylindrical bounds against sampled points.
+// The rotation search over the hierarchies (geometry/turn_clusters.h) against brute force on cases chosen to break
+// its culls: vertices exactly on the axis, arcs that wrap past 2 pi, starts in contact, axes through both meshes; and
+// its bounds (swept balls, spans about the axis, arc boxes) against sampled points.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -56,41 +56,45 @@ Pose randomPose(std::mt19937_64& rng, double spread) {
   return p;
 }
 
-TEST(RotateDual, HierarchiesHoldEveryPrimitiveOnce) {
+TEST(RotateClusters, HierarchiesHoldEveryPrimitiveOnce) {
   const MeshData m(makeSphere(0.1), kTol);
-  ASSERT_TRUE(geo::canRotateDual(m.view(), m.view()));
-  // Each leaf's box holds its triangles' corners (inflated), each inner node's its children's, and every triangle is
-  // in exactly one leaf.
-  const geo::BvhView& b = m.view().tri_bvh;
-  std::vector<int> seen(m.tris().size(), 0);
+  // Each leaf's box holds its vertices (edges' ends), inflated, each inner node's its children's, and every
+  // primitive is in exactly one leaf.
   auto holds = [](const geo::Box3<double>& outer, V3<double> p) {
     return outer.lo.x <= p.x && outer.lo.y <= p.y && outer.lo.z <= p.z && outer.hi.x >= p.x && outer.hi.y >= p.y &&
            outer.hi.z >= p.z;
   };
-  for (uint32_t n = 0; n < b.node_count; ++n) {
-    const geo::BvhNode& node = b.nodes[n];
-    if (node.count > 0) {
-      EXPECT_LE(node.count, static_cast<uint32_t>(geo::kBvhMaxLeaf));
-      for (uint32_t i = 0; i < node.count; ++i) {
-        const auto& t = m.tris()[b.prims[node.index + i]];
-        ++seen[b.prims[node.index + i]];
-        for (const V3<double>& p : {t.a, t.b, t.c}) {
-          EXPECT_TRUE(holds(node.box, p + V3<double>{kTol, kTol, kTol} * 0.999));
-          EXPECT_TRUE(holds(node.box, p - V3<double>{kTol, kTol, kTol} * 0.999));
+  auto check = [&](const geo::BvhView& b, size_t count, auto&& points_of) {
+    ASSERT_GT(b.node_count, 0u);
+    std::vector<int> seen(count, 0);
+    for (uint32_t n = 0; n < b.node_count; ++n) {
+      const geo::BvhNode& node = b.nodes[n];
+      if (node.count > 0) {
+        EXPECT_LE(node.count, static_cast<uint32_t>(geo::kBvhMaxLeaf));
+        for (uint32_t i = 0; i < node.count; ++i) {
+          ++seen[b.prims[node.index + i]];
+          for (const V3<double>& p : points_of(b.prims[node.index + i])) {
+            EXPECT_TRUE(holds(node.box, p + V3<double>{kTol, kTol, kTol} * 0.999));
+            EXPECT_TRUE(holds(node.box, p - V3<double>{kTol, kTol, kTol} * 0.999));
+          }
+        }
+      } else {
+        for (uint32_t child : {n + 1, node.index}) {
+          EXPECT_TRUE(holds(node.box, b.nodes[child].box.lo));
+          EXPECT_TRUE(holds(node.box, b.nodes[child].box.hi));
         }
       }
-    } else {
-      for (uint32_t child : {n + 1, node.index}) {
-        EXPECT_TRUE(holds(node.box, b.nodes[child].box.lo));
-        EXPECT_TRUE(holds(node.box, b.nodes[child].box.hi));
-      }
     }
-  }
-  for (int s : seen) EXPECT_EQ(s, 1);
+    for (int s : seen) EXPECT_EQ(s, 1);
+  };
+  check(m.view().vertex_bvh, m.vertices().size(),
+        [&](uint32_t i) { return std::vector<V3<double>>{m.vertices()[i]}; });
+  check(m.view().edge_bvh, m.edges().size(),
+        [&](uint32_t i) { return std::vector<V3<double>>{m.edges()[i].p, m.edges()[i].q}; });
 }
 
 // Random sphere / box / cylinder pairs at random poses and axes, through or beside the meshes, limits up to 2 pi.
-TEST(RotateDual, MatchesBruteForceOnRandomRotations) {
+TEST(RotateClusters, MatchesBruteForceOnRandomRotations) {
   std::mt19937_64 rng(11);
   const MeshData sphere(makeSphere(0.05, 8, 12), kTol), box(makeBox({-0.03, -0.02, -0.01}, {0.03, 0.02, 0.01}), kTol);
   const MeshData cyl(makeCylinder(0.02, 0.08, 10), kTol), floor(makePlane(0.3, 0.0, 6), kTol);
@@ -112,8 +116,8 @@ TEST(RotateDual, MatchesBruteForceOnRandomRotations) {
 }
 
 // A finely meshed ball swinging down onto the highest corner of a small tilted box: a fixed vertex against a moving
-// face stops it, the pair kind the dual traversal finds, in leaves small enough for the angle cull to matter.
-TEST(RotateDual, FixedCornerStopsASwingingBall) {
+// face stops it, the pair kind the fixed vertex clusters find, small enough for the clusters' culls to matter.
+TEST(RotateClusters, FixedCornerStopsASwingingBall) {
   const MeshData plate(makeSphere(0.1, 24, 48), kTol);
   const MeshData cube(makeBox({-0.02, -0.02, -0.02}, {0.02, 0.02, 0.02}), kTol);
   std::mt19937_64 rng(17);
@@ -133,7 +137,7 @@ TEST(RotateDual, FixedCornerStopsASwingingBall) {
 }
 
 // Axes through vertices of the moving mesh (they do not move), of the fixed mesh, and along a box edge.
-TEST(RotateDual, AxisThroughVertices) {
+TEST(RotateClusters, AxisThroughVertices) {
   const MeshData box(makeBox({0, 0, 0}, {0.1, 0.1, 0.1}), kTol), floor(makePlane(0.5, 0.0, 4), kTol);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -156,7 +160,7 @@ TEST(RotateDual, AxisThroughVertices) {
 
 // Contacts just behind the start: the turn must wrap almost all the way round (arcs crossing 2 pi and the angle wrap
 // of the node culls), and resting starts where the first contact is at 0 or just after leaving one.
-TEST(RotateDual, WrapPastTwoPiAndStartsInContact) {
+TEST(RotateClusters, WrapPastTwoPiAndStartsInContact) {
   const MeshData cube(makeBox({-0.05, -0.05, 0}, {0.05, 0.05, 0.1}), kTol), floor(makePlane(1.0, 0.0, 3), kTol);
   for (int i = 0; i < 72; ++i) {
     const double tilt = (i - 36) * (M_PI / 72);  // the cube turned about the pivot edge by tilt
@@ -181,54 +185,31 @@ TEST(RotateDual, WrapPastTwoPiAndStartsInContact) {
 
 // The bound of a box holds every point of it, turned or not; the least turn never exceeds a turn that brings a point
 // of one bound into the other's angles.
-TEST(RotateDual, CylindricalBoundsHoldTheirPoints) {
+TEST(RotateClusters, BoxSpanHoldsItsPoints) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0), w(0.0, 1.0);
   for (int i = 0; i < 2000; ++i) {
     const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
     const Vec3 c = 0.2 * Vec3(u(rng), u(rng), u(rng));
-    const Pose xf = randomPose(rng, 0.2);
-    const geo::CylFrame f = geo::cylFrame(v3(c), v3(axis), rigid(xf));
-    geo::Box3<double> boxes[2];
-    for (auto& b : boxes) {
-      const Vec3 lo = 0.3 * Vec3(u(rng), u(rng), u(rng));
-      const Vec3 size = i % 7 == 0 ? Vec3(0, 0, 0) : 0.2 * Vec3(w(rng), w(rng), w(rng));  // points as well
-      b = {v3(lo), v3(lo + size)};
-    }
-    const geo::CylBound bs = geo::cylBoundOfBox(f, boxes[0], 0.0, true);   // turned: in the source frame
-    const geo::CylBound bt = geo::cylBoundOfBox(f, boxes[1], 0.0, false);  // static: in the target frame
-    auto coords = [&](const Vec3& p, double& h, double& r, double& th) {
-      const Vec3 d = p - c;
-      h = d.dot(axis);
-      const Vec3 perp = d - h * axis;
-      r = perp.norm();
-      th = std::atan2(perp.dot(Vec3(f.e2.x, f.e2.y, f.e2.z)), perp.dot(Vec3(f.e1.x, f.e1.y, f.e1.z)));
-    };
-    auto inside = [](const geo::CylBound& b, double h, double r, double th) {
+    const Vec3 lo = 0.3 * Vec3(u(rng), u(rng), u(rng));
+    const Vec3 size = i % 7 == 0 ? Vec3(0, 0, 0) : 0.2 * Vec3(w(rng), w(rng), w(rng));  // points as well
+    const geo::Box3<double> b{v3(lo), v3(lo + size)};
+    const geo::CylinderSpan s = geo::boxSpan(v3(c), v3(axis), b, 0.0);
+    for (int k = 0; k < 200; ++k) {
+      const Vec3 p = lo + Vec3(w(rng) * size.x(), w(rng) * size.y(), w(rng) * size.z());
+      const double h = (p - c).dot(axis), r = (p - c - h * axis).norm();
       const double e = 1e-12;
-      double d = std::remainder(th - b.theta, 2 * M_PI);
-      return h >= b.h_lo - e && h <= b.h_hi + e && r >= b.r_lo - e && r <= b.r_hi + e &&
-             (b.half >= M_PI || std::abs(d) <= b.half + e);
-    };
-    for (int s = 0; s < 20; ++s) {
-      const auto sample = [&](const geo::Box3<double>& b) {
-        return Vec3(b.lo.x + w(rng) * (b.hi.x - b.lo.x), b.lo.y + w(rng) * (b.hi.y - b.lo.y),
-                    b.lo.z + w(rng) * (b.hi.z - b.lo.z));
-      };
-      double h, r, th, h2, r2, th2;
-      coords(xf * sample(boxes[0]), h, r, th);
-      ASSERT_TRUE(inside(bs, h, r, th)) << "turned box, case " << i;
-      coords(sample(boxes[1]), h2, r2, th2);
-      ASSERT_TRUE(inside(bt, h2, r2, th2)) << "static box, case " << i;
-      // the turn that carries the first point to the second's angle
-      double turn = std::fmod(th2 - th + 4 * M_PI, 2 * M_PI);
-      EXPECT_LE(geo::cylLeastTurn(bs, bt), turn + 1e-12) << "case " << i;
+      ASSERT_TRUE(h >= s.h_lo - e && h <= s.h_hi + e && r >= s.r_lo - e && r <= s.r_hi + e) << "case " << i;
     }
+    // and not vacuous: the heights are the box's support along the axis, the distances within one and a half diagonals
+    const double diag = size.norm();
+    EXPECT_LE(s.h_hi - s.h_lo, diag + 1e-12) << "case " << i;
+    EXPECT_LE(s.r_hi - s.r_lo, 1.5 * diag + 1e-12) << "case " << i;
   }
 }
 
 // The fast arctangent stays within its declared slack, which the angular bounds and arcBox add.
-TEST(RotateDual, FastAtan2WithinItsSlack) {
+TEST(RotateClusters, FastAtan2WithinItsSlack) {
   double worst = 0;
   for (int i = 0; i <= 400000; ++i) {
     const double t = -M_PI + 2 * M_PI * i / 400000.0;
@@ -242,7 +223,7 @@ TEST(RotateDual, FastAtan2WithinItsSlack) {
 }
 
 // spanReaches answers as cylinderSpan(...).overlaps does, without the square roots, for segments near and far.
-TEST(RotateDual, SpanReachesAgreesWithTheSpans) {
+TEST(RotateClusters, SpanReachesAgreesWithTheSpans) {
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int reached = 0, missed = 0;
@@ -262,7 +243,7 @@ TEST(RotateDual, SpanReachesAgreesWithTheSpans) {
 
 // arcBox holds every point of the arc, for limits up to and past a full turn and circles in any orientation, and no
 // more than the arc: an extreme outside the arc's sector is not taken in.
-TEST(RotateDual, ArcBoxHoldsTheArc) {
+TEST(RotateClusters, ArcBoxHoldsTheArc) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.0, 7.0);
   for (int i = 0; i < 3000; ++i) {
@@ -289,7 +270,7 @@ TEST(RotateDual, ArcBoxHoldsTheArc) {
 
 // turnClusters drops a cluster only when its swept ball misses the box asked about: every vertex (and every point of
 // every edge) whose sampled arc enters the box must reach a leaf, and on these cases most do not need to.
-TEST(RotateDual, TurnClustersKeepEveryPrimitiveThatEntersTheBox) {
+TEST(RotateClusters, TurnClustersKeepEveryPrimitiveThatEntersTheBox) {
   const MeshData m(makeCylinder(0.03, 0.1, 24), kTol);
   std::mt19937_64 rng(23);
   std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.05, 2 * M_PI);
@@ -313,7 +294,8 @@ TEST(RotateDual, TurnClustersKeepEveryPrimitiveThatEntersTheBox) {
     auto check = [&](const geo::BvhView& bvh, uint32_t count, auto&& points_of) {
       std::vector<char> seen(count, 0);
       geo::turnClusters(
-          bvh, m2f, c, a, 0.0, best, [&](const geo::Box3<double>& reach) { return geo::boxesOverlap(reach, target); },
+          bvh, m2f, c, a, 0.0, best,
+          [&](const geo::BvhNode&, const geo::SweptBall& b) { return geo::boxesOverlap(b.swept, target); },
           [&](const uint32_t* prims, uint32_t n) {
             for (uint32_t k = 0; k < n; ++k) seen[prims[k]] = 1;
           });
