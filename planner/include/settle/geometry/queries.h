@@ -237,7 +237,8 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
           [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept); },
           [&](const uint32_t* prims, uint32_t count) {
             for (uint32_t k = 0; k < count && best > 0.0; ++k) turnVertex(prims[k]);
-          });
+          },
+          moving.part, moving.parts);
       moving_done = true;
     }
   }
@@ -325,7 +326,8 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
           [&](const BvhNode&, const SweptBall& b) { return fixedEdgesWithin<Search>(fixed, b.swept); },
           [&](const uint32_t* prims, uint32_t count) {
             for (uint32_t k = 0; k < count && best > 0.0; ++k) turnEdge(prims[k]);
-          });
+          },
+          moving.part, moving.parts);
       edges_done = true;
     }
   }

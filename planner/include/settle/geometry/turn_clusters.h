@@ -26,16 +26,26 @@ struct SweptBall {
 /// its centre, grown by its radius and pad) holds every point the cluster passes. Calls leaf(prims, count) for each
 /// leaf whose clusters all pass keep(node, SweptBall); a cluster that fails is dropped with all below it. Depth-first,
 /// the left child first; best is read again at every node (leaf lowers it).
+///
+/// part of parts: only the leaves whose node index lies in that share of the nodes (the nodes are in depth-first
+/// order, so a share is a run of neighbouring clusters), for threads that split one query between them.
 template <class Keep, class Leaf>
 SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
-                            const double& best, Keep&& keep, Leaf&& leaf) {
+                            const double& best, Keep&& keep, Leaf&& leaf, uint32_t part = 0, uint32_t parts = 1) {
   if (bvh.node_count == 0) return;
+  const uint32_t lo = static_cast<uint32_t>(static_cast<uint64_t>(bvh.node_count) * part / parts);
+  const uint32_t hi = static_cast<uint32_t>(static_cast<uint64_t>(bvh.node_count) * (part + 1) / parts);
   ArcEnd end = arcEnd(best);
-  uint32_t stack[kMaxBvhDepth + 2];
+  struct Entry {
+    uint32_t id, end;  // a node and the end of its subtree's indices
+  };
+  Entry stack[kMaxBvhDepth + 2];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0u, bvh.node_count};
   while (top > 0 && best > 0.0) {
-    const uint32_t id = stack[--top];
+    const Entry e = stack[--top];
+    const uint32_t id = e.id;
+    if (e.end <= lo || id >= hi) continue;  // the subtree holds none of this share's leaves
     const BvhNode& n = bvh.nodes[id];
     if (end.limit != best) end = arcEnd(best);
     const V3<double> mid = 0.5 * (n.box.lo + n.box.hi);
@@ -44,10 +54,10 @@ SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<dou
     const SweptBall ball{inflated(arcBox(circleOf(centre, c, a), end), radius + pad), centre, radius + pad};
     if (!keep(n, ball)) continue;
     if (n.count > 0) {
-      leaf(bvh.prims + n.index, n.count);
+      if (id >= lo) leaf(bvh.prims + n.index, n.count);
     } else {
-      stack[top++] = n.index;
-      stack[top++] = id + 1;
+      stack[top++] = {n.index, e.end};
+      stack[top++] = {id + 1, n.index};
     }
   }
 }
