@@ -16,7 +16,7 @@ struct BaseBenchOptions {
   int threads = 0;       // the multi-threaded run; 0 = all cores
   int repeats = 5;       // timings are medians over this many repeats (fewer where a repeat is slow)
   uint64_t seed = 1;
-  std::string backend = "auto";  // cuda (or auto with a device) also times the CUDA backend on the same queries
+  std::string backend = "auto";  // cuda also times the CUDA backend on the same queries (auto is the CPU)
 };
 
 /// Runs the benchmark and returns its figures (schema settle.bench.base/1). Throws settle::Error when the test data

@@ -18,23 +18,23 @@ bool cudaCompiledIn() {
 }
 
 std::string resolveBackend(const std::string& choice) {
-  if (choice == "cpu") return "cpu";
-  if (choice != "auto" && choice != "cuda")
+  if (choice != "auto" && choice != "cpu" && choice != "cuda")
     throw Error("--backend: expected auto, cpu or cuda, got '" + choice + "'");
+  // auto is the CPU, device or not: on every workload measured the CUDA backend is slower than the CPU's cores (on an
+  // H200 against 16 cores, 0.06x for W0 rotations, 4x longer planning; tests/bench/RESULTS.md, session 9). It goes
+  // back to the GPU when the GPU wins.
+  if (choice != "cuda") return "cpu";
 #ifdef SETTLE_HAVE_CUDA
   if (cudaAvailable()) return "cuda";
-  if (choice == "cuda") {
-    try {
-      (void)cudaDeviceName();  // throws the runtime's reason: "cuda: no CUDA device found (cudaErrorNoDevice)"
-    } catch (const Error& e) {
-      throw Error(std::string("--backend ") + e.what() + "; use --backend cpu");  // "--backend cuda: no ..."
-    }
-    throw Error("--backend cuda: no CUDA device found; use --backend cpu");
+  try {
+    (void)cudaDeviceName();  // throws the runtime's reason: "cuda: no CUDA device found (cudaErrorNoDevice)"
+  } catch (const Error& e) {
+    throw Error(std::string("--backend ") + e.what() + "; use --backend cpu");  // "--backend cuda: no ..."
   }
+  throw Error("--backend cuda: no CUDA device found; use --backend cpu");
 #else
-  if (choice == "cuda") throw Error("--backend cuda: this build has no CUDA backend (nvcc was not found); use --backend cpu");
+  throw Error("--backend cuda: this build has no CUDA backend (nvcc was not found); use --backend cpu");
 #endif
-  return "cpu";
 }
 
 std::unique_ptr<QueryBackend> makeBackend(const std::string& choice, const BackendOptions& options) {

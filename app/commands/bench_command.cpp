@@ -47,7 +47,7 @@ void addBenchCommand(CLI::App& root) {
       ->check(CLI::PositiveNumber);
   base->add_option("--seed", o->bench.seed, "Seed of the random poses near contact");
   base->add_option("--data", o->bench.data_dir, "The test data folder (../shared/data from the project root)");
-  base->add_option("--backend", o->bench.backend, "auto, cpu or cuda: cuda (auto where a device is present) also times the CUDA backend");
+  base->add_option("--backend", o->bench.backend, "auto (cpu), cpu or cuda: cuda also times the CUDA backend");
   base->callback([o] { runBase(*o); });
 
   auto po = std::make_shared<bench::PlaceBenchOptions>();

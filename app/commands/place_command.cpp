@@ -156,7 +156,7 @@ void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
   cmd->add_option("--friction", o.friction, "support planes steeper than atan(friction) do not hold");
   cmd->add_option("--support", o.support, "surfaces this share of the object's size apart count as supporting");
   cmd->add_option("--tipping-angle", o.tipping, "degrees it must tilt before it tips over its support to count as stable");
-  cmd->add_option("--backend", o.backend, "auto (cuda where a device is present, else cpu), cpu or cuda");
+  cmd->add_option("--backend", o.backend, "auto (the CPU: faster than the CUDA backend so far), cpu or cuda");
   cmd->add_option("--out", o.out, "write the result (settle.placements/1)");
   cmd->add_option("--trace", o.trace, "write the trace (settle.trace/1)");
   cmd->add_option("--snapshot", o.snapshot, "render the top placements and the best one's tree into this folder");

@@ -38,7 +38,7 @@ void addCommon(CLI::App* cmd, QueryOptions& o) {
   cmd->add_option("--fixed-scale", o.fixed_scale, "units of the fixed mesh file")->check(CLI::PositiveNumber);
   cmd->add_option("--moving-up", o.moving_up, "up axis of the moving mesh file")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->add_option("--fixed-up", o.fixed_up, "up axis of the fixed mesh file")->check(CLI::IsMember({"x", "y", "z"}));
-  cmd->add_option("--backend", o.backend, "auto (cuda where a device is present, else cpu), cpu or cuda");
+  cmd->add_option("--backend", o.backend, "auto (the CPU: faster than the CUDA backend so far), cpu or cuda");
 }
 
 Vec3 unitVector(const std::string& text, const std::string& option) {
