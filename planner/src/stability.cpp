@@ -331,11 +331,19 @@ void requireRoundedEdges(Stability& s, const Contacts& contacts, const std::vect
                "the centre of mass projects too near a support edge on a wire or sharp edge of the area");
 }
 
+namespace {
+/// The torque arm the equilibrium tests scale torques by: the contacts' reach from the centre of mass.
+double torqueArm(const Contacts& contacts, const Vec3& com) {
+  double arm = 1e-6;
+  for (const Contact& c : contacts) arm = std::max(arm, (c.point - com).norm());
+  return arm;
+}
+}  // namespace
+
 void requireBalance(Stability& s, const Contacts& contacts, const StabilityParams& params) {
   if (!s.stable) return;
   const Vec3 g = s.leaning ? Vec3(-s.plane_normal.normalized()) : Vec3(s.gravity.normalized());
-  double scale = 1e-6;  // the torque arm: the contacts' reach from the centre of mass
-  for (const Contact& c : contacts) scale = std::max(scale, (c.point - s.com).norm());
+  const double scale = torqueArm(contacts, s.com);
   EquilibriumParams ep;
   ep.friction = params.friction;
   Vec3 weakest;
@@ -358,8 +366,7 @@ void acceptBalanced(Stability& s, const Contacts& contacts, const Vec3& gravity,
   const PlaneFrame level(g, Vec3::Zero());
   const std::vector<Vec2> hull = convexHull2d(level.flat(pushing));
   if (hull.size() < 3) return;
-  double scale = 1e-6;  // the torque arm: the contacts' reach from the centre of mass
-  for (const Contact& c : contacts) scale = std::max(scale, (c.point - s.com).norm());
+  const double scale = torqueArm(contacts, s.com);
   EquilibriumParams ep;
   ep.friction = params.friction;
   if (!balancesTilted(contacts, s.com, g, scale, params.tipping_angle, ep)) return;
