@@ -216,9 +216,10 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) return;  // it turns into its own solid
     const V3<double> p = m2f.apply(moving.vertices[i]);
     const Circle<double> circle = circleOf(p, c_f, a_f);
+    const double r2 = norm2(circle.u);
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
       for (uint32_t j = 0; j < count; ++j) {
-        const double ang = rotateVertexTriangle(p, c_f, a_f, fixed.tris[prims[j]], tol, best);
+        const double ang = rotateCircleTriangle(circle, r2, p, fixed.tris[prims[j]], tol, best);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
       return hit ? best : -1.0;
@@ -255,9 +256,10 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     if (!vertexCanLead(fixed, j, cross(qf - c_f, a_f))) return;  // -(a x r): its turn seen from the mesh
     const V3<double> q = f2m.apply(qf);
     const Circle<double> circle = circleOf(q, c_m, back);
+    const double r2 = norm2(circle.u);
     auto visit = [&](const uint32_t* tris, uint32_t n, double, double) {
       for (uint32_t k = 0; k < n; ++k) {
-        const double ang = rotateVertexTriangle(q, c_m, back, moving.tris[tris[k]], tol, best);
+        const double ang = rotateCircleTriangle(circle, r2, q, moving.tris[tris[k]], tol, best);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
       return hit ? best : -1.0;
