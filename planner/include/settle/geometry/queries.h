@@ -350,7 +350,16 @@ template <class Search, class Emit>
 SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
                             const Rigid<double>& f2m, double tol, Emit&& emit) {
   const double tol2 = tol * tol;
-  for (uint32_t i = 0; i < moving.vertex_count; ++i) {
+  // A cluster of moving features (vertex_bvh, edge_bvh) whose ball, grown by tol, holds no fixed triangle's (feature
+  // edge's) box is dropped at once: a resting object's features are mostly far from the area.
+  auto near = [&](const BvhNode& n, auto&& within) {
+    V3<double> centre;
+    double radius;
+    clusterBall(n, m2f, centre, radius);
+    return within(inflated(Box3<double>{centre, centre}, radius + tol));
+  };
+  auto always = [] { return true; };
+  auto contactVertex = [&](uint32_t i) {
     const V3<double> p = m2f.apply(moving.vertices[i]);
     Search::box(fixed.tri_tree, fixed.tri_count, inflated(Box3<double>{p, p}, tol), [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count; ++j) {
@@ -358,7 +367,20 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
         if (norm2(closestOnTriangle(p, t) - p) <= tol2) emit(RawContact{p, t.n, 0, i, prims[j]});
       }
     });
+  };
+  bool vertices_done = false;
+  if constexpr (UsesHierarchies<Search>::value) {
+    if (moving.vertex_bvh.node_count > 0) {
+      walkClusters(
+          moving.vertex_bvh, 0, 1, always,
+          [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return trianglesWithin<Search>(fixed, b); }); },
+          [&](const uint32_t* prims, uint32_t count) {
+            for (uint32_t k = 0; k < count; ++k) contactVertex(prims[k]);
+          });
+      vertices_done = true;
+    }
   }
+  for (uint32_t i = 0; i < moving.vertex_count && !vertices_done; ++i) contactVertex(i);
   const Box3<double> box_f = inflated(movingBoxInFixed(moving, m2f), tol);
   Search::box(fixed.vertex_tree, fixed.vertex_count, box_f, [&](const uint32_t* prims, uint32_t count) {
     for (uint32_t j = 0; j < count; ++j) {
@@ -375,7 +397,7 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
   // Most contact computations of a placement find the object resting away from every feature edge of the area (a
   // bin's rims): one lookup of the whole moving box then spares one per moving edge.
   const bool edges_near = fixedEdgesWithin<Search>(fixed, box_f);
-  for (uint32_t i = 0; i < moving.edge_count && edges_near; ++i) {
+  auto contactEdge = [&](uint32_t i) {
     const EdgeSeg<double>& em = moving.edges[i];
     const V3<double> ep = m2f.apply(em.p), eq = m2f.apply(em.q);  // the face normals only for a contact found
     Box3<double> box{ep, ep};
@@ -397,7 +419,20 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
         emit(RawContact{0.5 * (x + y), edgeContactNormal(n, e, f, dot(x - y, n)), 2, i, prims[j]});
       }
     });
+  };
+  bool edges_done = !edges_near;
+  if constexpr (UsesHierarchies<Search>::value) {
+    if (!edges_done && moving.edge_bvh.node_count > 0) {
+      walkClusters(
+          moving.edge_bvh, 0, 1, always,
+          [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return fixedEdgesWithin<Search>(fixed, b); }); },
+          [&](const uint32_t* prims, uint32_t count) {
+            for (uint32_t k = 0; k < count; ++k) contactEdge(prims[k]);
+          });
+      edges_done = true;
+    }
   }
+  for (uint32_t i = 0; i < moving.edge_count && !edges_done; ++i) contactEdge(i);
 }
 
 }  // namespace settle::geo

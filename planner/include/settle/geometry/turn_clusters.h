@@ -21,45 +21,61 @@ struct SweptBall {
   double radius;
 };
 
-/// The clusters of a hierarchy (boxes in the turning frame, carried into the static one by m2f) turning about (c, a)
-/// there, up to the best angle so far: a cluster's box lies within a ball, and the ball's swept box (the arc box of
-/// its centre, grown by its radius and pad) holds every point the cluster passes. Calls leaf(prims, count) for each
-/// leaf whose clusters all pass keep(node, SweptBall); a cluster that fails is dropped with all below it. Depth-first,
-/// the left child first; best is read again at every node (leaf lowers it).
+/// Walks a hierarchy top-down: calls leaf(prims, count) for each leaf whose clusters all pass keep(node), a cluster
+/// that fails being dropped with all below it; depth-first, the left child first, until go() turns false.
 ///
 /// part of parts: only the leaves whose node index lies in that share of the nodes (the nodes are in depth-first
 /// order, so a share is a run of neighbouring clusters), for threads that split one query between them.
-template <class Keep, class Leaf>
-SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
-                            const double& best, Keep&& keep, Leaf&& leaf, uint32_t part = 0, uint32_t parts = 1) {
+template <class Go, class Keep, class Leaf>
+SETTLE_HD void walkClusters(const BvhView& bvh, uint32_t part, uint32_t parts, Go&& go, Keep&& keep, Leaf&& leaf) {
   if (bvh.node_count == 0) return;
   const uint32_t lo = static_cast<uint32_t>(static_cast<uint64_t>(bvh.node_count) * part / parts);
   const uint32_t hi = static_cast<uint32_t>(static_cast<uint64_t>(bvh.node_count) * (part + 1) / parts);
-  ArcEnd end = arcEnd(best);
   struct Entry {
     uint32_t id, end;  // a node and the end of its subtree's indices
   };
   Entry stack[kMaxBvhDepth + 2];
   int top = 0;
   stack[top++] = {0u, bvh.node_count};
-  while (top > 0 && best > 0.0) {
+  while (top > 0 && go()) {
     const Entry e = stack[--top];
-    const uint32_t id = e.id;
-    if (e.end <= lo || id >= hi) continue;  // the subtree holds none of this share's leaves
-    const BvhNode& n = bvh.nodes[id];
-    if (end.limit != best) end = arcEnd(best);
-    const V3<double> mid = 0.5 * (n.box.lo + n.box.hi);
-    const double radius = 0.5 * norm(n.box.hi - n.box.lo);
-    const V3<double> centre = m2f.apply(mid);
-    const SweptBall ball{inflated(arcBox(circleOf(centre, c, a), end), radius + pad), centre, radius + pad};
-    if (!keep(n, ball)) continue;
+    if (e.end <= lo || e.id >= hi) continue;  // the subtree holds none of this share's leaves
+    const BvhNode& n = bvh.nodes[e.id];
+    if (!keep(n)) continue;
     if (n.count > 0) {
-      if (id >= lo) leaf(bvh.prims + n.index, n.count);
+      if (e.id >= lo) leaf(bvh.prims + n.index, n.count);
     } else {
       stack[top++] = {n.index, e.end};
-      stack[top++] = {id + 1, n.index};
+      stack[top++] = {e.id + 1, n.index};
     }
   }
+}
+
+/// A cluster's ball: the box's centre carried by m2f, and its half-diagonal.
+SETTLE_HD void clusterBall(const BvhNode& n, const Rigid<double>& m2f, V3<double>& centre, double& radius) {
+  centre = m2f.apply(0.5 * (n.box.lo + n.box.hi));
+  radius = 0.5 * norm(n.box.hi - n.box.lo);
+}
+
+/// The clusters of a hierarchy (boxes in the turning frame, carried into the static one by m2f) turning about (c, a)
+/// there, up to the best angle so far: a cluster's box lies within a ball, and the ball's swept box (the arc box of
+/// its centre, grown by its radius and pad) holds every point the cluster passes. Calls leaf(prims, count) for each
+/// leaf whose clusters all pass keep(node, SweptBall); a cluster that fails is dropped with all below it. best is read
+/// again at every node (leaf lowers it); part of parts as for walkClusters.
+template <class Keep, class Leaf>
+SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
+                            const double& best, Keep&& keep, Leaf&& leaf, uint32_t part = 0, uint32_t parts = 1) {
+  ArcEnd end = arcEnd(best);
+  walkClusters(
+      bvh, part, parts, [&] { return best > 0.0; },
+      [&](const BvhNode& n) {
+        if (end.limit != best) end = arcEnd(best);
+        V3<double> centre;
+        double radius;
+        clusterBall(n, m2f, centre, radius);
+        return keep(n, SweptBall{inflated(arcBox(circleOf(centre, c, a), end), radius + pad), centre, radius + pad});
+      },
+      leaf);
 }
 
 }  // namespace settle::geo
