@@ -41,15 +41,6 @@ __device__ Slice sliceOf(const MeshView& m, int s, int n) {
   return r;
 }
 
-/// The moving mesh for slice s of n of a rotation: whole, its hierarchies split into n shares of clusters, so that
-/// each slice drops its share's clusters as the CPU's search does (geo::turnClusters). A mesh without hierarchies
-/// would be searched whole by every slice: the same answer, n times the work.
-__device__ MeshView shareOf(MeshView m, int s, int n) {
-  m.part = static_cast<uint32_t>(s);
-  m.parts = static_cast<uint32_t>(n);
-  return m;
-}
-
 /// The fixed mesh with its vertex pass switched off: no vertices, and no tree or hierarchy to find them by.
 __device__ MeshView withoutVertexPass(MeshView fixed) {
   fixed.vertex_count = 0;
@@ -71,7 +62,6 @@ int blocksFor(long long threads) { return static_cast<int>((threads + kBlockSize
 
 struct TranslateOp {
   using Query = DeviceTranslation;
-  __device__ static MeshView slice(const MeshView& m, int s, int n) { return sliceOf(m, s, n).view; }
   __device__ static FirstContact solve(const MeshView& m, const MeshView& f, const Query& q, double limit,
                                        double tol) {
     return geo::translateFirstContact<KdSearch>(m, f, q.m2f, q.f2m, q.d_f, q.d_m, limit, tol);
@@ -80,7 +70,6 @@ struct TranslateOp {
 
 struct RotateOp {
   using Query = DeviceRotation;
-  __device__ static MeshView slice(const MeshView& m, int s, int n) { return shareOf(m, s, n); }
   __device__ static FirstContact solve(const MeshView& m, const MeshView& f, const Query& q, double limit,
                                        double tol) {
     return geo::rotateFirstContact<KdSearch>(m, f, q.m2f, q.f2m, q.c_f, q.a_f, q.c_m, q.a_m, limit, tol);
@@ -105,8 +94,10 @@ __global__ void slicesKernel(const MeshView* meshes, const typename Op::Query* q
   if (t >= static_cast<long long>(count) * slices) return;
   const int i = static_cast<int>(t / slices), s = static_cast<int>(t % slices);
   const typename Op::Query q = queries[i];
-  const FirstContact r = Op::solve(Op::slice(meshes[q.moving], s, slices), withoutVertexPass(meshes[q.fixed]), q,
-                                   q.limit, tol);
+  // Flat runs of the moving vertices and edges, searched without their hierarchies: measured on an H100, giving each
+  // slice a share of the clusters instead made the sliced rotations slower than one thread a query (RESULTS.md).
+  const Slice m = sliceOf(meshes[q.moving], s, slices);
+  const FirstContact r = Op::solve(m.view, withoutVertexPass(meshes[q.fixed]), q, q.limit, tol);
   if (r.hit) atomicMin(best + i, bitsOf(r.amount));
 }
 

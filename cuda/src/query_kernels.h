@@ -4,8 +4,7 @@
 // as the CPU backend converts them; meshes are named by index into a device table of MeshViews.
 //
 // Slices: with slices > 1, `slices` threads share a query, each running the base algorithm on a slice of the moving
-// mesh's vertices and feature edges (for rotations, a share of the clusters of their hierarchies) with the fixed
-// mesh's vertex pass switched off; the fixed vertices then get a
+// mesh's vertices and feature edges with the fixed mesh's vertex pass switched off; the fixed vertices then get a
 // pass of their own (after the slices for translations and rotations, limited by what they found, as in the CPU's
 // order; beside them for contacts). The first contact is the smallest over the passes, the contacts their union, so
 // the answer is the CPU's; slices = 1 runs the whole algorithm in one thread, the CPU's own loop.

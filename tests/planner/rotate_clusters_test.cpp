@@ -321,40 +321,5 @@ TEST(RotateClusters, TurnClustersKeepEveryPrimitiveThatEntersTheBox) {
   EXPECT_LT(visited, total / 2) << "the clusters should drop most primitives here";
 }
 
-// Threads that split one query take shares of the moving mesh's clusters (MeshView::part of parts, as the CUDA
-// slices do): the smallest of the shares' answers is the whole search's, for any number of shares.
-TEST(RotateClusters, SharesOfTheClustersTogetherFindTheFirstContact) {
-  std::mt19937_64 rng(29);
-  const MeshData ball(makeSphere(0.05, 12, 16), kTol), cyl(makeCylinder(0.02, 0.08, 16), kTol);
-  const MeshData floor(makePlane(0.3, 0.0, 6), kTol), box(makeBox({-0.03, -0.02, -0.01}, {0.03, 0.02, 0.01}), kTol);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.1, 2 * M_PI);
-  int hits = 0;
-  for (int i = 0; i < 300; ++i) {
-    const MeshData& m = i % 2 ? ball : cyl;
-    const MeshData& f = (i / 2) % 2 ? floor : box;
-    const Pose pose = randomPose(rng, 0.08), f2m = pose.inverse();
-    const Vec3 point = 0.08 * Vec3(u(rng), u(rng), u(rng)), axis = Vec3(u(rng), u(rng), u(rng)).normalized();
-    const double limit = lim(rng);
-    auto run = [&](const geo::MeshView& moving) {
-      return geo::rotateFirstContact<geo::KdSearch>(moving, f.view(), rigid(pose), rigid(f2m), v3(point), v3(axis),
-                                                    v3(f2m * point), v3(f2m.linear() * axis), limit, kTol);
-    };
-    const geo::FirstContact whole = run(m.view());
-    hits += whole.hit;
-    for (uint32_t parts : {2u, 3u, 5u, 8u}) {
-      geo::FirstContact least{limit, false};
-      for (uint32_t part = 0; part < parts; ++part) {
-        geo::MeshView share = m.view();
-        share.part = part, share.parts = parts;
-        const geo::FirstContact r = run(share);
-        if (r.hit && (!least.hit || r.amount < least.amount)) least = r;
-      }
-      ASSERT_EQ(least.hit, whole.hit) << "case " << i << ", " << parts << " shares";
-      if (whole.hit) EXPECT_NEAR(least.amount, whole.amount, 1e-12) << "case " << i << ", " << parts << " shares";
-    }
-  }
-  EXPECT_GT(hits, 60);
-}
-
 }  // namespace
 }  // namespace settle

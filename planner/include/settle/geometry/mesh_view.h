@@ -29,9 +29,6 @@ struct MeshView {
   // A device copy of the view must carry these too, or set their node_count to 0 (the search then takes every vertex
   // and edge one by one).
   BvhView vertex_bvh, edge_bvh;
-  // The share of the clusters of these hierarchies a rotation search turns when this mesh moves: part of parts
-  // (turnClusters), for threads that split one query between them; 0 of 1 is all.
-  uint32_t part = 0, parts = 1;
   Box3<double> bounds;  // of the vertices
 };
 

@@ -238,8 +238,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
           [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept); },
           [&](const uint32_t* prims, uint32_t count) {
             for (uint32_t k = 0; k < count && best > 0.0; ++k) turnVertex(prims[k]);
-          },
-          moving.part, moving.parts);
+          });
       moving_done = true;
     }
   }
@@ -328,8 +327,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
           [&](const BvhNode&, const SweptBall& b) { return fixedEdgesWithin<Search>(fixed, b.swept); },
           [&](const uint32_t* prims, uint32_t count) {
             for (uint32_t k = 0; k < count && best > 0.0; ++k) turnEdge(prims[k]);
-          },
-          moving.part, moving.parts);
+          });
       edges_done = true;
     }
   }
@@ -372,7 +370,7 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
   if constexpr (UsesHierarchies<Search>::value) {
     if (moving.vertex_bvh.node_count > 0) {
       walkClusters(
-          moving.vertex_bvh, 0, 1, always,
+          moving.vertex_bvh, always,
           [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return trianglesWithin<Search>(fixed, b); }); },
           [&](const uint32_t* prims, uint32_t count) {
             for (uint32_t k = 0; k < count; ++k) contactVertex(prims[k]);
@@ -424,7 +422,7 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
   if constexpr (UsesHierarchies<Search>::value) {
     if (!edges_done && moving.edge_bvh.node_count > 0) {
       walkClusters(
-          moving.edge_bvh, 0, 1, always,
+          moving.edge_bvh, always,
           [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return fixedEdgesWithin<Search>(fixed, b); }); },
           [&](const uint32_t* prims, uint32_t count) {
             for (uint32_t k = 0; k < count; ++k) contactEdge(prims[k]);

@@ -23,30 +23,21 @@ struct SweptBall {
 
 /// Walks a hierarchy top-down: calls leaf(prims, count) for each leaf whose clusters all pass keep(node), a cluster
 /// that fails being dropped with all below it; depth-first, the left child first, until go() turns false.
-///
-/// part of parts: only the leaves whose node index lies in that share of the nodes (the nodes are in depth-first
-/// order, so a share is a run of neighbouring clusters), for threads that split one query between them.
 template <class Go, class Keep, class Leaf>
-SETTLE_HD void walkClusters(const BvhView& bvh, uint32_t part, uint32_t parts, Go&& go, Keep&& keep, Leaf&& leaf) {
+SETTLE_HD void walkClusters(const BvhView& bvh, Go&& go, Keep&& keep, Leaf&& leaf) {
   if (bvh.node_count == 0) return;
-  const uint32_t lo = static_cast<uint32_t>(static_cast<uint64_t>(bvh.node_count) * part / parts);
-  const uint32_t hi = static_cast<uint32_t>(static_cast<uint64_t>(bvh.node_count) * (part + 1) / parts);
-  struct Entry {
-    uint32_t id, end;  // a node and the end of its subtree's indices
-  };
-  Entry stack[kMaxBvhDepth + 2];
+  uint32_t stack[kMaxBvhDepth + 2];
   int top = 0;
-  stack[top++] = {0u, bvh.node_count};
+  stack[top++] = 0;
   while (top > 0 && go()) {
-    const Entry e = stack[--top];
-    if (e.end <= lo || e.id >= hi) continue;  // the subtree holds none of this share's leaves
-    const BvhNode& n = bvh.nodes[e.id];
+    const uint32_t id = stack[--top];
+    const BvhNode& n = bvh.nodes[id];
     if (!keep(n)) continue;
     if (n.count > 0) {
-      if (e.id >= lo) leaf(bvh.prims + n.index, n.count);
+      leaf(bvh.prims + n.index, n.count);
     } else {
-      stack[top++] = {n.index, e.end};
-      stack[top++] = {e.id + 1, n.index};
+      stack[top++] = n.index;
+      stack[top++] = id + 1;
     }
   }
 }
@@ -61,13 +52,13 @@ SETTLE_HD void clusterBall(const BvhNode& n, const Rigid<double>& m2f, V3<double
 /// there, up to the best angle so far: a cluster's box lies within a ball, and the ball's swept box (the arc box of
 /// its centre, grown by its radius and pad) holds every point the cluster passes. Calls leaf(prims, count) for each
 /// leaf whose clusters all pass keep(node, SweptBall); a cluster that fails is dropped with all below it. best is read
-/// again at every node (leaf lowers it); part of parts as for walkClusters.
+/// again at every node (leaf lowers it).
 template <class Keep, class Leaf>
 SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
-                            const double& best, Keep&& keep, Leaf&& leaf, uint32_t part = 0, uint32_t parts = 1) {
+                            const double& best, Keep&& keep, Leaf&& leaf) {
   ArcEnd end = arcEnd(best);
   walkClusters(
-      bvh, part, parts, [&] { return best > 0.0; },
+      bvh, [&] { return best > 0.0; },
       [&](const BvhNode& n) {
         if (end.limit != best) end = arcEnd(best);
         V3<double> centre;
