@@ -21,7 +21,7 @@ std::string resolveBackend(const std::string& choice) {
   if (choice != "auto" && choice != "cpu" && choice != "cuda")
     throw Error("--backend: expected auto, cpu or cuda, got '" + choice + "'");
   // auto is the CPU, device or not: on every workload measured the CUDA backend is slower than the CPU's cores (on an
-  // H200 against 16 cores, 0.06x for W0 rotations, 4x longer planning; tests/bench/RESULTS.md, session 9). It goes
+  // H200 against 16 cores, 0.07x for W0 rotations, 4-6x longer planning; tests/bench/RESULTS.md, session 9). It goes
   // back to the GPU when the GPU wins.
   if (choice != "cuda") return "cpu";
 #ifdef SETTLE_HAVE_CUDA
