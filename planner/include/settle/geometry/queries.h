@@ -87,6 +87,22 @@ SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& regio
   return any;
 }
 
+/// Calls each(i) for the features 0..count-1 of a mesh while go(): where the search policy walks the hierarchies and
+/// the mesh has one (bvh), only for those in the clusters walk(leaf) keeps (it calls leaf(prims, n) for each); else
+/// for every one, as brute force does.
+template <class Search, class Go, class Walk, class Each>
+SETTLE_HD void eachFeature(const BvhView& bvh, uint32_t count, Go&& go, Walk&& walk, Each&& each) {
+  if constexpr (UsesHierarchies<Search>::value) {
+    if (bvh.node_count > 0) {
+      walk([&](const uint32_t* prims, uint32_t n) {
+        for (uint32_t k = 0; k < n && go(); ++k) each(prims[k]);
+      });
+      return;
+    }
+  }
+  for (uint32_t i = 0; i < count && go(); ++i) each(i);
+}
+
 /// Whether any triangle of `m` has its box within `region`.
 template <class Search>
 SETTLE_HD bool trianglesWithin(const MeshView& m, const Box3<double>& region) {
@@ -230,19 +246,15 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
   };
   // A cluster of moving vertices (moving.vertex_bvh) whose swept ball meets no fixed triangle's box is dropped at
   // once: on W0 of `settle bench base` 33 vertex arcs a query are searched where 339 were (tests/bench/RESULTS.md).
-  bool moving_done = false;
-  if constexpr (UsesHierarchies<Search>::value) {
-    if (moving.vertex_bvh.node_count > 0) {
-      turnClusters(
-          moving.vertex_bvh, m2f, c_f, a_f, tol, best,
-          [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept); },
-          [&](const uint32_t* prims, uint32_t count) {
-            for (uint32_t k = 0; k < count && best > 0.0; ++k) turnVertex(prims[k]);
-          });
-      moving_done = true;
-    }
-  }
-  for (uint32_t i = 0; i < moving.vertex_count && best > 0.0 && !moving_done; ++i) turnVertex(i);
+  auto searching = [&] { return best > 0.0; };
+  eachFeature<Search>(
+      moving.vertex_bvh, moving.vertex_count, searching,
+      [&](auto&& leaf) {
+        turnClusters(
+            moving.vertex_bvh, m2f, c_f, a_f, tol, best,
+            [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept); }, leaf);
+      },
+      turnVertex);
   // Fixed vertices on circles the other way round, against the moving triangles, seen from the moving mesh: only
   // those in the moving mesh's swept region can meet it. A cluster of them (fixed.vertex_bvh) is dropped at once when
   // its ball never shares a height along the axis and a distance from it with the moving mesh (the turn keeps both;
@@ -319,19 +331,15 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
   };
   // The moving edges a cluster at a time (moving.edge_bvh), as the vertices: a cluster whose swept ball holds no fixed
   // feature edge is dropped with one lookup (on W0, 42 edges a query are turned where 601 were).
-  bool edges_done = !edges_near;
-  if constexpr (UsesHierarchies<Search>::value) {
-    if (!edges_done && moving.edge_bvh.node_count > 0) {
-      turnClusters(
-          moving.edge_bvh, m2f, c_f, a_f, tol, best,
-          [&](const BvhNode&, const SweptBall& b) { return fixedEdgesWithin<Search>(fixed, b.swept); },
-          [&](const uint32_t* prims, uint32_t count) {
-            for (uint32_t k = 0; k < count && best > 0.0; ++k) turnEdge(prims[k]);
-          });
-      edges_done = true;
-    }
-  }
-  for (uint32_t i = 0; i < moving.edge_count && best > 0.0 && !edges_done; ++i) turnEdge(i);
+  if (edges_near)
+    eachFeature<Search>(
+        moving.edge_bvh, moving.edge_count, searching,
+        [&](auto&& leaf) {
+          turnClusters(
+              moving.edge_bvh, m2f, c_f, a_f, tol, best,
+              [&](const BvhNode&, const SweptBall& b) { return fixedEdgesWithin<Search>(fixed, b.swept); }, leaf);
+        },
+        turnEdge);
   return {best, hit};
 }
 
@@ -366,19 +374,15 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
       }
     });
   };
-  bool vertices_done = false;
-  if constexpr (UsesHierarchies<Search>::value) {
-    if (moving.vertex_bvh.node_count > 0) {
-      walkClusters(
-          moving.vertex_bvh, always,
-          [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return trianglesWithin<Search>(fixed, b); }); },
-          [&](const uint32_t* prims, uint32_t count) {
-            for (uint32_t k = 0; k < count; ++k) contactVertex(prims[k]);
-          });
-      vertices_done = true;
-    }
-  }
-  for (uint32_t i = 0; i < moving.vertex_count && !vertices_done; ++i) contactVertex(i);
+  eachFeature<Search>(
+      moving.vertex_bvh, moving.vertex_count, always,
+      [&](auto&& leaf) {
+        walkClusters(
+            moving.vertex_bvh, always,
+            [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return trianglesWithin<Search>(fixed, b); }); },
+            leaf);
+      },
+      contactVertex);
   const Box3<double> box_f = inflated(movingBoxInFixed(moving, m2f), tol);
   Search::box(fixed.vertex_tree, fixed.vertex_count, box_f, [&](const uint32_t* prims, uint32_t count) {
     for (uint32_t j = 0; j < count; ++j) {
@@ -418,19 +422,16 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
       }
     });
   };
-  bool edges_done = !edges_near;
-  if constexpr (UsesHierarchies<Search>::value) {
-    if (!edges_done && moving.edge_bvh.node_count > 0) {
-      walkClusters(
-          moving.edge_bvh, always,
-          [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return fixedEdgesWithin<Search>(fixed, b); }); },
-          [&](const uint32_t* prims, uint32_t count) {
-            for (uint32_t k = 0; k < count; ++k) contactEdge(prims[k]);
-          });
-      edges_done = true;
-    }
-  }
-  for (uint32_t i = 0; i < moving.edge_count && !edges_done; ++i) contactEdge(i);
+  if (edges_near)
+    eachFeature<Search>(
+        moving.edge_bvh, moving.edge_count, always,
+        [&](auto&& leaf) {
+          walkClusters(
+              moving.edge_bvh, always,
+              [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return fixedEdgesWithin<Search>(fixed, b); }); },
+              leaf);
+        },
+        contactEdge);
 }
 
 }  // namespace settle::geo
