@@ -21,6 +21,7 @@
 #include "settle/io/mesh_io.h"
 #include "settle/mesh_data.h"
 #include "settle/simplify.h"
+#include "geo_support.h"
 #include "test_support.h"
 
 namespace settle {
@@ -389,14 +390,8 @@ struct DroppingSearch {
   }
 };
 
-geo::V3<double> v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-geo::Rigid<double> rigid(const Pose& pose) {
-  geo::Rigid<double> r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.r[3 * i + j] = pose.linear()(i, j);
-  r.t = v3(pose.translation());
-  return r;
-}
+using test::rigid;
+using test::v3;
 
 /// The feature pairs in contact, as (kind, moving feature, fixed feature), without repeats.
 template <class Search>

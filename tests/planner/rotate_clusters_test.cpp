@@ -11,6 +11,7 @@
 #include "settle/geometry/queries.h"
 #include "settle/mesh_data.h"
 #include "settle/shapes.h"
+#include "geo_support.h"
 
 namespace settle {
 namespace {
@@ -18,14 +19,8 @@ namespace {
 using geo::V3;
 constexpr double kTol = 1e-6;
 
-geo::Rigid<double> rigid(const Pose& pose) {
-  geo::Rigid<double> r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.r[3 * i + j] = pose.linear()(i, j);
-  r.t = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
-  return r;
-}
-V3<double> v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+using test::rigid;
+using test::v3;
 
 /// Both searches on one rotation of `moving` at pose m2f (fixed frame = world) about (point, axis).
 struct Both {

@@ -17,6 +17,7 @@
 #include "settle/mesh_data.h"
 #include "settle/shapes.h"
 #include "settle/simplify.h"
+#include "geo_support.h"
 #include "test_support.h"
 
 namespace settle {
@@ -24,14 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-geo::Rigid<double> rigid(const Pose& pose) {
-  geo::Rigid<double> r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.r[3 * i + j] = pose.linear()(i, j);
-  r.t = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
-  return r;
-}
-geo::V3<double> v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+using test::rigid;
+using test::v3;
 
 geo::FirstContact translate(const geo::MeshView& m, const geo::MeshView& f, const TranslationQuery& q, double tol) {
   const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;

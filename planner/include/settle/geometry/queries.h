@@ -228,21 +228,24 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     return inflated(swept, tol);
   };
   if (!boxesOverlap(sweptRegion(), fixed.tri_tree.bounds)) return {best, false};  // a link far from the object
-  auto turnVertex = [&](uint32_t i) {
-    if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) return;  // it turns into its own solid
-    const V3<double> p = m2f.apply(moving.vertices[i]);
-    const Circle<double> circle = circleOf(p, c_f, a_f);
+  // Point p of one mesh on its circle about (c, a), in the frame of `other`, against other's triangles.
+  auto turnPoint = [&](V3<double> p, V3<double> c, V3<double> a, const MeshView& other) {
+    const Circle<double> circle = circleOf(p, c, a);
     const double r2 = norm2(circle.u);
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
       for (uint32_t j = 0; j < count; ++j) {
-        const double ang = rotateCircleTriangle(circle, r2, p, fixed.tris[prims[j]], tol, best);
+        const double ang = rotateCircleTriangle(circle, r2, p, other.tris[prims[j]], tol, best);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
       return hit ? best : -1.0;
     };
     if (end.limit != best) end = arcEnd(best);
-    if (!Search::arc(fixed.tri_tree, fixed.tri_count, circle, end, visit))
-      BruteSearch::arc(fixed.tri_tree, fixed.tri_count, circle, end, visit);
+    if (!Search::arc(other.tri_tree, other.tri_count, circle, end, visit))
+      BruteSearch::arc(other.tri_tree, other.tri_count, circle, end, visit);
+  };
+  auto turnVertex = [&](uint32_t i) {
+    if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) return;  // it turns into its own solid
+    turnPoint(m2f.apply(moving.vertices[i]), c_f, a_f, fixed);
   };
   // A cluster of moving vertices (moving.vertex_bvh) whose swept ball meets no fixed triangle's box is dropped at
   // once: on W0 of `settle bench base` 33 vertex arcs a query are searched where 339 were (tests/bench/RESULTS.md).
@@ -265,46 +268,26 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     const V3<double> qf = fixed.vertices[j];
     if (!boxHolds(region, qf)) return;
     if (!vertexCanLead(fixed, j, cross(qf - c_f, a_f))) return;  // -(a x r): its turn seen from the mesh
-    const V3<double> q = f2m.apply(qf);
-    const Circle<double> circle = circleOf(q, c_m, back);
-    const double r2 = norm2(circle.u);
-    auto visit = [&](const uint32_t* tris, uint32_t n, double, double) {
-      for (uint32_t k = 0; k < n; ++k) {
-        const double ang = rotateCircleTriangle(circle, r2, q, moving.tris[tris[k]], tol, best);
-        if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
-      }
-      return hit ? best : -1.0;
-    };
-    if (end.limit != best) end = arcEnd(best);
-    if (!Search::arc(moving.tri_tree, moving.tri_count, circle, end, visit))
-      BruteSearch::arc(moving.tri_tree, moving.tri_count, circle, end, visit);
+    turnPoint(f2m.apply(qf), c_m, back, moving);
   };
-  bool fixed_done = false;
-  if constexpr (UsesHierarchies<Search>::value) {
-    if (best > 0.0 && fixed.vertex_bvh.node_count > 0) {
-      const CylinderSpan span_m = boxSpan(c_m, back, moving.bounds, tol);
-      turnClusters(
-          fixed.vertex_bvh, f2m, c_m, back, tol, best,
-          [&](const BvhNode& n, const SweptBall& b) {
-            if (!boxesOverlap(n.box, region)) return false;
-            const V3<double> d = b.centre - c_m;
-            const double h = dot(d, back), r = norm(d - h * back);
-            if (h + b.radius < span_m.h_lo || h - b.radius > span_m.h_hi || r + b.radius < span_m.r_lo ||
-                r - b.radius > span_m.r_hi)
-              return false;
-            return trianglesWithin<Search>(moving, b.swept);
-          },
-          [&](const uint32_t* prims, uint32_t count) {
-            for (uint32_t k = 0; k < count && best > 0.0; ++k) turnFixedVertex(prims[k]);
-          });
-      fixed_done = true;
-    }
-  }
-  if (best > 0.0 && !fixed_done) {
-    Search::box(fixed.vertex_tree, fixed.vertex_count, region, [&](const uint32_t* prims, uint32_t count) {
-      for (uint32_t k = 0; k < count && best > 0.0; ++k) turnFixedVertex(prims[k]);
-    });
-  }
+  const CylinderSpan span_m = boxSpan(c_m, back, moving.bounds, tol);
+  eachFeature<Search>(
+      fixed.vertex_bvh, fixed.vertex_count, searching,
+      [&](auto&& leaf) {
+        turnClusters(
+            fixed.vertex_bvh, f2m, c_m, back, tol, best,
+            [&](const BvhNode& n, const SweptBall& b) {
+              if (!boxesOverlap(n.box, region)) return false;
+              const V3<double> d = b.centre - c_m;
+              const double h = dot(d, back), r = norm(d - h * back);
+              if (h + b.radius < span_m.h_lo || h - b.radius > span_m.h_hi || r + b.radius < span_m.r_lo ||
+                  r - b.radius > span_m.r_hi)
+                return false;
+              return trianglesWithin<Search>(moving, b.swept);
+            },
+            leaf);
+      },
+      turnFixedVertex);
   // Edge against edge: each moving feature edge sweeps a surface of revolution, boxed by its end circles. None when no
   // fixed feature edge lies in the whole mesh's swept region.
   const bool edges_near = best > 0.0 && moving.edge_count > 0 && fixedEdgesWithin<Search>(fixed, sweptRegion());
