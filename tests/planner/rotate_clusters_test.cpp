@@ -237,29 +237,32 @@ TEST(RotateClusters, SpanReachesAgreesWithTheSpans) {
 }
 
 // arcBox holds every point of the arc, for limits up to and past a full turn and circles in any orientation, and no
-// more than the arc: an extreme outside the arc's sector is not taken in.
+// more than the arc: an extreme outside the arc's sector is not taken in. Half the arcs start past 0 (a window of the
+// rotation search), some past a half or a whole turn.
 TEST(RotateClusters, ArcBoxHoldsTheArc) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.0, 7.0);
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 6000; ++i) {
     const Vec3 axis = i % 10 == 0 ? Vec3(0, 0, 1) : Vec3(u(rng), u(rng), u(rng)).normalized();
     const Vec3 p(u(rng), u(rng), u(rng)), centre = 0.3 * Vec3(u(rng), u(rng), u(rng));
     const geo::Circle<double> c = geo::circleOf(v3(p), v3(centre), v3(axis));
     const double limit = i % 7 == 0 ? 0.0 : lim(rng);
-    const geo::Box3<double> b = geo::arcBox(c, limit);
-    geo::Box3<double> seen{c.at(0.0), c.at(0.0)};
+    const double from = i % 2 == 0 ? 0.0 : limit * 0.5 * (u(rng) + 1.0);
+    const geo::Box3<double> b = geo::arcBox(c, geo::arcEnd(from, limit));
+    geo::Box3<double> seen{c.at(from), c.at(from)};
     for (int s = 0; s <= 2000; ++s) {
-      const V3<double> p = c.at(limit * s / 2000.0);
+      const V3<double> p = c.at(from + (limit - from) * s / 2000.0);
       geo::growBox(seen, p);
       const double e = 1e-12;
       ASSERT_TRUE(p.x >= b.lo.x - e && p.y >= b.lo.y - e && p.z >= b.lo.z - e && p.x <= b.hi.x + e &&
                   p.y <= b.hi.y + e && p.z <= b.hi.z + e)
-          << "case " << i << " at " << limit * s / 2000.0 << " of " << limit;
+          << "case " << i << " at " << from + (limit - from) * s / 2000.0 << " of [" << from << ", " << limit << "]";
     }
     // samples 7/2000 rad apart miss an extreme by at most r (1 - cos(step / 2)) < 4e-6 (r < 2.3)
     for (int k = 0; k < 3; ++k)
       ASSERT_TRUE(b.lo[k] >= seen.lo[k] - 4e-6 && b.hi[k] <= seen.hi[k] + 4e-6)
-          << "case " << i << " axis " << k << " limit " << limit << ": " << b.lo[k] << " " << seen.lo[k] << " " << b.hi[k] << " " << seen.hi[k];
+          << "case " << i << " axis " << k << " [" << from << ", " << limit << "]: " << b.lo[k] << " " << seen.lo[k]
+          << " " << b.hi[k] << " " << seen.hi[k];
   }
 }
 
@@ -276,6 +279,7 @@ TEST(RotateClusters, TurnClustersKeepEveryPrimitiveThatEntersTheBox) {
     const V3<double> lo = v3(0.1 * Vec3(u(rng), u(rng), u(rng)));
     const geo::Box3<double> target{lo, lo + V3<double>{0.05, 0.05, 0.05}};
     const double best = lim(rng);
+    const double from = i % 2 == 0 ? 0.0 : best * 0.5 * (u(rng) + 1.0);  // a window of the search
     auto inside = [&](V3<double> p) {
       return p.x >= target.lo.x && p.y >= target.lo.y && p.z >= target.lo.z && p.x <= target.hi.x &&
              p.y <= target.hi.y && p.z <= target.hi.z;
@@ -283,13 +287,13 @@ TEST(RotateClusters, TurnClustersKeepEveryPrimitiveThatEntersTheBox) {
     auto enters = [&](V3<double> p) {  // p in the moving frame
       const geo::Circle<double> k = geo::circleOf(m2f.apply(p), c, a);
       for (int s = 0; s <= 400; ++s)
-        if (inside(k.at(best * s / 400.0))) return true;
+        if (inside(k.at(from + (best - from) * s / 400.0))) return true;
       return false;
     };
     auto check = [&](const geo::BvhView& bvh, uint32_t count, auto&& points_of) {
       std::vector<char> seen(count, 0);
       geo::turnClusters(
-          bvh, m2f, c, a, 0.0, best,
+          bvh, m2f, c, a, 0.0, from, best,
           [&](const geo::BvhNode&, const geo::SweptBall& b) { return geo::boxesOverlap(b.swept, target); },
           [&](const uint32_t* prims, uint32_t n) {
             for (uint32_t k = 0; k < n; ++k) seen[prims[k]] = 1;

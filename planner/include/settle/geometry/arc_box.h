@@ -5,34 +5,43 @@
 
 namespace settle::geo {
 
-/// The end of an arc, limit, with its cosine and sine: computed once for all the arcs of a query that share it.
+/// The angles [from, limit] of an arc, with the cosines and sines of both ends and of its span: computed once for all
+/// the arcs of a query that share them. from is 0 but where the rotation search goes a window of angles at a time.
 struct ArcEnd {
   double limit, cos_l, sin_l;
+  double from = 0.0, cos_f = 1.0, sin_f = 0.0;
+  double cos_d = 1.0, sin_d = 0.0;  // of limit - from
 };
-SETTLE_HD ArcEnd arcEnd(double limit) { return {limit, std::cos(limit), std::sin(limit)}; }
-
-/// Whether the direction at angle atan2(y, x) lies in [0, end.limit] (or within a slack of it, which only grows the
-/// boxes): the signs of two cross products, no trigonometry.
-SETTLE_HD bool inArcSector(double x, double y, const ArcEnd& end) {
-  if (end.limit >= 2.0 * kPi<double>()) return true;
-  const double slack = 1e-9 * (absT(x) + absT(y));
-  const bool past_start = y >= -slack;                                  // within (0, pi] of the start
-  const bool before_end = x * end.sin_l - y * end.cos_l >= -slack;   // within (-pi, 0] of the end
-  return end.limit <= kPi<double>() ? past_start && before_end : past_start || before_end;
+SETTLE_HD ArcEnd arcEnd(double from, double limit) {
+  return {limit, std::cos(limit), std::sin(limit), from, std::cos(from), std::sin(from), std::cos(limit - from),
+          std::sin(limit - from)};
 }
+SETTLE_HD ArcEnd arcEnd(double limit) { return arcEnd(0.0, limit); }
 
-/// A box holding the points c.at(t), t in [0, limit]: the ends, and each coordinate's extreme (centre +- its
-/// amplitude) where the direction of that extreme lies in the arc's sector.
+/// A box holding the points c.at(t), t in [end.from, end.limit]: the ends, and each coordinate's extreme (centre +-
+/// its amplitude) where the direction of that extreme lies in the arc's sector. The circle is first turned to start at
+/// end.from, so that the sector starts at 0; the sector tests are the signs of two cross products, no trigonometry,
+/// and an amplitude's square root is taken only for an extreme inside the sector (for the short arcs of a window, few).
 SETTLE_HD Box3<double> arcBox(const Circle<double>& c, const ArcEnd& end) {
-  const V3<double> p0 = c.center + c.u, p1 = c.center + end.cos_l * c.u + end.sin_l * c.w;
+  const V3<double> u = end.cos_f * c.u + end.sin_f * c.w, w = end.cos_f * c.w - end.sin_f * c.u;
+  const V3<double> p0 = c.center + u, p1 = c.center + end.cos_d * u + end.sin_d * w;
   double lo[3] = {minT(p0.x, p1.x), minT(p0.y, p1.y), minT(p0.z, p1.z)};
   double hi[3] = {maxT(p0.x, p1.x), maxT(p0.y, p1.y), maxT(p0.z, p1.z)};
+  const double span = end.limit - end.from;
+  const bool whole = span >= 2.0 * kPi<double>(), wide = span > kPi<double>();
   for (int k = 0; k < 3; ++k) {
-    // coordinate k is centre + u_k cos t + w_k sin t: largest where (cos t, sin t) points along (u_k, w_k)
-    const double amp = std::sqrt(c.u[k] * c.u[k] + c.w[k] * c.w[k]);
-    if (!(amp > 0.0)) continue;
-    if (inArcSector(c.u[k], c.w[k], end)) hi[k] = maxT(hi[k], c.center[k] + amp);
-    if (inArcSector(-c.u[k], -c.w[k], end)) lo[k] = minT(lo[k], c.center[k] - amp);
+    // coordinate k is centre + u_k cos s + w_k sin s: largest where (cos s, sin s) points along (u_k, w_k), least
+    // where it points against it. That direction is past the start when w_k >= 0 and before the end when
+    // u_k sin(span) - w_k cos(span) >= 0 (within a slack, which only grows the box).
+    const double x = u[k], y = w[k];
+    const double slack = 1e-9 * (absT(x) + absT(y));
+    const double e = x * end.sin_d - y * end.cos_d;
+    const bool top = whole || (wide ? (y >= -slack || e >= -slack) : (y >= -slack && e >= -slack));
+    const bool bottom = whole || (wide ? (y <= slack || e <= slack) : (y <= slack && e <= slack));
+    if (!top && !bottom) continue;
+    const double amp = std::sqrt(x * x + y * y);
+    if (top) hi[k] = maxT(hi[k], c.center[k] + amp);
+    if (bottom) lo[k] = minT(lo[k], c.center[k] - amp);
   }
   return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
 }

@@ -125,7 +125,7 @@ SETTLE_HD T nextPlaneCrossing(const Circle<T>& c, const CirclePhases<T>& ph, int
   return best;
 }
 
-/// Visits the leaves a circular arc c.at(t), t in [0, end.limit], passes, in order; visit as for traverseRay.
+/// Visits the leaves a circular arc c.at(t), t in [end.from, end.limit], passes, in order; visit as for traverseRay.
 /// Split planes that the arc's box lies on one side of are passed without trigonometry: on W0 of `settle bench base`
 /// most are, and the search took 1.37x less time for it.
 template <class Visit>
@@ -136,7 +136,7 @@ SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<double>& c, cons
   const Box3<double> box = arcBox(c, end);
   if (!boxesOverlap(box, tree.bounds)) return true;
   const CirclePhases<T> phases(c);
-  T t_min = T(0);
+  T t_min = end.from;
   for (int restart = 0; restart < kMaxRestarts; ++restart) {
     T t_max = limit;
     uint32_t node = 0;

@@ -72,15 +72,27 @@ SETTLE_HD Box3<double> movingBoxInFixed(const MeshView& moving, const Rigid<doub
   return b;
 }
 
+/// The primitive that the last `...Within` query of a pass found, tried first by the next: a cluster's children sweep
+/// about where it did, so the one that kept it mostly keeps them, without a search (on W0 two thirds of the clusters
+/// tested are kept).
+struct WithinHint {
+  uint32_t prim = 0xffffffffu;
+};
+
 /// Whether any feature edge of `fixed` has its box within `region`: when none has, a whole edge pass is spared (a
 /// placement's object mostly moves far from every rim of its area).
 template <class Search>
-SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& region) {
+SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& region, WithinHint* hint = nullptr) {
+  auto meets = [&](uint32_t j) {
+    const EdgeSeg<double>& f = fixed.edges[j];
+    return segmentBoxOverlaps(f.p, f.q, region);
+  };
+  if (hint && hint->prim < fixed.edge_count && meets(hint->prim)) return true;
   bool any = false;
   Search::box(fixed.edge_tree, fixed.edge_count, region, [&](const uint32_t* prims, uint32_t count) {
     for (uint32_t j = 0; j < count && !any; ++j) {
-      const EdgeSeg<double>& f = fixed.edges[prims[j]];
-      any = segmentBoxOverlaps(f.p, f.q, region);
+      any = meets(prims[j]);
+      if (any && hint) hint->prim = prims[j];
     }
     return any;  // one is enough
   });
@@ -105,15 +117,20 @@ SETTLE_HD void eachFeature(const BvhView& bvh, uint32_t count, Go&& go, Walk&& w
 
 /// Whether any triangle of `m` has its box within `region`.
 template <class Search>
-SETTLE_HD bool trianglesWithin(const MeshView& m, const Box3<double>& region) {
+SETTLE_HD bool trianglesWithin(const MeshView& m, const Box3<double>& region, WithinHint* hint = nullptr) {
+  auto meets = [&](uint32_t j) {
+    const Tri<double>& t = m.tris[j];
+    Box3<double> b{t.a, t.a};
+    growBox(b, t.b);
+    growBox(b, t.c);
+    return boxesOverlap(b, region);
+  };
+  if (hint && hint->prim < m.tri_count && meets(hint->prim)) return true;
   bool any = false;
   Search::box(m.tri_tree, m.tri_count, region, [&](const uint32_t* prims, uint32_t count) {
     for (uint32_t j = 0; j < count && !any; ++j) {
-      const Tri<double>& t = m.tris[prims[j]];
-      Box3<double> b{t.a, t.a};
-      growBox(b, t.b);
-      growBox(b, t.c);
-      any = boxesOverlap(b, region);
+      any = meets(prims[j]);
+      if (any && hint) hint->prim = prims[j];
     }
     return any;  // one is enough
   });
@@ -207,22 +224,22 @@ SETTLE_HD FirstContact translateFirstContact(const MeshView& moving, const MeshV
   return {best, hit};
 }
 
-/// Rotate the moving mesh about the axis through c along a (unit) until first contact; c_f, a_f in the fixed frame,
-/// c_m, a_m in the moving frame.
+/// The first contact of a rotation about the axis through c along a (unit) at an angle in [from, limit], given none
+/// before from (see rotateFirstContact); c_f, a_f in the fixed frame, c_m, a_m in the moving frame.
 template <class Search>
-SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
-                                          const Rigid<double>& f2m, V3<double> c_f, V3<double> a_f, V3<double> c_m,
-                                          V3<double> a_m, double limit, double tol) {
+SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
+                                    const Rigid<double>& f2m, V3<double> c_f, V3<double> a_f, V3<double> c_m,
+                                    V3<double> a_m, double from, double limit, double tol) {
   double best = limit;
   bool hit = false;
-  // Vertex circles of the moving mesh against the fixed triangles; the arcs share their end's cos and sin.
-  ArcEnd end = arcEnd(best);
+  // Vertex circles of the moving mesh against the fixed triangles; the arcs share their ends' cos and sin.
+  ArcEnd end = arcEnd(from, best);
   // The region the moving mesh sweeps up to the best angle so far, in the fixed frame (the arcs of its box's corners
   // hold it: a rotation is linear, so a point of the box stays a convex combination of the turned corners), grown by
   // the tolerance: every contact lies in it.
   const Box3<double> box_m = movingBoxInFixed(moving, m2f);
   auto sweptRegion = [&] {
-    if (end.limit != best) end = arcEnd(best);
+    if (end.limit != best) end = arcEnd(from, best);
     Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
     for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
     return inflated(swept, tol);
@@ -239,7 +256,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
       }
       return hit ? best : -1.0;
     };
-    if (end.limit != best) end = arcEnd(best);
+    if (end.limit != best) end = arcEnd(from, best);
     if (!Search::arc(other.tri_tree, other.tri_count, circle, end, visit))
       BruteSearch::arc(other.tri_tree, other.tri_count, circle, end, visit);
   };
@@ -250,12 +267,14 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
   // A cluster of moving vertices (moving.vertex_bvh) whose swept ball meets no fixed triangle's box is dropped at
   // once: on W0 of `settle bench base` 33 vertex arcs a query are searched where 339 were (tests/bench/RESULTS.md).
   auto searching = [&] { return best > 0.0; };
+  WithinHint hint_mv, hint_fv, hint_e;
   eachFeature<Search>(
       moving.vertex_bvh, moving.vertex_count, searching,
       [&](auto&& leaf) {
         turnClusters(
-            moving.vertex_bvh, m2f, c_f, a_f, tol, best,
-            [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept); }, leaf);
+            moving.vertex_bvh, m2f, c_f, a_f, tol, from, best,
+            [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept, &hint_mv); },
+            leaf);
       },
       turnVertex);
   // Fixed vertices on circles the other way round, against the moving triangles, seen from the moving mesh: only
@@ -275,7 +294,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
       fixed.vertex_bvh, fixed.vertex_count, searching,
       [&](auto&& leaf) {
         turnClusters(
-            fixed.vertex_bvh, f2m, c_m, back, tol, best,
+            fixed.vertex_bvh, f2m, c_m, back, tol, from, best,
             [&](const BvhNode& n, const SweptBall& b) {
               if (!boxesOverlap(n.box, region)) return false;
               const V3<double> d = b.centre - c_m;
@@ -283,7 +302,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
               if (h + b.radius < span_m.h_lo || h - b.radius > span_m.h_hi || r + b.radius < span_m.r_lo ||
                   r - b.radius > span_m.r_hi)
                 return false;
-              return trianglesWithin<Search>(moving, b.swept);
+              return trianglesWithin<Search>(moving, b.swept, &hint_fv);
             },
             leaf);
       },
@@ -295,7 +314,7 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
     const EdgeSeg<double>& em = moving.edges[i];
     // faces away from the turn (the velocities are the same in either frame, so no transform is needed to tell)
     if (!edgeCanLead(em, cross(a_m, em.p - c_m), cross(a_m, em.q - c_m))) return;
-    if (end.limit != best) end = arcEnd(best);
+    if (end.limit != best) end = arcEnd(from, best);
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
     const CylinderSpan span = cylinderSpan(e.p, e.q, c_f, a_f);
     Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), end);
@@ -319,11 +338,44 @@ SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView
         moving.edge_bvh, moving.edge_count, searching,
         [&](auto&& leaf) {
           turnClusters(
-              moving.edge_bvh, m2f, c_f, a_f, tol, best,
-              [&](const BvhNode&, const SweptBall& b) { return fixedEdgesWithin<Search>(fixed, b.swept); }, leaf);
+              moving.edge_bvh, m2f, c_f, a_f, tol, from, best,
+              [&](const BvhNode&, const SweptBall& b) { return fixedEdgesWithin<Search>(fixed, b.swept, &hint_e); },
+              leaf);
         },
         turnEdge);
   return {best, hit};
+}
+
+/// The rotation search's first window of angles: where the moving mesh's box turns its farthest point by this share of
+/// its size (arc length); each window after it is kWindowGrowth times as wide.
+constexpr double kFirstWindowReach = 0.5;
+constexpr double kWindowGrowth = 2.0;
+
+/// Rotate the moving mesh about the axis through c along a (unit) until first contact; c_f, a_f in the fixed frame,
+/// c_m, a_m in the moving frame. Over the hierarchies the angles go a window at a time, each twice the last, and every
+/// pass searches one window before any searches the next: a pass then never searches far past a contact that a later
+/// pass finds early (an edge's, say), and a window's swept boxes are those of its own angles, not of all before it.
+/// On W0 this took 1.7x fewer instructions than one window, more than knowing the answer in advance saves
+/// (tests/bench/RESULTS.md). Brute force, the reference, searches all angles at once.
+template <class Search>
+SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
+                                          const Rigid<double>& f2m, V3<double> c_f, V3<double> a_f, V3<double> c_m,
+                                          V3<double> a_m, double limit, double tol) {
+  if constexpr (UsesHierarchies<Search>::value) {
+    const double reach = boxSpan(c_m, a_m, moving.bounds, 0.0).r_hi;
+    // at most 7 windows (an axis far from the mesh would make many small ones)
+    const double first = maxT(kFirstWindowReach * norm(moving.bounds.hi - moving.bounds.lo) / maxT(reach, 1e-300),
+                              limit / 64.0);
+    if (first > 0.0 && limit > first) {
+      double from = 0.0;
+      for (double to = first;; to = minT(limit, kWindowGrowth * to)) {
+        const FirstContact r = rotateWithin<Search>(moving, fixed, m2f, f2m, c_f, a_f, c_m, a_m, from, to, tol);
+        if (r.hit || !(to < limit)) return r;
+        from = to;
+      }
+    }
+  }
+  return rotateWithin<Search>(moving, fixed, m2f, f2m, c_f, a_f, c_m, a_m, 0.0, limit, tol);
 }
 
 /// One contact found by contactPairs, in the fixed frame (kind: 0 vertex-face, 1 face-vertex, 2 edge-edge).
