@@ -238,11 +238,15 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   // hold it: a rotation is linear, so a point of the box stays a convex combination of the turned corners), grown by
   // the tolerance: every contact lies in it.
   const Box3<double> box_m = movingBoxInFixed(moving, m2f);
+  Box3<double> region_now;
+  double region_for = -1.0;  // the best angle region_now was computed for: the passes ask again while it holds
   auto sweptRegion = [&] {
+    if (region_for == best) return region_now;
     if (end.limit != best) end = arcEnd(from, best);
     Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
     for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
-    return inflated(swept, tol);
+    region_for = best;
+    return region_now = inflated(swept, tol);
   };
   if (!boxesOverlap(sweptRegion(), fixed.tri_tree.bounds)) return {best, false};  // a link far from the object
   // Point p of one mesh on its circle about (c, a), in the frame of `other`, against other's triangles.
@@ -400,6 +404,7 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
     return within(inflated(Box3<double>{centre, centre}, radius + tol));
   };
   auto always = [] { return true; };
+  WithinHint hint_v, hint_e;
   auto contactVertex = [&](uint32_t i) {
     const V3<double> p = m2f.apply(moving.vertices[i]);
     Search::box(fixed.tri_tree, fixed.tri_count, inflated(Box3<double>{p, p}, tol), [&](const uint32_t* prims, uint32_t count) {
@@ -414,7 +419,9 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
       [&](auto&& leaf) {
         walkClusters(
             moving.vertex_bvh, always,
-            [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return trianglesWithin<Search>(fixed, b); }); },
+            [&](const BvhNode& n) {
+              return near(n, [&](const Box3<double>& b) { return trianglesWithin<Search>(fixed, b, &hint_v); });
+            },
             leaf);
       },
       contactVertex);
@@ -463,7 +470,9 @@ SETTLE_HD void contactPairs(const MeshView& moving, const MeshView& fixed, const
         [&](auto&& leaf) {
           walkClusters(
               moving.edge_bvh, always,
-              [&](const BvhNode& n) { return near(n, [&](const Box3<double>& b) { return fixedEdgesWithin<Search>(fixed, b); }); },
+              [&](const BvhNode& n) {
+                return near(n, [&](const Box3<double>& b) { return fixedEdgesWithin<Search>(fixed, b, &hint_e); });
+              },
               leaf);
         },
         contactEdge);
