@@ -5,24 +5,23 @@
 
 namespace settle::geo {
 
-/// The angles [from, limit] of an arc, with the cosines and sines of both ends and of its span: computed once for all
+/// The angles [from, limit] of an arc, with the cosines and sines of its start and of its span: computed once for all
 /// the arcs of a query that share them. from is 0 but where the rotation search goes a window of angles at a time.
-struct ArcEnd {
-  double limit, cos_l, sin_l;
-  double from = 0.0, cos_f = 1.0, sin_f = 0.0;
-  double cos_d = 1.0, sin_d = 0.0;  // of limit - from
+struct ArcSpan {
+  double from, limit;
+  double cos_f, sin_f;  // of from
+  double cos_d, sin_d;  // of limit - from
 };
-SETTLE_HD ArcEnd arcEnd(double from, double limit) {
-  return {limit, std::cos(limit), std::sin(limit), from, std::cos(from), std::sin(from), std::cos(limit - from),
-          std::sin(limit - from)};
+SETTLE_HD ArcSpan arcSpan(double from, double limit) {
+  return {from, limit, std::cos(from), std::sin(from), std::cos(limit - from), std::sin(limit - from)};
 }
-SETTLE_HD ArcEnd arcEnd(double limit) { return arcEnd(0.0, limit); }
+SETTLE_HD ArcSpan arcSpan(double limit) { return arcSpan(0.0, limit); }
 
 /// A box holding the points c.at(t), t in [end.from, end.limit]: the ends, and each coordinate's extreme (centre +-
 /// its amplitude) where the direction of that extreme lies in the arc's sector. The circle is first turned to start at
 /// end.from, so that the sector starts at 0; the sector tests are the signs of two cross products, no trigonometry,
 /// and an amplitude's square root is taken only for an extreme inside the sector (for the short arcs of a window, few).
-SETTLE_HD Box3<double> arcBox(const Circle<double>& c, const ArcEnd& end) {
+SETTLE_HD Box3<double> arcBox(const Circle<double>& c, const ArcSpan& end) {
   const V3<double> u = end.cos_f * c.u + end.sin_f * c.w, w = end.cos_f * c.w - end.sin_f * c.u;
   const V3<double> p0 = c.center + u, p1 = c.center + end.cos_d * u + end.sin_d * w;
   double lo[3] = {minT(p0.x, p1.x), minT(p0.y, p1.y), minT(p0.z, p1.z)};
@@ -46,6 +45,6 @@ SETTLE_HD Box3<double> arcBox(const Circle<double>& c, const ArcEnd& end) {
   return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
 }
 
-SETTLE_HD Box3<double> arcBox(const Circle<double>& c, double limit) { return arcBox(c, arcEnd(limit)); }
+SETTLE_HD Box3<double> arcBox(const Circle<double>& c, double limit) { return arcBox(c, arcSpan(limit)); }
 
 }  // namespace settle::geo

@@ -129,7 +129,7 @@ SETTLE_HD T nextPlaneCrossing(const Circle<T>& c, const CirclePhases<T>& ph, int
 /// Split planes that the arc's box lies on one side of are passed without trigonometry: on W0 of `settle bench base`
 /// most are, and the search took 1.37x less time for it.
 template <class Visit>
-SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<double>& c, const ArcEnd& end, Visit&& visit) {
+SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<double>& c, const ArcSpan& end, Visit&& visit) {
   using T = double;
   if (tree.node_count == 0) return true;
   const T limit = end.limit;

@@ -18,7 +18,7 @@ struct KdSearch {
     return traverseRay(t, o, d, limit, visit);
   }
   template <class V>
-  SETTLE_HD static bool arc(const KdTreeView& t, uint32_t, const Circle<double>& c, const ArcEnd& end, V&& visit) {
+  SETTLE_HD static bool arc(const KdTreeView& t, uint32_t, const Circle<double>& c, const ArcSpan& end, V&& visit) {
     return traverseArc(t, c, end, visit);
   }
   template <class V>
@@ -43,7 +43,7 @@ struct BruteSearch {
     return true;
   }
   template <class V>
-  SETTLE_HD static bool arc(const KdTreeView&, uint32_t n, const Circle<double>&, const ArcEnd& end, V&& visit) {
+  SETTLE_HD static bool arc(const KdTreeView&, uint32_t n, const Circle<double>&, const ArcSpan& end, V&& visit) {
     for (uint32_t i = 0; i < n; ++i) visit(&i, 1u, 0.0, end.limit);
     return true;
   }
@@ -233,7 +233,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   double best = limit;
   bool hit = false;
   // Vertex circles of the moving mesh against the fixed triangles; the arcs share their ends' cos and sin.
-  ArcEnd end = arcEnd(from, best);
+  ArcSpan end = arcSpan(from, best);
   // The region the moving mesh sweeps up to the best angle so far, in the fixed frame (the arcs of its box's corners
   // hold it: a rotation is linear, so a point of the box stays a convex combination of the turned corners), grown by
   // the tolerance: every contact lies in it.
@@ -242,7 +242,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   double region_for = -1.0;  // the best angle region_now was computed for: the passes ask again while it holds
   auto sweptRegion = [&] {
     if (region_for == best) return region_now;
-    if (end.limit != best) end = arcEnd(from, best);
+    if (end.limit != best) end = arcSpan(from, best);
     Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
     for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
     region_for = best;
@@ -260,7 +260,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
       }
       return hit ? best : -1.0;
     };
-    if (end.limit != best) end = arcEnd(from, best);
+    if (end.limit != best) end = arcSpan(from, best);
     if (!Search::arc(other.tri_tree, other.tri_count, circle, end, visit))
       BruteSearch::arc(other.tri_tree, other.tri_count, circle, end, visit);
   };
@@ -318,7 +318,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     const EdgeSeg<double>& em = moving.edges[i];
     // faces away from the turn (the velocities are the same in either frame, so no transform is needed to tell)
     if (!edgeCanLead(em, cross(a_m, em.p - c_m), cross(a_m, em.q - c_m))) return;
-    if (end.limit != best) end = arcEnd(from, best);
+    if (end.limit != best) end = arcSpan(from, best);
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
     const CylinderSpan span = cylinderSpan(e.p, e.q, c_f, a_f);
     Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), end);
