@@ -79,24 +79,31 @@ struct WithinHint {
   uint32_t prim = 0xffffffffu;
 };
 
-/// Whether any feature edge of `fixed` has its box within `region`: when none has, a whole edge pass is spared (a
-/// placement's object mostly moves far from every rim of its area).
-template <class Search>
-SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& region, WithinHint* hint = nullptr) {
-  auto meets = [&](uint32_t j) {
-    const EdgeSeg<double>& f = fixed.edges[j];
-    return segmentBoxOverlaps(f.p, f.q, region);
-  };
-  if (hint && hint->prim < fixed.edge_count && meets(hint->prim)) return true;
+/// Whether any of a tree's count primitives meets(j) `region`: the hint's first, then a box query that stops at the
+/// first one (and keeps it in the hint).
+template <class Search, class Meets>
+SETTLE_HD bool anyWithin(const KdTreeView& tree, uint32_t count, const Box3<double>& region, WithinHint* hint,
+                         Meets&& meets) {
+  if (hint && hint->prim < count && meets(hint->prim)) return true;
   bool any = false;
-  Search::box(fixed.edge_tree, fixed.edge_count, region, [&](const uint32_t* prims, uint32_t count) {
-    for (uint32_t j = 0; j < count && !any; ++j) {
+  Search::box(tree, count, region, [&](const uint32_t* prims, uint32_t n) {
+    for (uint32_t j = 0; j < n && !any; ++j) {
       any = meets(prims[j]);
       if (any && hint) hint->prim = prims[j];
     }
     return any;  // one is enough
   });
   return any;
+}
+
+/// Whether any feature edge of `fixed` has its box within `region`: when none has, a whole edge pass is spared (a
+/// placement's object mostly moves far from every rim of its area).
+template <class Search>
+SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& region, WithinHint* hint = nullptr) {
+  return anyWithin<Search>(fixed.edge_tree, fixed.edge_count, region, hint, [&](uint32_t j) {
+    const EdgeSeg<double>& f = fixed.edges[j];
+    return segmentBoxOverlaps(f.p, f.q, region);
+  });
 }
 
 /// Calls each(i) for the features 0..count-1 of a mesh while go(): where the search policy walks the hierarchies and
@@ -118,23 +125,13 @@ SETTLE_HD void eachFeature(const BvhView& bvh, uint32_t count, Go&& go, Walk&& w
 /// Whether any triangle of `m` has its box within `region`.
 template <class Search>
 SETTLE_HD bool trianglesWithin(const MeshView& m, const Box3<double>& region, WithinHint* hint = nullptr) {
-  auto meets = [&](uint32_t j) {
+  return anyWithin<Search>(m.tri_tree, m.tri_count, region, hint, [&](uint32_t j) {
     const Tri<double>& t = m.tris[j];
     Box3<double> b{t.a, t.a};
     growBox(b, t.b);
     growBox(b, t.c);
     return boxesOverlap(b, region);
-  };
-  if (hint && hint->prim < m.tri_count && meets(hint->prim)) return true;
-  bool any = false;
-  Search::box(m.tri_tree, m.tri_count, region, [&](const uint32_t* prims, uint32_t count) {
-    for (uint32_t j = 0; j < count && !any; ++j) {
-      any = meets(prims[j]);
-      if (any && hint) hint->prim = prims[j];
-    }
-    return any;  // one is enough
   });
-  return any;
 }
 
 /// Translate the moving mesh along d (unit, world) until first contact; d_f and d_m are d in the fixed and moving
