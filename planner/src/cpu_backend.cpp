@@ -73,7 +73,8 @@ class HostBackend final : public QueryBackend {
  private:
   const geo::MeshView& view(MeshId id) const { return meshes_[id]->view(); }
 
-  Motion answer(const TranslationQuery& q) const {
+  // searched: how far the query is known to have no contact (an earlier round's search); a translation starts at 0
+  Motion answer(const TranslationQuery& q, double = 0.0) const {
     const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
     const Vec3 d_f = q.fixed_pose.linear().transpose() * q.direction;
     const Vec3 d_m = q.moving_pose.linear().transpose() * q.direction;
@@ -83,13 +84,13 @@ class HostBackend final : public QueryBackend {
     return {r.hit ? r.amount : q.max_distance, r.hit};
   }
 
-  Motion answer(const RotationQuery& q) const {
+  Motion answer(const RotationQuery& q, double searched = 0.0) const {
     const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
     const Pose fi = q.fixed_pose.inverse(), mi = q.moving_pose.inverse();
     const geo::FirstContact r = geo::rotateFirstContact<Search>(
         view(q.moving), view(q.fixed), detail::toRigid(m2f), detail::toRigid(m2f.inverse()),
         detail::toV3(fi * q.axis_point), detail::toV3(fi.linear() * q.axis), detail::toV3(mi * q.axis_point),
-        detail::toV3(mi.linear() * q.axis), q.max_angle, options_.tolerance);
+        detail::toV3(mi.linear() * q.axis), q.max_angle, options_.tolerance, searched);
     return {r.hit ? r.amount : q.max_angle, r.hit};
   }
 
@@ -106,7 +107,8 @@ class HostBackend final : public QueryBackend {
     std::vector<size_t> asked(groups, 0);
     forEach(groups, [&](size_t g) {
       const std::span<const size_t> mine(members.data() + start[g], start[g + 1] - start[g]);
-      asked[g] = detail::firstContactOfGroup(queries, mine, rounds, out, [&](const Query& q) { return answer(q); });
+      asked[g] = detail::firstContactOfGroup(queries, mine, rounds, out,
+                                             [&](const Query& q, double searched) { return answer(q, searched); });
     });
     size_t total = 0;
     for (size_t a : asked) total += a;

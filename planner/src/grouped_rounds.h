@@ -50,8 +50,9 @@ void checkGroups(std::span<const Query> queries, std::span<const size_t> group, 
 /// One group's queries (members: their indices), in the rounds, one query after another: each is asked only as far as
 /// the group has come without a hit, as a share of its own limit (the group's queries are one motion, each link at
 /// its own rate), so a link that touches early shortens the search of every link asked after it. A query without a
-/// finite limit is asked whole in the first round and not again. ask(query) answers one query. Exact as the batched
-/// rounds are: the least hit is the group's first contact. Returns the queries asked.
+/// finite limit is asked whole in the first round and not again. ask(query, searched) answers one query, where
+/// `searched` is how far an earlier round searched it and found no contact (0 in the first round), so a search may
+/// start there. Exact as the batched rounds are: the least hit is the group's first contact. Returns the queries asked.
 template <class Query, class Ask>
 size_t firstContactOfGroup(std::span<const Query> queries, std::span<const size_t> members,
                            std::span<const double> rounds, std::span<Motion> out, Ask&& ask) {
@@ -70,7 +71,8 @@ size_t firstContactOfGroup(std::span<const Query> queries, std::span<const size_
         out[i] = {limitOf(q), false};
         continue;
       }
-      out[i] = ask(q);
+      // a round after the first comes only when no member hit in the one before, which searched to its whole share
+      out[i] = ask(q, round > 0 ? rounds[round - 1] * limit : 0.0);
       ++asked;
       if (!out[i].hit) continue;
       hit = true;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -27,13 +28,14 @@ struct Both {
   geo::FirstContact kd, brute;
 };
 Both rotateBoth(const MeshData& moving, const MeshData& fixed, const Pose& m2f, const Vec3& point, const Vec3& axis,
-                double limit) {
+                double limit, double kd_from = 0.0) {
   const Pose f2m = m2f.inverse();
   const Vec3 a = axis.normalized();
   auto run = [&](auto search) {
     using S = decltype(search);
     return geo::rotateFirstContact<S>(moving.view(), fixed.view(), rigid(m2f), rigid(f2m), v3(point), v3(a),
-                                      v3(f2m * point), v3(f2m.linear() * a), limit, kTol);
+                                      v3(f2m * point), v3(f2m.linear() * a), limit, kTol,
+                                      std::is_same_v<S, geo::KdSearch> ? kd_from : 0.0);
   };
   return {run(geo::KdSearch{}), run(geo::BruteSearch{})};
 }
@@ -108,6 +110,34 @@ TEST(RotateClusters, MatchesBruteForceOnRandomRotations) {
     expectSame(b, "random case " + std::to_string(i));
   }
   EXPECT_GT(hits, 100);
+}
+
+// Told that no contact comes before `from` (the grouped rounds know it of their second and later rounds), the search
+// starts its windows there and gives the same answer: from anywhere up to the first contact, or up to the limit when
+// there is none.
+TEST(RotateClusters, AStartWithoutContactBeforeItGivesTheSameAnswer) {
+  std::mt19937_64 rng(23);
+  const MeshData sphere(makeSphere(0.05, 8, 12), kTol), box(makeBox({-0.03, -0.02, -0.01}, {0.03, 0.02, 0.01}), kTol);
+  const MeshData cyl(makeCylinder(0.02, 0.08, 10), kTol), floor(makePlane(0.3, 0.0, 6), kTol);
+  const MeshData* movers[] = {&sphere, &box, &cyl};
+  const MeshData* fixeds[] = {&floor, &box, &sphere};
+  std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.1, 2 * M_PI), share(0.0, 1.0);
+  int late = 0;
+  for (int i = 0; i < 600; ++i) {
+    const Pose pose = randomPose(rng, 0.08);
+    const Vec3 point = 0.08 * Vec3(u(rng), u(rng), u(rng));
+    const Vec3 axis(u(rng), u(rng), u(rng));
+    const double limit = lim(rng);
+    const MeshData& m = *movers[i % 3];
+    const MeshData& f = *fixeds[(i / 3) % 3];
+    const Both whole = rotateBoth(m, f, pose, point, axis, limit);
+    if (whole.brute.hit && whole.brute.amount < 1e-9) continue;  // no start comes before a contact at 0
+    const double from = share(rng) * (whole.brute.hit ? whole.brute.amount : limit);
+    late += from > 0.5;
+    expectSame(rotateBoth(m, f, pose, point, axis, limit, from), "case " + std::to_string(i) + " from " +
+                                                                      std::to_string(from));
+  }
+  EXPECT_GT(late, 50);  // starts past the first window arise
 }
 
 // A finely meshed ball swinging down onto the highest corner of a small tilted box: a fixed vertex against a moving

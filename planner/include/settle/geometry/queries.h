@@ -357,24 +357,26 @@ constexpr double kWindowGrowth = 2.0;
 /// pass searches one window before any searches the next: a pass then never searches far past a contact that a later
 /// pass finds early (an edge's, say), and a window's swept boxes are those of its own angles, not of all before it.
 /// On W0 this took 1.7x fewer instructions than one window, more than knowing the answer in advance saves
-/// (tests/bench/RESULTS.md). Brute force, the reference, searches all angles at once.
+/// (tests/bench/RESULTS.md). from: the caller knows of no contact before this angle (an earlier search up to it found
+/// none), so the windows start there; the answer is the same. Brute force, the reference, searches all angles at once.
 template <class Search>
 SETTLE_HD FirstContact rotateFirstContact(const MeshView& moving, const MeshView& fixed, const Rigid<double>& m2f,
                                           const Rigid<double>& f2m, V3<double> c_f, V3<double> a_f, V3<double> c_m,
-                                          V3<double> a_m, double limit, double tol) {
+                                          V3<double> a_m, double limit, double tol, double from = 0.0) {
   if constexpr (UsesHierarchies<Search>::value) {
     const double reach = boxSpan(c_m, a_m, moving.bounds, 0.0).r_hi;
     // at most 7 windows (an axis far from the mesh would make many small ones)
     const double first = maxT(kFirstWindowReach * norm(moving.bounds.hi - moving.bounds.lo) / maxT(reach, 1e-300),
                               limit / 64.0);
-    if (first > 0.0 && limit > first) {
-      double from = 0.0;
-      for (double to = first;; to = minT(limit, kWindowGrowth * to)) {
+    from = from > 0.0 && from < limit ? from : 0.0;
+    if (first > 0.0 && limit > from + first) {
+      for (double to = from + first;; to = minT(limit, kWindowGrowth * to)) {
         const FirstContact r = rotateWithin<Search>(moving, fixed, m2f, f2m, c_f, a_f, c_m, a_m, from, to, tol);
         if (r.hit || !(to < limit)) return r;
         from = to;
       }
     }
+    return rotateWithin<Search>(moving, fixed, m2f, f2m, c_f, a_f, c_m, a_m, from, limit, tol);
   }
   return rotateWithin<Search>(moving, fixed, m2f, f2m, c_f, a_f, c_m, a_m, 0.0, limit, tol);
 }
