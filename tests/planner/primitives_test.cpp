@@ -60,6 +60,26 @@ TEST(RotateVertexTriangle, PivotAndStartContacts) {
   EXPECT_EQ(rotateVertexTriangle(V{0, 0.2, 0}, V{0, 0, 0}, V{-1, 0, 0}, kFloor, kTol, M_PI), 0.0);
 }
 
+// The sector pass before a crossing's inside test never drops a direction whose angle lies in [0, limit], and drops
+// those clearly outside it, for sectors narrower and wider than pi; the whole turn drops none.
+TEST(InSector, KeepsEveryAngleInTheSectorAndDropsTheRest) {
+  int dropped = 0;
+  for (double limit : {1e-4, 0.3, 1.5, M_PI - 1e-9, M_PI, M_PI + 0.2, 5.0, 2 * M_PI - 1e-6, 2 * M_PI}) {
+    for (int i = 0; i < 20000; ++i) {
+      const double t = 2 * M_PI * i / 20000.0 - 1e-3;  // a little before 0 too, and up to just below 2 pi
+      const double ang = std::atan2(std::sin(t), std::cos(t)) < 0 ? std::atan2(std::sin(t), std::cos(t)) + 2 * M_PI
+                                                                  : std::atan2(std::sin(t), std::cos(t));
+      const bool kept = inSector(std::cos(t), std::sin(t), std::cos(limit), std::sin(limit), limit);
+      if (ang <= limit || ang == 0.0) EXPECT_TRUE(kept) << "limit " << limit << " angle " << ang;
+      if (ang > limit + 1e-6 && ang < 2 * M_PI - 1e-6) {
+        EXPECT_FALSE(kept) << "limit " << limit << " angle " << ang;
+        dropped += !kept;
+      }
+    }
+  }
+  EXPECT_GT(dropped, 50000);
+}
+
 TEST(RotateEdgeEdge, SweptRidgeMeetsFixedRidgeAtTheAnalyticAngle) {
   // A ridge along x, 0.1 from an axis along -x through (0, 0, 0.05), turning down onto a ridge along y at z = 0:
   // it meets z = 0 where 0.05 - 0.1 sin t = 0, t = pi/6.

@@ -130,11 +130,22 @@ SETTLE_HD Circle<T> circleOf(V3<T> p, V3<T> c, V3<T> a) {
   return {c + par, perp, cross(a, perp)};
 }
 
+/// Whether the direction (c, s) (a unit cos/sin pair) may lie in the sector [0, angle] whose end is (ce, se): a
+/// cheap pass before a crossing's inside test, within a slack that only widens it. angle >= 2 pi: every direction.
+template <class T>
+SETTLE_HD bool inSector(T c, T s, T ce, T se, T angle) {
+  if (angle >= T(2) * kPi<T>()) return true;
+  const T slack = T(1e-9);
+  const bool after_start = s >= -slack, before_end = c * se - s * ce >= -slack;
+  return angle > kPi<T>() ? (after_start || before_end) : (after_start && before_end);
+}
+
 /// Vertex p on circle k (k = circleOf(p, c, a), rho2 = |k.u|^2) against triangle t: the angle in [0, limit] at which
 /// it meets the triangle. The circle's crossings of the plane are found as cos/sin pairs, without trigonometry; the
 /// angle (one atan2) is computed only for a crossing inside the triangle.
 template <class T>
-SETTLE_HD T rotateCircleTriangle(const Circle<T>& k, T rho2, V3<T> p, const Tri<T>& t, T tol, T limit) {
+SETTLE_HD T rotateCircleTriangle(const Circle<T>& k, T rho2, V3<T> p, const Tri<T>& t, T tol, T limit,
+                                 T sector_cos = T(1), T sector_sin = T(0), T sector = T(7)) {
   if (!(rho2 > tol * tol)) return T(-1);  // on the axis: it does not move
   // Height above the plane along the circle: k0 + k1 cos t + k2 sin t.
   const T k0 = dot(t.n, k.center - t.a), k1 = dot(t.n, k.u), k2 = dot(t.n, k.w);
@@ -159,6 +170,7 @@ SETTLE_HD T rotateCircleTriangle(const Circle<T>& k, T rho2, V3<T> p, const Tri<
   for (int i = 0; i < 2; ++i) {
     const T sg = i == 0 ? T(-1) : T(1);  // phase - alpha, phase + alpha
     const T ct = cs * cp - sg * sn * sp, st = cs * sp + sg * sn * cp;
+    if (!inSector(ct, st, sector_cos, sector_sin, sector)) continue;
     if (!insideTriangle(t, k.center + ct * k.u + st * k.w, tol)) continue;
     T ang = std::atan2(st, ct);
     if (ang < T(0)) ang += T(2) * kPi<T>();

@@ -250,14 +250,19 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   auto turnPoint = [&](V3<double> p, V3<double> c, V3<double> a, const MeshView& other) {
     const Circle<double> circle = circleOf(p, c, a);
     const double r2 = norm2(circle.u);
+    if (end.limit != best) end = arcSpan(from, best);
+    // the sector of angles a crossing must lie in, [0, best as the traversal starts]: a crossing past it is not
+    // tested for being inside its triangle (about half of them, the circle's other crossing of the plane)
+    const double sector = end.limit, sector_cos = end.cos_f * end.cos_d - end.sin_f * end.sin_d,
+                 sector_sin = end.sin_f * end.cos_d + end.cos_f * end.sin_d;
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
       for (uint32_t j = 0; j < count; ++j) {
-        const double ang = rotateCircleTriangle(circle, r2, p, other.tris[prims[j]], tol, best);
+        const double ang = rotateCircleTriangle(circle, r2, p, other.tris[prims[j]], tol, best, sector_cos,
+                                                sector_sin, sector);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
       return hit ? best : -1.0;
     };
-    if (end.limit != best) end = arcSpan(from, best);
     if (!Search::arc(other.tri_tree, other.tri_count, circle, end, visit))
       BruteSearch::arc(other.tri_tree, other.tri_count, circle, end, visit);
   };
