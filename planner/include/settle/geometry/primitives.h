@@ -142,10 +142,11 @@ SETTLE_HD bool inSector(T c, T s, T ce, T se, T angle) {
 
 /// Vertex p on circle k (k = circleOf(p, c, a), rho2 = |k.u|^2) against triangle t: the angle in [0, limit] at which
 /// it meets the triangle. The circle's crossings of the plane are found as cos/sin pairs, without trigonometry; the
-/// angle (one atan2) is computed only for a crossing inside the triangle.
+/// angle (one atan2) is computed only for a crossing inside the triangle, and the inside test only for one in the
+/// sector [0, sector] (sector >= limit, given with its cos and sin; the default, a whole turn, passes every crossing).
 template <class T>
 SETTLE_HD T rotateCircleTriangle(const Circle<T>& k, T rho2, V3<T> p, const Tri<T>& t, T tol, T limit,
-                                 T sector_cos = T(1), T sector_sin = T(0), T sector = T(7)) {
+                                 T sector_cos = T(1), T sector_sin = T(0), T sector = T(2) * kPi<T>()) {
   if (!(rho2 > tol * tol)) return T(-1);  // on the axis: it does not move
   // Height above the plane along the circle: k0 + k1 cos t + k2 sin t.
   const T k0 = dot(t.n, k.center - t.a), k1 = dot(t.n, k.u), k2 = dot(t.n, k.w);
