@@ -67,8 +67,8 @@ TEST(InSector, KeepsEveryAngleInTheSectorAndDropsTheRest) {
   for (double limit : {1e-4, 0.3, 1.5, M_PI - 1e-9, M_PI, M_PI + 0.2, 5.0, 2 * M_PI - 1e-6, 2 * M_PI}) {
     for (int i = 0; i < 20000; ++i) {
       const double t = 2 * M_PI * i / 20000.0 - 1e-3;  // a little before 0 too, and up to just below 2 pi
-      const double ang = std::atan2(std::sin(t), std::cos(t)) < 0 ? std::atan2(std::sin(t), std::cos(t)) + 2 * M_PI
-                                                                  : std::atan2(std::sin(t), std::cos(t));
+      const double wrapped = std::atan2(std::sin(t), std::cos(t));
+      const double ang = wrapped < 0 ? wrapped + 2 * M_PI : wrapped;  // as rotateCircleTriangle takes it
       const bool kept = inSector(std::cos(t), std::sin(t), std::cos(limit), std::sin(limit), limit);
       if (ang <= limit || ang == 0.0) EXPECT_TRUE(kept) << "limit " << limit << " angle " << ang;
       if (ang > limit + 1e-6 && ang < 2 * M_PI - 1e-6) {

@@ -2,6 +2,7 @@
 // its culls: vertices exactly on the axis, arcs that wrap past 2 pi, starts in contact, axes through both meshes; and
 // its bounds (swept balls, spans about the axis, arc boxes) against sampled points.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <type_traits>
@@ -90,18 +91,23 @@ TEST(RotateClusters, HierarchiesHoldEveryPrimitiveOnce) {
         [&](uint32_t i) { return std::vector<V3<double>>{m.edges()[i].p, m.edges()[i].q}; });
 }
 
+// The small shapes the random rotations turn: case i turns mover(i) against fixed(i).
+struct RandomShapes {
+  const MeshData sphere{makeSphere(0.05, 8, 12), kTol}, box{makeBox({-0.03, -0.02, -0.01}, {0.03, 0.02, 0.01}), kTol};
+  const MeshData cyl{makeCylinder(0.02, 0.08, 10), kTol}, floor{makePlane(0.3, 0.0, 6), kTol};
+  const MeshData& mover(int i) const { return *std::array<const MeshData*, 3>{&sphere, &box, &cyl}[i % 3]; }
+  const MeshData& fixed(int i) const { return *std::array<const MeshData*, 3>{&floor, &box, &sphere}[(i / 3) % 3]; }
+};
+
 // Random sphere / box / cylinder pairs at random poses and axes, through or beside the meshes, limits up to 2 pi.
 TEST(RotateClusters, MatchesBruteForceOnRandomRotations) {
   std::mt19937_64 rng(11);
-  const MeshData sphere(makeSphere(0.05, 8, 12), kTol), box(makeBox({-0.03, -0.02, -0.01}, {0.03, 0.02, 0.01}), kTol);
-  const MeshData cyl(makeCylinder(0.02, 0.08, 10), kTol), floor(makePlane(0.3, 0.0, 6), kTol);
-  const MeshData* movers[] = {&sphere, &box, &cyl};
-  const MeshData* fixeds[] = {&floor, &box, &sphere};
+  const RandomShapes shapes;
   std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.1, 2 * M_PI);
   int hits = 0;
   for (int i = 0; i < 600; ++i) {
-    const MeshData& m = *movers[i % 3];
-    const MeshData& f = *fixeds[(i / 3) % 3];
+    const MeshData& m = shapes.mover(i);
+    const MeshData& f = shapes.fixed(i);
     const Pose pose = randomPose(rng, 0.08);
     const Vec3 point = 0.08 * Vec3(u(rng), u(rng), u(rng));
     const Vec3 axis(u(rng), u(rng), u(rng));
@@ -117,10 +123,7 @@ TEST(RotateClusters, MatchesBruteForceOnRandomRotations) {
 // there is none.
 TEST(RotateClusters, AStartWithoutContactBeforeItGivesTheSameAnswer) {
   std::mt19937_64 rng(23);
-  const MeshData sphere(makeSphere(0.05, 8, 12), kTol), box(makeBox({-0.03, -0.02, -0.01}, {0.03, 0.02, 0.01}), kTol);
-  const MeshData cyl(makeCylinder(0.02, 0.08, 10), kTol), floor(makePlane(0.3, 0.0, 6), kTol);
-  const MeshData* movers[] = {&sphere, &box, &cyl};
-  const MeshData* fixeds[] = {&floor, &box, &sphere};
+  const RandomShapes shapes;
   std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.1, 2 * M_PI), share(0.0, 1.0);
   int late = 0;
   for (int i = 0; i < 600; ++i) {
@@ -128,8 +131,8 @@ TEST(RotateClusters, AStartWithoutContactBeforeItGivesTheSameAnswer) {
     const Vec3 point = 0.08 * Vec3(u(rng), u(rng), u(rng));
     const Vec3 axis(u(rng), u(rng), u(rng));
     const double limit = lim(rng);
-    const MeshData& m = *movers[i % 3];
-    const MeshData& f = *fixeds[(i / 3) % 3];
+    const MeshData& m = shapes.mover(i);
+    const MeshData& f = shapes.fixed(i);
     const Both whole = rotateBoth(m, f, pose, point, axis, limit);
     if (whole.brute.hit && whole.brute.amount < 1e-9) continue;  // no start comes before a contact at 0
     const double from = share(rng) * (whole.brute.hit ? whole.brute.amount : limit);
