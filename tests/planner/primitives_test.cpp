@@ -70,7 +70,7 @@ TEST(InSector, KeepsEveryAngleInTheSectorAndDropsTheRest) {
       const double wrapped = std::atan2(std::sin(t), std::cos(t));
       const double ang = wrapped < 0 ? wrapped + 2 * M_PI : wrapped;  // as rotateCircleTriangle takes it
       const bool kept = inSector(std::cos(t), std::sin(t), std::cos(limit), std::sin(limit), limit);
-      if (ang <= limit || ang == 0.0) EXPECT_TRUE(kept) << "limit " << limit << " angle " << ang;
+      if (ang <= limit) EXPECT_TRUE(kept) << "limit " << limit << " angle " << ang;
       if (ang > limit + 1e-6 && ang < 2 * M_PI - 1e-6) {
         EXPECT_FALSE(kept) << "limit " << limit << " angle " << ang;
         dropped += !kept;

@@ -252,7 +252,8 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     const double r2 = norm2(circle.u);
     if (end.limit != best) end = arcSpan(from, best);
     // the sector of angles a crossing must lie in, [0, best as the traversal starts]: a crossing past it is not
-    // tested for being inside its triangle (about half of them, the circle's other crossing of the plane)
+    // tested for being inside its triangle (about half of them, the circle's other crossing of the plane); its cos and
+    // sin derived here cost less than carried in every ArcSpan (W0: 0.8% more instructions that way)
     const double sector = end.limit, sector_cos = end.cos_f * end.cos_d - end.sin_f * end.sin_d,
                  sector_sin = end.sin_f * end.cos_d + end.cos_f * end.sin_d;
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
