@@ -48,21 +48,44 @@ struct Timing {
   int runs = 0;
 };
 
+Timing medianOf(std::vector<double> times) {
+  std::sort(times.begin(), times.end());
+  const size_t n = times.size();
+  return {n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]), static_cast<int>(n)};
+}
+
+template <class F>
+double secondsOf(F&& fn) {
+  const Clock::time_point t0 = Clock::now();
+  fn();
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
 /// The median time of fn over up to `repeats` runs, fewer once the budget is spent.
 template <class F>
 Timing timeMedian(int repeats, F&& fn) {
   std::vector<double> times;
   const Clock::time_point start = Clock::now();
   for (int r = 0; r < std::max(1, repeats); ++r) {
-    const Clock::time_point t0 = Clock::now();
-    fn();
-    times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    times.push_back(secondsOf(fn));
     if (std::chrono::duration<double>(Clock::now() - start).count() > kBudgetSeconds) break;
   }
-  std::sort(times.begin(), times.end());
-  const size_t n = times.size();
-  const double median = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
-  return {median, static_cast<int>(n)};
+  return medianOf(std::move(times));
+}
+
+/// The median times of a and b over up to `repeats` runs each, a and b taking turns: on a shared machine a slow spell
+/// then falls on both, and their ratio (the figure the issue asks for) holds steadier than when a runs all its
+/// repeats before b starts (kd-tree and FCL stepping on W0: 14.8x one run, its two-thread rate 2.4x its one-thread).
+template <class A, class B>
+std::pair<Timing, Timing> timeAlternating(int repeats, A&& a, B&& b) {
+  std::vector<double> ta, tb;
+  const Clock::time_point start = Clock::now();
+  for (int r = 0; r < std::max(1, repeats); ++r) {
+    ta.push_back(secondsOf(a));
+    tb.push_back(secondsOf(b));
+    if (std::chrono::duration<double>(Clock::now() - start).count() > 2 * kBudgetSeconds) break;
+  }
+  return {medianOf(std::move(ta)), medianOf(std::move(tb))};
 }
 
 void solve(QueryBackend& b, const std::vector<TranslationQuery>& q, std::vector<Motion>& out) { b.translate(q, out); }
@@ -131,7 +154,6 @@ template <class Q>
 json benchKind(Scene& s, const std::vector<Q>& queries, size_t brute_n, int repeats) {
   const size_t n = queries.size();
   std::vector<Motion> kd(n), kd_all(n), fcl(n);
-  const Timing t1 = timeMedian(repeats, [&] { solve(*s.kd1, queries, kd); });
   const Timing tn = timeMedian(repeats, [&] { solve(*s.kd_all, queries, kd_all); });
 
   const std::vector<Q> sub = head(queries, brute_n);
@@ -141,9 +163,11 @@ json benchKind(Scene& s, const std::vector<Q>& queries, size_t brute_n, int repe
 
   std::vector<Stepping> steps;
   for (const Q& q : queries) steps.push_back(stepping(q, s.moving, s.tol));
-  const Timing tf = timeMedian(repeats, [&] {
-    for (size_t i = 0; i < n; ++i) fcl[i] = fclSolve(*s.fcl_moving, *s.fcl_fixed, queries[i], steps[i]);
-  });
+  const auto [t1, tf] = timeAlternating(
+      repeats, [&] { solve(*s.kd1, queries, kd); },
+      [&] {
+        for (size_t i = 0; i < n; ++i) fcl[i] = fclSolve(*s.fcl_moving, *s.fcl_fixed, queries[i], steps[i]);
+      });
   double precision_lo = 1e300, precision_hi = 0;
   for (const Stepping& st : steps) {
     precision_lo = std::min(precision_lo, st.precision);
