@@ -36,6 +36,7 @@ struct DeviceMesh {
   DeviceBuffer<geo::V3<double>> vertices;
   DeviceBuffer<geo::VertexCone> vertex_cones;
   DeviceBuffer<geo::Tri<double>> tris;
+  DeviceBuffer<geo::Box3<double>> tri_boxes;
   DeviceBuffer<geo::EdgeSeg<double>> edges;
   DeviceBuffer<geo::KdNode> nodes[3];
   DeviceBuffer<uint32_t> prims[3];
@@ -106,6 +107,7 @@ class CudaBackend final : public QueryBackend {
     d.view = data.view();
     d.vertices = uploaded(data.vertices().data(), data.vertices().size());
     d.tris = uploaded(data.tris().data(), data.tris().size());
+    d.tri_boxes = uploaded(data.triBoxes().data(), data.triBoxes().size());
     d.edges = uploaded(data.edges().data(), data.edges().size());
     d.view.vertices = d.vertices.data();
     if (!data.vertexCones().empty()) {
@@ -113,6 +115,7 @@ class CudaBackend final : public QueryBackend {
       d.view.vertex_cones = d.vertex_cones.data();
     }
     d.view.tris = d.tris.data();
+    d.view.tri_boxes = d.tri_boxes.data();
     d.view.edges = d.edges.data();
     d.view.tri_tree = uploadTree(data.triTree(), d.nodes[0], d.prims[0]);
     d.view.edge_tree = uploadTree(data.edgeTree(), d.nodes[1], d.prims[1]);

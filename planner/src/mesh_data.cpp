@@ -56,11 +56,10 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
     edges_.push_back({vertices_[edge.v[0]], vertices_[edge.v[1]], toV3(n), toV3(n1), toV3(n2)});
     feature_edges_.push_back(static_cast<uint32_t>(e));
   }
+  tri_boxes_.reserve(tris_.size());
+  for (const auto& t : tris_) tri_boxes_.push_back(boxOf({t.a, t.b, t.c}));
+  tri_tree_ = KdTree::build(tri_boxes_, tolerance);
   std::vector<geo::Box3<double>> boxes;
-  boxes.reserve(tris_.size());
-  for (const auto& t : tris_) boxes.push_back(boxOf({t.a, t.b, t.c}));
-  tri_tree_ = KdTree::build(boxes, tolerance);
-  boxes.clear();
   for (const auto& e : edges_) boxes.push_back(boxOf({e.p, e.q}));
   edge_tree_ = KdTree::build(boxes, tolerance);
   edge_bvh_ = Bvh::build(boxes, tolerance);
@@ -72,6 +71,7 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
   view_.vertices = vertices_.data();
   view_.vertex_cones = vertex_cones_.empty() ? nullptr : vertex_cones_.data();
   view_.tris = tris_.data();
+  view_.tri_boxes = tri_boxes_.data();
   view_.edges = edges_.data();
   view_.vertex_count = static_cast<uint32_t>(vertices_.size());
   view_.tri_count = static_cast<uint32_t>(tris_.size());

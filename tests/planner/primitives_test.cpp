@@ -1,5 +1,6 @@
 // Feature-pair primitives on cases with known answers.
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -78,6 +79,51 @@ TEST(InSector, KeepsEveryAngleInTheSectorAndDropsTheRest) {
     }
   }
   EXPECT_GT(dropped, 50000);
+}
+
+// The box pass before a vertex's test against a triangle keeps every triangle the vertex could be found touching: a
+// point within tol of the box that insideTriangle accepts (within tol of the plane, and up to tol outside the edges,
+// where slivers and tilted triangles reach furthest past their own boxes), and it drops boxes clearly away.
+TEST(TriangleNearBox, KeepsEveryTriangleAPointOfTheBoxCanTouch) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto unit = [&] {
+    for (;;) {
+      const V v{u(rng), u(rng), u(rng)};
+      if (norm(v) > 0.1 && norm(v) < 1) return (1 / norm(v)) * v;
+    }
+  };
+  const double tol = 1e-3;
+  int kept = 0, dropped = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const V a{u(rng), u(rng), u(rng)};
+    const V b = a + 0.1 * unit(), c = (i % 4 == 0 ? b + 1e-3 * unit() : a + 0.1 * unit());  // a quarter slivers
+    const V n = cross(b - a, c - a);
+    if (!(norm(n) > 1e-12)) continue;
+    const Tri<double> t{a, b, c, (1 / norm(n)) * n};
+    Box3<double> tb{a, a};
+    growBox(tb, b);
+    growBox(tb, c);
+    // a point near a corner or an edge, pushed out in the plane and off it by up to about the tolerance
+    std::uniform_real_distribution<double> w(0, 1);
+    double wa = w(rng), wb = w(rng) * (1 - wa);
+    const V on = a + wb * (b - a) + (1 - wa - wb) * (c - a);
+    const V q = on + 1.5 * tol * w(rng) * unit();
+    if (!insideTriangle(t, q, tol)) continue;
+    const V x = q + 0.999 * tol * unit();
+    const Box3<double> box = i % 2 ? Box3<double>{x, x} : inflated(Box3<double>{x, x}, 0.01 * w(rng));
+    EXPECT_TRUE(triangleNearBox(tb, box, tol)) << "triangle " << i;
+    ++kept;
+    // the same box moved away from the triangle's box by 3 tolerances along an axis
+    const int k = i % 3;
+    Box3<double> away = box;
+    const double shift = tb.hi[k] - box.lo[k] + 3 * tol;
+    away.lo = away.lo + shift * V{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+    away.hi = away.hi + shift * V{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+    dropped += !triangleNearBox(tb, away, tol);
+  }
+  EXPECT_GT(kept, 5000);
+  EXPECT_EQ(dropped, kept);
 }
 
 TEST(RotateEdgeEdge, SweptRidgeMeetsFixedRidgeAtTheAnalyticAngle) {

@@ -375,8 +375,8 @@ struct DroppingSearch {
   }
   template <class V>
   static bool arc(const geo::KdTreeView& t, uint32_t n, const geo::Circle<double>& circle, const geo::ArcSpan& end,
-                  V&& visit) {
-    return geo::KdSearch::arc(t, n, circle, end, [&](const uint32_t* p, uint32_t c, double lo, double hi) {
+                  const geo::Box3<double>& box, V&& visit) {
+    return geo::KdSearch::arc(t, n, circle, end, box, [&](const uint32_t* p, uint32_t c, double lo, double hi) {
       const auto k = kept(p, c);
       return visit(k.data(), static_cast<uint32_t>(k.size()), lo, hi);
     });

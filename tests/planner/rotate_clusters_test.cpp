@@ -143,6 +143,44 @@ TEST(RotateClusters, AStartWithoutContactBeforeItGivesTheSameAnswer) {
   EXPECT_GT(late, 50);  // starts past the first window arise
 }
 
+// A mesh's triangle boxes (MeshView::tri_boxes) are those of its corners, and a view without them (triangleBox then
+// computes each) answers every rotation the same.
+TEST(RotateClusters, TriangleBoxesAreTheCornersBoxes) {
+  std::mt19937_64 rng(31);
+  const RandomShapes shapes;
+  for (const MeshData* m : {&shapes.sphere, &shapes.box, &shapes.cyl, &shapes.floor}) {
+    ASSERT_NE(m->view().tri_boxes, nullptr);
+    for (size_t j = 0; j < m->tris().size(); ++j) {
+      const geo::Tri<double>& t = m->tris()[j];
+      const geo::Box3<double>& b = m->view().tri_boxes[j];
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(b.lo[k], std::min({t.a[k], t.b[k], t.c[k]}));
+        EXPECT_EQ(b.hi[k], std::max({t.a[k], t.b[k], t.c[k]}));
+      }
+    }
+  }
+  std::uniform_real_distribution<double> u(-1.0, 1.0), lim(0.1, 2 * M_PI);
+  int hits = 0;
+  for (int i = 0; i < 300; ++i) {
+    const MeshData& m = shapes.mover(i);
+    const MeshData& f = shapes.fixed(i);
+    const Pose m2f = randomPose(rng, 0.08), f2m = m2f.inverse();
+    const Vec3 point = 0.08 * Vec3(u(rng), u(rng), u(rng)), a = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const double limit = lim(rng);
+    auto rotate = [&](const geo::MeshView& mv, const geo::MeshView& fv) {
+      return geo::rotateFirstContact<geo::KdSearch>(mv, fv, rigid(m2f), rigid(f2m), v3(point), v3(a), v3(f2m * point),
+                                                    v3(f2m.linear() * a), limit, kTol);
+    };
+    geo::MeshView m_bare = m.view(), f_bare = f.view();
+    m_bare.tri_boxes = f_bare.tri_boxes = nullptr;
+    const geo::FirstContact with = rotate(m.view(), f.view()), without = rotate(m_bare, f_bare);
+    hits += with.hit;
+    EXPECT_EQ(with.hit, without.hit) << "case " << i;
+    EXPECT_EQ(with.amount, without.amount) << "case " << i;
+  }
+  EXPECT_GT(hits, 50);
+}
+
 // A finely meshed ball swinging down onto the highest corner of a small tilted box: a fixed vertex against a moving
 // face stops it, the pair kind the fixed vertex clusters find, small enough for the clusters' culls to matter.
 TEST(RotateClusters, FixedCornerStopsASwingingBall) {

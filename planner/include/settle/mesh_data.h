@@ -21,6 +21,7 @@ class MeshData {
   const std::vector<uint32_t>& featureEdges() const { return feature_edges_; }
   const std::vector<geo::V3<double>>& vertices() const { return vertices_; }
   const std::vector<geo::Tri<double>>& tris() const { return tris_; }
+  const std::vector<geo::Box3<double>>& triBoxes() const { return tri_boxes_; }
   /// Empty unless the mesh is watertight (geo::VertexCone says why).
   const std::vector<geo::VertexCone>& vertexCones() const { return vertex_cones_; }
   const std::vector<geo::EdgeSeg<double>>& edges() const { return edges_; }
@@ -33,6 +34,7 @@ class MeshData {
  private:
   std::vector<geo::V3<double>> vertices_;
   std::vector<geo::Tri<double>> tris_;
+  std::vector<geo::Box3<double>> tri_boxes_;
   std::vector<geo::VertexCone> vertex_cones_;
   std::vector<geo::EdgeSeg<double>> edges_;
   std::vector<uint32_t> feature_edges_;

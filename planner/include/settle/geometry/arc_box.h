@@ -17,6 +17,22 @@ SETTLE_HD ArcSpan arcSpan(double from, double limit) {
 }
 SETTLE_HD ArcSpan arcSpan(double limit) { return arcSpan(0.0, limit); }
 
+/// Widens [lo, hi] to the extremes of one coordinate, centre + x cos s + y sin s, that lie in the sector s in
+/// [0, span] (given its cos and sin): largest where (cos s, sin s) points along (x, y), least where it points against
+/// it. That direction is past the start when y >= 0 and before the end when x sin(span) - y cos(span) >= 0 (within a
+/// slack, which only grows the box).
+SETTLE_HD void arcExtreme(double x, double y, double centre, const ArcSpan& end, bool whole, bool wide, double& lo,
+                          double& hi) {
+  const double slack = 1e-9 * (absT(x) + absT(y));
+  const double e = x * end.sin_d - y * end.cos_d;
+  const bool top = whole || (wide ? (y >= -slack || e >= -slack) : (y >= -slack && e >= -slack));
+  const bool bottom = whole || (wide ? (y <= slack || e <= slack) : (y <= slack && e <= slack));
+  if (!top && !bottom) return;
+  const double amp = std::sqrt(x * x + y * y);
+  if (top) hi = maxT(hi, centre + amp);
+  if (bottom) lo = minT(lo, centre - amp);
+}
+
 /// A box holding the points c.at(t), t in [end.from, end.limit]: the ends, and each coordinate's extreme (centre +-
 /// its amplitude) where the direction of that extreme lies in the arc's sector. The circle is first turned to start at
 /// end.from, so that the sector starts at 0; the sector tests are the signs of two cross products, no trigonometry,
@@ -24,25 +40,14 @@ SETTLE_HD ArcSpan arcSpan(double limit) { return arcSpan(0.0, limit); }
 SETTLE_HD Box3<double> arcBox(const Circle<double>& c, const ArcSpan& end) {
   const V3<double> u = end.cos_f * c.u + end.sin_f * c.w, w = end.cos_f * c.w - end.sin_f * c.u;
   const V3<double> p0 = c.center + u, p1 = c.center + end.cos_d * u + end.sin_d * w;
-  double lo[3] = {minT(p0.x, p1.x), minT(p0.y, p1.y), minT(p0.z, p1.z)};
-  double hi[3] = {maxT(p0.x, p1.x), maxT(p0.y, p1.y), maxT(p0.z, p1.z)};
+  Box3<double> b{{minT(p0.x, p1.x), minT(p0.y, p1.y), minT(p0.z, p1.z)},
+                 {maxT(p0.x, p1.x), maxT(p0.y, p1.y), maxT(p0.z, p1.z)}};
   const double span = end.limit - end.from;
   const bool whole = span >= 2.0 * kPi<double>(), wide = span > kPi<double>();
-  for (int k = 0; k < 3; ++k) {
-    // coordinate k is centre + u_k cos s + w_k sin s: largest where (cos s, sin s) points along (u_k, w_k), least
-    // where it points against it. That direction is past the start when w_k >= 0 and before the end when
-    // u_k sin(span) - w_k cos(span) >= 0 (within a slack, which only grows the box).
-    const double x = u[k], y = w[k];
-    const double slack = 1e-9 * (absT(x) + absT(y));
-    const double e = x * end.sin_d - y * end.cos_d;
-    const bool top = whole || (wide ? (y >= -slack || e >= -slack) : (y >= -slack && e >= -slack));
-    const bool bottom = whole || (wide ? (y <= slack || e <= slack) : (y <= slack && e <= slack));
-    if (!top && !bottom) continue;
-    const double amp = std::sqrt(x * x + y * y);
-    if (top) hi[k] = maxT(hi[k], c.center[k] + amp);
-    if (bottom) lo[k] = minT(lo[k], c.center[k] - amp);
-  }
-  return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
+  arcExtreme(u.x, w.x, c.center.x, end, whole, wide, b.lo.x, b.hi.x);
+  arcExtreme(u.y, w.y, c.center.y, end, whole, wide, b.lo.y, b.hi.y);
+  arcExtreme(u.z, w.z, c.center.z, end, whole, wide, b.lo.z, b.hi.z);
+  return b;
 }
 
 SETTLE_HD Box3<double> arcBox(const Circle<double>& c, double limit) { return arcBox(c, arcSpan(limit)); }

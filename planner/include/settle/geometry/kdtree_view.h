@@ -126,14 +126,15 @@ SETTLE_HD T nextPlaneCrossing(const Circle<T>& c, const CirclePhases<T>& ph, int
 }
 
 /// Visits the leaves a circular arc c.at(t), t in [end.from, end.limit], passes, in order; visit as for traverseRay.
-/// Split planes that the arc's box lies on one side of are passed without trigonometry: on W0 of `settle bench base`
-/// most are, and the search took 1.37x less time for it.
+/// box is the arc's box (arcBox(c, end)), which the caller computes once and may test primitives against too. Split
+/// planes that it lies on one side of are passed without trigonometry: on W0 of `settle bench base` most are, and the
+/// search took 1.37x less time for it.
 template <class Visit>
-SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<double>& c, const ArcSpan& end, Visit&& visit) {
+SETTLE_HD bool traverseArc(const KdTreeView& tree, const Circle<double>& c, const ArcSpan& end, const Box3<double>& box,
+                           Visit&& visit) {
   using T = double;
   if (tree.node_count == 0) return true;
   const T limit = end.limit;
-  const Box3<double> box = arcBox(c, end);
   if (!boxesOverlap(box, tree.bounds)) return true;
   const CirclePhases<T> phases(c);
   T t_min = end.from;

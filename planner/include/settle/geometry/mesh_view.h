@@ -22,6 +22,7 @@ struct MeshView {
   const V3<double>* vertices = nullptr;
   const VertexCone* vertex_cones = nullptr;  // per vertex, or nullptr: no vertex is dropped
   const Tri<double>* tris = nullptr;       // corners and outward normal, per triangle
+  const Box3<double>* tri_boxes = nullptr;  // per triangle, or nullptr: computed from its corners (triangleBox)
   const EdgeSeg<double>* edges = nullptr;  // feature edges only (see MeshEdge::feature)
   uint32_t vertex_count = 0, tri_count = 0, edge_count = 0;
   KdTreeView tri_tree, edge_tree, vertex_tree;
@@ -31,6 +32,16 @@ struct MeshView {
   BvhView vertex_bvh, edge_bvh;
   Box3<double> bounds;  // of the vertices
 };
+
+/// The box of triangle j's corners.
+SETTLE_HD Box3<double> triangleBox(const MeshView& m, uint32_t j) {
+  if (m.tri_boxes) return m.tri_boxes[j];
+  const Tri<double>& t = m.tris[j];
+  Box3<double> b{t.a, t.a};
+  growBox(b, t.b);
+  growBox(b, t.c);
+  return b;
+}
 
 /// Whether vertex i, moving with velocity v (in the mesh's frame), can lead into a contact (VertexCone).
 SETTLE_HD bool vertexCanLead(const MeshView& m, uint32_t i, V3<double> v) {

@@ -49,6 +49,18 @@ SETTLE_HD bool insideTriangle(const Tri<T>& t, V3<T> q, T tol) {
   return d0 >= -tol * norm(e0) && d1 >= -tol * norm(e1) && d2 >= -tol * norm(e2);
 }
 
+/// Whether a triangle whose box is tb can hold a point that insideTriangle(t, q, tol) accepts, for q within tol of a
+/// point of box b: tb grown by the same slack, and by tol more, meets b. A cheap pass before a vertex's test against t.
+template <class T>
+SETTLE_HD bool triangleNearBox(const Box3<T>& tb, const Box3<T>& b, T tol) {
+  for (int k = 0; k < 3; ++k) {
+    const T lo = tb.lo[k], hi = tb.hi[k];
+    const T slack = T(2) * tol + T(1e-9) * (maxT(absT(b.lo[k]), absT(b.hi[k])) + tol + (hi - lo));
+    if (b.hi[k] < lo - slack || b.lo[k] > hi + slack) return false;
+  }
+  return true;
+}
+
 // ---- translation -----------------------------------------------------------------------------------------------
 
 /// Vertex p moving along unit d against triangle t: the distance s in [0, limit] at which it meets the triangle.

@@ -18,8 +18,9 @@ struct KdSearch {
     return traverseRay(t, o, d, limit, visit);
   }
   template <class V>
-  SETTLE_HD static bool arc(const KdTreeView& t, uint32_t, const Circle<double>& c, const ArcSpan& end, V&& visit) {
-    return traverseArc(t, c, end, visit);
+  SETTLE_HD static bool arc(const KdTreeView& t, uint32_t, const Circle<double>& c, const ArcSpan& end,
+                            const Box3<double>& box, V&& visit) {
+    return traverseArc(t, c, end, box, visit);
   }
   template <class V>
   SETTLE_HD static void box(const KdTreeView& t, uint32_t, const Box3<double>& b, V&& visit) {
@@ -43,7 +44,8 @@ struct BruteSearch {
     return true;
   }
   template <class V>
-  SETTLE_HD static bool arc(const KdTreeView&, uint32_t n, const Circle<double>&, const ArcSpan& end, V&& visit) {
+  SETTLE_HD static bool arc(const KdTreeView&, uint32_t n, const Circle<double>&, const ArcSpan& end,
+                            const Box3<double>&, V&& visit) {
     for (uint32_t i = 0; i < n; ++i) visit(&i, 1u, 0.0, end.limit);
     return true;
   }
@@ -80,19 +82,30 @@ struct WithinHint {
 };
 
 /// Whether any of a tree's count primitives meets(j) `region`: the hint's first, then a box query that stops at the
-/// first one (and keeps it in the hint).
+/// first one (and keeps it in the hint). Where the search policy walks hierarchies and bvh (over the same primitives)
+/// has nodes, the query walks it instead of the kd-tree: its boxes hug their primitives, where the kd-tree's cells
+/// reach past them, so a region that holds none is told sooner (W0 of `settle bench base`, the feature edges: 1.1%
+/// fewer instructions in all; a hierarchy over the triangles as well saved 0.15% more, and was not kept).
 template <class Search, class Meets>
-SETTLE_HD bool anyWithin(const KdTreeView& tree, uint32_t count, const Box3<double>& region, WithinHint* hint,
-                         Meets&& meets) {
+SETTLE_HD bool anyWithin(const KdTreeView& tree, const BvhView& bvh, uint32_t count, const Box3<double>& region,
+                         WithinHint* hint, Meets&& meets) {
   if (hint && hint->prim < count && meets(hint->prim)) return true;
   bool any = false;
-  Search::box(tree, count, region, [&](const uint32_t* prims, uint32_t n) {
+  auto leaf = [&](const uint32_t* prims, uint32_t n) {
     for (uint32_t j = 0; j < n && !any; ++j) {
       any = meets(prims[j]);
       if (any && hint) hint->prim = prims[j];
     }
     return any;  // one is enough
-  });
+  };
+  if constexpr (UsesHierarchies<Search>::value) {
+    if (bvh.node_count > 0) {
+      walkClusters(
+          bvh, [&] { return !any; }, [&](const BvhNode& n) { return boxesOverlap(n.box, region); }, leaf);
+      return any;
+    }
+  }
+  Search::box(tree, count, region, leaf);
   return any;
 }
 
@@ -100,7 +113,7 @@ SETTLE_HD bool anyWithin(const KdTreeView& tree, uint32_t count, const Box3<doub
 /// placement's object mostly moves far from every rim of its area).
 template <class Search>
 SETTLE_HD bool fixedEdgesWithin(const MeshView& fixed, const Box3<double>& region, WithinHint* hint = nullptr) {
-  return anyWithin<Search>(fixed.edge_tree, fixed.edge_count, region, hint, [&](uint32_t j) {
+  return anyWithin<Search>(fixed.edge_tree, fixed.edge_bvh, fixed.edge_count, region, hint, [&](uint32_t j) {
     const EdgeSeg<double>& f = fixed.edges[j];
     return segmentBoxOverlaps(f.p, f.q, region);
   });
@@ -125,13 +138,8 @@ SETTLE_HD void eachFeature(const BvhView& bvh, uint32_t count, Go&& go, Walk&& w
 /// Whether any triangle of `m` has its box within `region`.
 template <class Search>
 SETTLE_HD bool trianglesWithin(const MeshView& m, const Box3<double>& region, WithinHint* hint = nullptr) {
-  return anyWithin<Search>(m.tri_tree, m.tri_count, region, hint, [&](uint32_t j) {
-    const Tri<double>& t = m.tris[j];
-    Box3<double> b{t.a, t.a};
-    growBox(b, t.b);
-    growBox(b, t.c);
-    return boxesOverlap(b, region);
-  });
+  return anyWithin<Search>(m.tri_tree, BvhView{}, m.tri_count, region, hint,
+                           [&](uint32_t j) { return boxesOverlap(triangleBox(m, j), region); });
 }
 
 /// Translate the moving mesh along d (unit, world) until first contact; d_f and d_m are d in the fixed and moving
@@ -256,16 +264,20 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     // sin derived here cost less than carried in every ArcSpan (W0: 0.8% more instructions that way)
     const double sector = end.limit, sector_cos = end.cos_f * end.cos_d - end.sin_f * end.sin_d,
                  sector_sin = end.sin_f * end.cos_d + end.cos_f * end.sin_d;
+    const Box3<double> arc_box = arcBox(circle, end);
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
       for (uint32_t j = 0; j < count; ++j) {
-        const double ang = rotateCircleTriangle(circle, r2, p, other.tris[prims[j]], tol, best, sector_cos,
-                                                sector_sin, sector);
+        // a kd leaf's triangles reach past its cell: on W0 73% of those the arcs visit lie off the arc's box
+        if constexpr (UsesHierarchies<Search>::value)
+          if (!triangleNearBox(triangleBox(other, prims[j]), arc_box, tol)) continue;
+        const double ang =
+            rotateCircleTriangle(circle, r2, p, other.tris[prims[j]], tol, best, sector_cos, sector_sin, sector);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
       return hit ? best : -1.0;
     };
-    if (!Search::arc(other.tri_tree, other.tri_count, circle, end, visit))
-      BruteSearch::arc(other.tri_tree, other.tri_count, circle, end, visit);
+    if (!Search::arc(other.tri_tree, other.tri_count, circle, end, arc_box, visit))
+      BruteSearch::arc(other.tri_tree, other.tri_count, circle, end, arc_box, visit);
   };
   auto turnVertex = [&](uint32_t i) {
     if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) return;  // it turns into its own solid
