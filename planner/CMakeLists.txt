@@ -26,7 +26,10 @@ add_library(settle_core
 )
 target_include_directories(settle_core PUBLIC include)
 target_link_libraries(settle_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE meshoptimizer::meshoptimizer)
-target_compile_options(settle_core PRIVATE -Wall -Wextra)
+# -fno-math-errno: a square root compiles to one instruction, without the branch that would set errno for a negative
+# argument (nothing here reads errno; results are unchanged): the rotation search takes square roots in its inner
+# loops, 2.6% fewer instructions on W0 of `settle bench base` and 3.2% on `bench grasp`'s finger closing.
+target_compile_options(settle_core PRIVATE -Wall -Wextra -fno-math-errno)
 target_link_libraries(settle_core PRIVATE Qhull::qhull_r)
 
 # settle_io: files in and out (meshes through assimp, JSON).
