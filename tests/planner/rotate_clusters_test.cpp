@@ -319,7 +319,10 @@ TEST(RotateClusters, ArcBoxHoldsTheArc) {
     const geo::Circle<double> c = geo::circleOf(v3(p), v3(centre), v3(axis));
     const double limit = i % 7 == 0 ? 0.0 : lim(rng);
     const double from = i % 2 == 0 ? 0.0 : limit * 0.5 * (u(rng) + 1.0);
-    const geo::Box3<double> b = geo::arcBox(c, geo::arcSpan(from, limit));
+    // half the spans made to end at limit from another end, as a search's span follows its best angle
+    geo::ArcSpan span = geo::arcSpan(from, i % 4 < 2 ? limit : from + (lim(rng) + 0.1));
+    geo::followLimit(span, limit);
+    const geo::Box3<double> b = geo::arcBox(c, span);
     geo::Box3<double> seen{c.at(from), c.at(from)};
     for (int s = 0; s <= 2000; ++s) {
       const V3<double> p = c.at(from + (limit - from) * s / 2000.0);

@@ -16,6 +16,13 @@ SETTLE_HD ArcSpan arcSpan(double from, double limit) {
   return {from, limit, std::cos(from), std::sin(from), std::cos(limit - from), std::sin(limit - from)};
 }
 SETTLE_HD ArcSpan arcSpan(double limit) { return arcSpan(0.0, limit); }
+/// s made to end at limit (the best angle so far, which falls as a search goes): its start's cos and sin are kept.
+SETTLE_HD void followLimit(ArcSpan& s, double limit) {
+  if (s.limit == limit) return;
+  s.limit = limit;
+  s.cos_d = std::cos(limit - s.from);
+  s.sin_d = std::sin(limit - s.from);
+}
 
 /// Widens [lo, hi] to the extremes of one coordinate, centre + x cos s + y sin s, that lie in the sector s in
 /// [0, span] (given its cos and sin): largest where (cos s, sin s) points along (x, y), least where it points against

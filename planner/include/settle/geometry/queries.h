@@ -247,7 +247,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   double region_for = -1.0;  // the best angle region_now was computed for: the passes ask again while it holds
   auto sweptRegion = [&] {
     if (region_for == best) return region_now;
-    if (end.limit != best) end = arcSpan(from, best);
+    followLimit(end, best);
     Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
     for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
     region_for = best;
@@ -258,7 +258,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   auto turnPoint = [&](V3<double> p, V3<double> c, V3<double> a, const MeshView& other) {
     const Circle<double> circle = circleOf(p, c, a);
     const double r2 = norm2(circle.u);
-    if (end.limit != best) end = arcSpan(from, best);
+    followLimit(end, best);
     // the sector of angles a crossing must lie in, [0, best as the traversal starts]: a crossing past it is not
     // tested for being inside its triangle (about half of them, the circle's other crossing of the plane); its cos and
     // sin derived here cost less than carried in every ArcSpan (W0: 0.8% more instructions that way)
@@ -291,7 +291,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
       moving.vertex_bvh, moving.vertex_count, searching,
       [&](auto&& leaf) {
         turnClusters(
-            moving.vertex_bvh, m2f, c_f, a_f, tol, from, best,
+            moving.vertex_bvh, m2f, c_f, a_f, tol, end, best,
             [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept, &hint_mv); },
             leaf);
       },
@@ -313,7 +313,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
       fixed.vertex_bvh, fixed.vertex_count, searching,
       [&](auto&& leaf) {
         turnClusters(
-            fixed.vertex_bvh, f2m, c_m, back, tol, from, best,
+            fixed.vertex_bvh, f2m, c_m, back, tol, end, best,
             [&](const BvhNode& n, const SweptBall& b) {
               if (!boxesOverlap(n.box, region)) return false;
               const V3<double> d = b.centre - c_m;
@@ -333,7 +333,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     const EdgeSeg<double>& em = moving.edges[i];
     // faces away from the turn (the velocities are the same in either frame, so no transform is needed to tell)
     if (!edgeCanLead(em, cross(a_m, em.p - c_m), cross(a_m, em.q - c_m))) return;
-    if (end.limit != best) end = arcSpan(from, best);
+    followLimit(end, best);
     const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
     const CylinderSpan span = cylinderSpan(e.p, e.q, c_f, a_f);
     Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), end);
@@ -357,7 +357,7 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
         moving.edge_bvh, moving.edge_count, searching,
         [&](auto&& leaf) {
           turnClusters(
-              moving.edge_bvh, m2f, c_f, a_f, tol, from, best,
+              moving.edge_bvh, m2f, c_f, a_f, tol, end, best,
               [&](const BvhNode&, const SweptBall& b) { return fixedEdgesWithin<Search>(fixed, b.swept, &hint_e); },
               leaf);
         },

@@ -49,24 +49,32 @@ SETTLE_HD void clusterBall(const BvhNode& n, const Rigid<double>& m2f, V3<double
 }
 
 /// The clusters of a hierarchy (boxes in the turning frame, carried into the static one by m2f) turning about (c, a)
-/// there, from angle `from` up to the best angle so far: a cluster's box lies within a ball, and the ball's swept box
-/// (the arc box of its centre, grown by its radius and pad) holds every point the cluster passes. Calls leaf(prims,
-/// count) for each leaf whose clusters all pass keep(node, SweptBall); a cluster that fails is dropped with all below
-/// it. best is read again at every node (leaf lowers it).
+/// there, over the angles of end, which is made to follow the best angle so far: a cluster's box lies within a ball,
+/// and the ball's swept box (the arc box of its centre, grown by its radius and pad) holds every point the cluster
+/// passes. Calls leaf(prims, count) for each leaf whose clusters all pass keep(node, SweptBall); a cluster that fails
+/// is dropped with all below it. best is read again at every node (leaf lowers it). end is the caller's, so that the
+/// search's other arcs share its cos and sin (W0: a third of the sincos calls were these).
 template <class Keep, class Leaf>
 SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
-                            double from, const double& best, Keep&& keep, Leaf&& leaf) {
-  ArcSpan end = arcSpan(from, best);
+                            ArcSpan& end, const double& best, Keep&& keep, Leaf&& leaf) {
   walkClusters(
       bvh, [&] { return best > 0.0; },
       [&](const BvhNode& n) {
-        if (end.limit != best) end = arcSpan(from, best);
+        followLimit(end, best);
         V3<double> centre;
         double radius;
         clusterBall(n, m2f, centre, radius);
         return keep(n, SweptBall{inflated(arcBox(circleOf(centre, c, a), end), radius + pad), centre, radius + pad});
       },
       leaf);
+}
+
+/// The same from angle `from` up to best.
+template <class Keep, class Leaf>
+SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
+                            double from, const double& best, Keep&& keep, Leaf&& leaf) {
+  ArcSpan end = arcSpan(from, best);
+  turnClusters(bvh, m2f, c, a, pad, end, best, keep, leaf);
 }
 
 }  // namespace settle::geo
