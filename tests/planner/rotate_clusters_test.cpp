@@ -366,8 +366,9 @@ TEST(RotateClusters, TurnClustersKeepEveryPrimitiveThatEntersTheBox) {
     };
     auto check = [&](const geo::BvhView& bvh, uint32_t count, auto&& points_of) {
       std::vector<char> seen(count, 0);
+      geo::ArcSpan end = geo::arcSpan(from, best);
       geo::turnClusters(
-          bvh, m2f, c, a, 0.0, from, best,
+          bvh, m2f, c, a, 0.0, end, best,
           [&](const geo::BvhNode&, const geo::SweptBall& b) { return geo::boxesOverlap(b.swept, target); },
           [&](const uint32_t* prims, uint32_t n) {
             for (uint32_t k = 0; k < n; ++k) seen[prims[k]] = 1;

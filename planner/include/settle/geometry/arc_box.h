@@ -15,7 +15,6 @@ struct ArcSpan {
 SETTLE_HD ArcSpan arcSpan(double from, double limit) {
   return {from, limit, std::cos(from), std::sin(from), std::cos(limit - from), std::sin(limit - from)};
 }
-SETTLE_HD ArcSpan arcSpan(double limit) { return arcSpan(0.0, limit); }
 /// s made to end at limit (the best angle so far, which falls as a search goes): its start's cos and sin are kept.
 SETTLE_HD void followLimit(ArcSpan& s, double limit) {
   if (s.limit == limit) return;
@@ -56,7 +55,5 @@ SETTLE_HD Box3<double> arcBox(const Circle<double>& c, const ArcSpan& end) {
   arcExtreme(u.z, w.z, c.center.z, end, whole, wide, b.lo.z, b.hi.z);
   return b;
 }
-
-SETTLE_HD Box3<double> arcBox(const Circle<double>& c, double limit) { return arcBox(c, arcSpan(limit)); }
 
 }  // namespace settle::geo

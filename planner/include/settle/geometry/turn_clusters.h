@@ -69,12 +69,4 @@ SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<dou
       leaf);
 }
 
-/// The same from angle `from` up to best.
-template <class Keep, class Leaf>
-SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
-                            double from, const double& best, Keep&& keep, Leaf&& leaf) {
-  ArcSpan end = arcSpan(from, best);
-  turnClusters(bvh, m2f, c, a, pad, end, best, keep, leaf);
-}
-
 }  // namespace settle::geo
