@@ -146,26 +146,13 @@ class CudaBackend final : public QueryBackend {
     for (size_t i = 0; i < queries.size(); ++i) out[i] = {r[i].hit ? r[i].amount : queries[i].max_distance, r[i].hit};
   }
 
-  void rotate(std::span<const RotationQuery> queries, std::span<Motion> out) override {
-    if (out.size() != queries.size()) throw Error("rotate: output size differs from the batch");
-    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
-    std::vector<cuda::DeviceRotation> dq(queries.size());
-    for (size_t i = 0; i < queries.size(); ++i) {
-      const RotationQuery& q = queries[i];
-      const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
-      const Pose fi = q.fixed_pose.inverse(), mi = q.moving_pose.inverse();
-      dq[i] = {q.moving,
-               q.fixed,
-               detail::toRigid(m2f),
-               detail::toRigid(m2f.inverse()),
-               detail::toV3(fi * q.axis_point),
-               detail::toV3(fi.linear() * q.axis),
-               detail::toV3(mi * q.axis_point),
-               detail::toV3(mi.linear() * q.axis),
-               q.max_angle};
-    }
-    const std::vector<geo::FirstContact> r = firstContacts(dq, rotations_, cuda::launchRotate, "rotate");
-    for (size_t i = 0; i < queries.size(); ++i) out[i] = {r[i].hit ? r[i].amount : queries[i].max_angle, r[i].hit};
+  void rotate(std::span<const RotationQuery> queries, std::span<Motion> out) override { rotateBatch(queries, {}, out); }
+
+  // the default rounds of grouped queries ask each round after the first here: its windows start where the last ended
+  void rotateFrom(std::span<const RotationQuery> queries, std::span<const double> searched,
+                  std::span<Motion> out) override {
+    if (searched.size() != queries.size()) throw Error("rotate: searched angles differ in size from the batch");
+    rotateBatch(queries, searched, out);
   }
 
   void contacts(std::span<const ContactQuery> queries, std::span<Contacts> out) override {
@@ -219,6 +206,30 @@ class CudaBackend final : public QueryBackend {
   }
 
  private:
+  // searched: empty, or how far each query is known to have no contact
+  void rotateBatch(std::span<const RotationQuery> queries, std::span<const double> searched, std::span<Motion> out) {
+    if (out.size() != queries.size()) throw Error("rotate: output size differs from the batch");
+    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    std::vector<cuda::DeviceRotation> dq(queries.size());
+    for (size_t i = 0; i < queries.size(); ++i) {
+      const RotationQuery& q = queries[i];
+      const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
+      const Pose fi = q.fixed_pose.inverse(), mi = q.moving_pose.inverse();
+      dq[i] = {q.moving,
+               q.fixed,
+               detail::toRigid(m2f),
+               detail::toRigid(m2f.inverse()),
+               detail::toV3(fi * q.axis_point),
+               detail::toV3(fi.linear() * q.axis),
+               detail::toV3(mi * q.axis_point),
+               detail::toV3(mi.linear() * q.axis),
+               q.max_angle,
+               searched.empty() ? 0.0 : searched[i]};
+    }
+    const std::vector<geo::FirstContact> r = firstContacts(dq, rotations_, cuda::launchRotate, "rotate");
+    for (size_t i = 0; i < queries.size(); ++i) out[i] = {r[i].hit ? r[i].amount : queries[i].max_angle, r[i].hit};
+  }
+
   void select() const { check(cudaSetDevice(cuda_.device), "cudaSetDevice"); }
 
   /// Threads per query for a batch of n: enough to fill the device, up to a warp; or what the options fix.

@@ -72,7 +72,7 @@ struct RotateOp {
   using Query = DeviceRotation;
   __device__ static FirstContact solve(const MeshView& m, const MeshView& f, const Query& q, double limit,
                                        double tol) {
-    return geo::rotateFirstContact<KdSearch>(m, f, q.m2f, q.f2m, q.c_f, q.a_f, q.c_m, q.a_m, limit, tol);
+    return geo::rotateFirstContact<KdSearch>(m, f, q.m2f, q.f2m, q.c_f, q.a_f, q.c_m, q.a_m, limit, tol, q.from);
   }
 };
 

@@ -28,6 +28,7 @@ struct DeviceRotation {
   geo::Rigid<double> m2f, f2m;
   geo::V3<double> c_f, a_f, c_m, a_m;
   double limit;
+  double from;  // no contact before it is known (a grouped round's start): the search starts there
 };
 
 struct DeviceContactQuery {

@@ -43,6 +43,14 @@ class HostBackend final : public QueryBackend {
     forEach(queries.size(), [&](size_t i) { out[i] = answer(queries[i]); });
   }
 
+  void rotateFrom(std::span<const RotationQuery> queries, std::span<const double> searched,
+                  std::span<Motion> out) override {
+    if (out.size() != queries.size() || searched.size() != queries.size())
+      throw Error("rotate: output or searched angles differ in size from the batch");
+    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    forEach(queries.size(), [&](size_t i) { out[i] = answer(queries[i], searched[i]); });
+  }
+
   void contacts(std::span<const ContactQuery> queries, std::span<Contacts> out) override {
     if (out.size() != queries.size()) throw Error("contacts: output size differs from the batch");
     for (const auto& q : queries) detail::checkQuery(q, meshes_.size());

@@ -17,6 +17,7 @@
 #include "settle/backend.h"
 #include "settle/cuda_backend.h"
 #include "settle/error.h"
+#include "settle/grouped_queries.h"
 #include "settle/io/mesh_io.h"
 #include "settle/simplify.h"
 
@@ -244,6 +245,29 @@ TEST(CudaBackend, MatchesCpuOnRealMeshes) {
       gpu->rotate(c.rotations, gr);
       compareMotions(where + " translate", c.translations, ct, gt, t_bad);
       compareMotions(where + " rotate", c.rotations, cr, gr, r_bad);
+      // started half way to the CPU's first contact (or limit), as a later round of grouped queries starts
+      std::vector<double> searched(cr.size());
+      for (size_t i = 0; i < cr.size(); ++i) searched[i] = 0.5 * cr[i].amount;
+      std::vector<Motion> gf(cr.size());
+      gpu->rotateFrom(c.rotations, searched, gf);
+      compareMotions(where + " rotate from half way", c.rotations, cr, gf, r_bad);
+      // in groups of three (as the links one joint turns), through the default rounds: each group's least share of
+      // its queries' limits is the least of the CPU's answers alone
+      const size_t groups = (cr.size() + 2) / 3;
+      std::vector<size_t> group(cr.size());
+      for (size_t i = 0; i < cr.size(); ++i) group[i] = i / 3;
+      std::vector<Motion> gg(cr.size());
+      rotateTogether(*gpu, c.rotations, group, groups, gg);
+      std::vector<double> least_cpu(groups, 2.0), least_gpu(groups, 2.0);
+      for (size_t i = 0; i < cr.size(); ++i) {
+        const double limit = c.rotations[i].max_angle;
+        if (cr[i].hit) least_cpu[group[i]] = std::min(least_cpu[group[i]], cr[i].amount / limit);
+        if (gg[i].hit) least_gpu[group[i]] = std::min(least_gpu[group[i]], gg[i].amount / limit);
+      }
+      for (size_t g = 0; g < groups; ++g)
+        if (!sameAmount(least_cpu[g], least_gpu[g]))
+          r_bad.add(where + " grouped rotations, group " + std::to_string(g) + ": cpu " +
+                    std::to_string(least_cpu[g]) + ", cuda " + std::to_string(least_gpu[g]));
       std::vector<Contacts> gc(cq.size());
       gpu->contacts(cq, gc);
       for (size_t i = 0; i < cq.size(); ++i) {

@@ -1,7 +1,8 @@
 // Rotation queries that turn together (grouped_queries.h): each group's first contact must be the least of its
 // queries asked one by one, whichever round finds it, both ways a backend answers groups: the CPU backends' group at a
 // time (its queries one after another, each limited by the group's best so far) and the default, one batch a round
-// (what the CUDA backend runs), reached here through a backend that forwards only the batches.
+// (what the CUDA backend runs), reached here through a backend that forwards only the batches. A later round's queries
+// come with how far the round before searched them (rotateFrom), and a backend that starts there answers alike.
 #include <algorithm>
 #include <random>
 #include <vector>
@@ -23,6 +24,14 @@ class BatchesOnly final : public QueryBackend {
   void translate(std::span<const TranslationQuery> q, std::span<Motion> out) override { inner_.translate(q, out); }
   void rotate(std::span<const RotationQuery> q, std::span<Motion> out) override { inner_.rotate(q, out); }
   void contacts(std::span<const ContactQuery> q, std::span<Contacts> out) override { inner_.contacts(q, out); }
+  // each round's batch is kept: its queries' limits and where each is said to be free up to
+  void rotateFrom(std::span<const RotationQuery> q, std::span<const double> searched,
+                  std::span<Motion> out) override {
+    std::vector<std::pair<double, double>>& round = rounds.emplace_back();
+    for (size_t i = 0; i < q.size(); ++i) round.emplace_back(q[i].max_angle, searched[i]);
+    inner_.rotateFrom(q, searched, out);
+  }
+  std::vector<std::vector<std::pair<double, double>>> rounds;
 
  private:
   QueryBackend& inner_;
@@ -122,6 +131,50 @@ TEST_P(GroupedQueries, EachRotationGroupGetsTheLeastFirstContactOfItsQueries) {
     EXPECT_LT(asked, 4 * queries.size());
     EXPECT_GE(asked, queries.size());
   }
+}
+
+// One batch a round: each round after the first says that its queries were searched, with no contact, as far as the
+// round before asked them (its share of the limit), and no further.
+TEST_P(GroupedQueries, ALaterRoundSaysHowFarTheRoundBeforeSearched) {
+  std::vector<RotationQuery> queries;
+  std::vector<size_t> group;
+  const size_t groups = turningGroups(queries, group);
+  std::vector<Motion> together(queries.size());
+  rotateTogether(*batches_, queries, group, groups, together);
+  const auto& rounds = batches_->rounds;
+  ASSERT_GE(rounds.size(), 3u);
+  ASSERT_LE(rounds.size(), std::size(detail::kRotationRounds));
+  for (size_t r = 0; r < rounds.size(); ++r) {
+    EXPECT_FALSE(rounds[r].empty());
+    for (const auto& [limit, searched] : rounds[r]) {
+      const double share = r == 0 ? 0.0 : detail::kRotationRounds[r - 1] / detail::kRotationRounds[r];
+      EXPECT_NEAR(searched, share * limit, 1e-15) << "round " << r;
+    }
+  }
+}
+
+// rotateFrom, told truly that there is no contact before half the first contact (or half the limit), answers as
+// rotate does; told sizes that do not match, it refuses.
+TEST_P(GroupedQueries, RotateFromAnswersAsRotate) {
+  std::vector<RotationQuery> queries;
+  std::vector<size_t> group;
+  turningGroups(queries, group);
+  std::vector<Motion> alone(queries.size()), from(queries.size());
+  backend_->rotate(queries, alone);
+  std::vector<double> searched(queries.size());
+  int past_zero = 0;
+  for (size_t i = 0; i < queries.size(); ++i) {
+    searched[i] = 0.5 * alone[i].amount;
+    past_zero += searched[i] > 0.01;
+  }
+  EXPECT_GE(past_zero, 100);
+  backend_->rotateFrom(queries, searched, from);
+  for (size_t i = 0; i < queries.size(); ++i) {
+    ASSERT_EQ(from[i].hit, alone[i].hit) << "query " << i;
+    EXPECT_NEAR(from[i].amount, alone[i].amount, 1e-12) << "query " << i;
+  }
+  EXPECT_THROW(backend_->rotateFrom(queries, std::span<const double>(searched).first(1), from), Error);
+  EXPECT_THROW(batches_->rotateFrom(queries, std::span<const double>(searched).first(1), from), Error);
 }
 
 // A group at a time asks a query only as far as the group's best so far: a link whose first contact comes after an

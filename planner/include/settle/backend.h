@@ -64,6 +64,11 @@ class QueryBackend {
   virtual void translate(std::span<const TranslationQuery> queries, std::span<Motion> out) = 0;
   virtual void rotate(std::span<const RotationQuery> queries, std::span<Motion> out) = 0;
   virtual void contacts(std::span<const ContactQuery> queries, std::span<Contacts> out) = 0;
+  /// As rotate, for queries known to have no contact before searched[i] (a later round of grouped queries: the round
+  /// before searched that far and found none), so that a search may start there. The answers are rotate's as long as
+  /// that holds; searched[i] outside (0, max_angle) means nothing is known. The default ignores it.
+  virtual void rotateFrom(std::span<const RotationQuery> queries, std::span<const double> searched,
+                          std::span<Motion> out);
   double tolerance() const { return options_.tolerance; }
 
  protected:
