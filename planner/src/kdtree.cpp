@@ -139,6 +139,11 @@ struct BvhBuilder {
 
   static constexpr int kBvhBins = 12;
   static constexpr int kSahDepth = 32;  // below this only median splits, so the depth stays bounded
+  // A primitive's cost in a leaf against one node test (the surface-area heuristic's ratio). Below 1 the leaves grow:
+  // the rotation search's cluster tests cost about as much as turning a leaf's vertices there (callgrind, W0 of
+  // `settle bench base`: 1.1% fewer instructions at 0.7 than at 1, finger closing of `bench grasp` the same; 2 was
+  // 2.8% more; 0.5 cost finger closing 2.7% more).
+  static constexpr double kPrimitiveCost = 0.7;
 
   // ids[begin, end) become the subtree at nodes.size().
   void build(std::vector<uint32_t>& ids, size_t begin, size_t end, int depth) {
@@ -172,7 +177,7 @@ struct BvhBuilder {
     const size_t n = end - begin;
     int best_axis = -1;
     int best_bin = 0;
-    double best_cost = static_cast<double>(n);  // a leaf: one test per primitive
+    double best_cost = kPrimitiveCost * static_cast<double>(n);  // a leaf
     if (depth < kSahDepth) {
       for (int k = 0; k < 3; ++k) {
         const double a = lo(cbox, k), b = hi(cbox, k);
@@ -195,7 +200,7 @@ struct BvhBuilder {
         for (int bin = 0; bin + 1 < kBvhBins; ++bin) {
           if (count[bin]) acc = acc_n ? unionOf(acc, bbox[bin]) : bbox[bin], acc_n += count[bin];
           if (acc_n == 0 || acc_n == static_cast<int>(n)) continue;
-          const double cost = 1.0 + (area(acc) * acc_n + right_cost[bin + 1]) / area(box);
+          const double cost = 1.0 + kPrimitiveCost * (area(acc) * acc_n + right_cost[bin + 1]) / area(box);
           if (cost < best_cost) best_cost = cost, best_axis = k, best_bin = bin + 1;
         }
       }
