@@ -83,8 +83,9 @@ TEST(InSector, KeepsEveryAngleInTheSectorAndDropsTheRest) {
 
 // The box pass before a vertex's test against a triangle keeps every triangle the vertex could be found touching: a
 // point within tol of the box that insideTriangle accepts (within tol of the plane, and up to tol outside the edges,
-// where slivers and tilted triangles reach furthest past their own boxes), and it drops boxes clearly away.
-TEST(TriangleNearBox, KeepsEveryTriangleAPointOfTheBoxCanTouch) {
+// where slivers and tilted triangles reach furthest past their own boxes), and it drops boxes clearly away; the reach
+// is one box for every triangle no wider than the extent it is given (the triangle's own, or a whole mesh's).
+TEST(TriangleReach, KeepsEveryTriangleAPointOfTheBoxCanTouch) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
   auto unit = [&] {
@@ -112,7 +113,9 @@ TEST(TriangleNearBox, KeepsEveryTriangleAPointOfTheBoxCanTouch) {
     if (!insideTriangle(t, q, tol)) continue;
     const V x = q + 0.999 * tol * unit();
     const Box3<double> box = i % 2 ? Box3<double>{x, x} : inflated(Box3<double>{x, x}, 0.01 * w(rng));
-    EXPECT_TRUE(triangleNearBox(tb, box, tol)) << "triangle " << i;
+    const V own = tb.hi - tb.lo, mesh{2.0, 2.0, 2.0};
+    EXPECT_TRUE(boxesOverlap(tb, triangleReach(box, tol, own))) << "triangle " << i;
+    EXPECT_TRUE(boxesOverlap(tb, triangleReach(box, tol, mesh))) << "triangle " << i;
     ++kept;
     // the same box moved away from the triangle's box by 3 tolerances along an axis
     const int k = i % 3;
@@ -120,7 +123,7 @@ TEST(TriangleNearBox, KeepsEveryTriangleAPointOfTheBoxCanTouch) {
     const double shift = tb.hi[k] - box.lo[k] + 3 * tol;
     away.lo = away.lo + shift * V{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
     away.hi = away.hi + shift * V{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
-    dropped += !triangleNearBox(tb, away, tol);
+    dropped += !boxesOverlap(tb, triangleReach(away, tol, own)) && !boxesOverlap(tb, triangleReach(away, tol, mesh));
   }
   EXPECT_GT(kept, 5000);
   EXPECT_EQ(dropped, kept);

@@ -49,16 +49,15 @@ SETTLE_HD bool insideTriangle(const Tri<T>& t, V3<T> q, T tol) {
   return d0 >= -tol * norm(e0) && d1 >= -tol * norm(e1) && d2 >= -tol * norm(e2);
 }
 
-/// Whether a triangle whose box is tb can hold a point that insideTriangle(t, q, tol) accepts, for q within tol of a
-/// point of box b: tb grown by the same slack, and by tol more, meets b. A cheap pass before a vertex's test against t.
+/// The box that the box of a triangle no wider than `extent` (along each axis) must meet to hold a point that
+/// insideTriangle(t, q, tol) accepts, for q within tol of a point of box b: b grown by that test's slack, with the
+/// triangle's width bounded by extent, and by tol more. Computed once for many triangles, each then one box test: a
+/// cheap pass before a vertex's test against t.
 template <class T>
-SETTLE_HD bool triangleNearBox(const Box3<T>& tb, const Box3<T>& b, T tol) {
-  for (int k = 0; k < 3; ++k) {
-    const T lo = tb.lo[k], hi = tb.hi[k];
-    const T slack = T(2) * tol + T(1e-9) * (maxT(absT(b.lo[k]), absT(b.hi[k])) + tol + (hi - lo));
-    if (b.hi[k] < lo - slack || b.lo[k] > hi + slack) return false;
-  }
-  return true;
+SETTLE_HD Box3<T> triangleReach(const Box3<T>& b, T tol, V3<T> extent) {
+  auto grow = [&](T lo, T hi, T width) { return T(2) * tol + T(1e-9) * (maxT(absT(lo), absT(hi)) + tol + width); };
+  const V3<T> g{grow(b.lo.x, b.hi.x, extent.x), grow(b.lo.y, b.hi.y, extent.y), grow(b.lo.z, b.hi.z, extent.z)};
+  return {b.lo - g, b.hi + g};
 }
 
 // ---- translation -----------------------------------------------------------------------------------------------

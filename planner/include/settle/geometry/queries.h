@@ -265,11 +265,13 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     const double sector = end.limit, sector_cos = end.cos_f * end.cos_d - end.sin_f * end.sin_d,
                  sector_sin = end.sin_f * end.cos_d + end.cos_f * end.sin_d;
     const Box3<double> arc_box = arcBox(circle, end);
+    // a kd leaf's triangles reach past its cell: on W0 73% of those the arcs visit lie off the arc's box (no triangle
+    // is wider than the tree's bounds)
+    const Box3<double> reach = triangleReach(arc_box, tol, other.tri_tree.bounds.hi - other.tri_tree.bounds.lo);
     auto visit = [&](const uint32_t* prims, uint32_t count, double, double) {
       for (uint32_t j = 0; j < count; ++j) {
-        // a kd leaf's triangles reach past its cell: on W0 73% of those the arcs visit lie off the arc's box
         if constexpr (UsesHierarchies<Search>::value)
-          if (!triangleNearBox(triangleBox(other, prims[j]), arc_box, tol)) continue;
+          if (!boxesOverlap(triangleBox(other, prims[j]), reach)) continue;
         const double ang =
             rotateCircleTriangle(circle, r2, p, other.tris[prims[j]], tol, best, sector_cos, sector_sin, sector);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
