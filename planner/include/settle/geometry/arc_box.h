@@ -26,13 +26,13 @@ SETTLE_HD void followLimit(ArcSpan& s, double limit) {
 /// Widens [lo, hi] to the extremes of one coordinate, centre + x cos s + y sin s, that lie in the sector s in
 /// [0, span] (given its cos and sin): largest where (cos s, sin s) points along (x, y), least where it points against
 /// it. That direction is past the start when y >= 0 and before the end when x sin(span) - y cos(span) >= 0 (within a
-/// slack, which only grows the box).
-SETTLE_HD void arcExtreme(double x, double y, double centre, const ArcSpan& end, bool whole, bool wide, double& lo,
-                          double& hi) {
+/// slack, which only grows the box): both must hold in a sector of at most half a turn (Wide false), one in a wider.
+template <bool Wide>
+SETTLE_HD void arcExtreme(double x, double y, double centre, const ArcSpan& end, double& lo, double& hi) {
   const double slack = 1e-9 * (absT(x) + absT(y));
   const double e = x * end.sin_d - y * end.cos_d;
-  const bool top = whole || (wide ? (y >= -slack || e >= -slack) : (y >= -slack && e >= -slack));
-  const bool bottom = whole || (wide ? (y <= slack || e <= slack) : (y <= slack && e <= slack));
+  const bool top = Wide ? (y >= -slack || e >= -slack) : (y >= -slack && e >= -slack);
+  const bool bottom = Wide ? (y <= slack || e <= slack) : (y <= slack && e <= slack);
   if (!top && !bottom) return;
   const double amp = std::sqrt(x * x + y * y);
   if (top) hi = maxT(hi, centre + amp);
@@ -43,16 +43,30 @@ SETTLE_HD void arcExtreme(double x, double y, double centre, const ArcSpan& end,
 /// its amplitude) where the direction of that extreme lies in the arc's sector. The circle is first turned to start at
 /// end.from, so that the sector starts at 0; the sector tests are the signs of two cross products, no trigonometry,
 /// and an amplitude's square root is taken only for an extreme inside the sector (for the short arcs of a window, few).
+/// The sector's kind (a whole turn, more than half of one, at most half) is told once, not for each coordinate (W0 of
+/// `settle bench base`: 1.3% fewer instructions in all).
 SETTLE_HD Box3<double> arcBox(const Circle<double>& c, const ArcSpan& end) {
   const V3<double> u = end.cos_f * c.u + end.sin_f * c.w, w = end.cos_f * c.w - end.sin_f * c.u;
   const V3<double> p0 = c.center + u, p1 = c.center + end.cos_d * u + end.sin_d * w;
   Box3<double> b{{minT(p0.x, p1.x), minT(p0.y, p1.y), minT(p0.z, p1.z)},
                  {maxT(p0.x, p1.x), maxT(p0.y, p1.y), maxT(p0.z, p1.z)}};
   const double span = end.limit - end.from;
-  const bool whole = span >= 2.0 * kPi<double>(), wide = span > kPi<double>();
-  arcExtreme(u.x, w.x, c.center.x, end, whole, wide, b.lo.x, b.hi.x);
-  arcExtreme(u.y, w.y, c.center.y, end, whole, wide, b.lo.y, b.hi.y);
-  arcExtreme(u.z, w.z, c.center.z, end, whole, wide, b.lo.z, b.hi.z);
+  if (span >= 2.0 * kPi<double>()) {  // the whole circle
+    const V3<double> amp{std::sqrt(u.x * u.x + w.x * w.x), std::sqrt(u.y * u.y + w.y * w.y),
+                         std::sqrt(u.z * u.z + w.z * w.z)};
+    growBox(b, c.center - amp);
+    growBox(b, c.center + amp);
+    return b;
+  }
+  if (span > kPi<double>()) {
+    arcExtreme<true>(u.x, w.x, c.center.x, end, b.lo.x, b.hi.x);
+    arcExtreme<true>(u.y, w.y, c.center.y, end, b.lo.y, b.hi.y);
+    arcExtreme<true>(u.z, w.z, c.center.z, end, b.lo.z, b.hi.z);
+  } else {
+    arcExtreme<false>(u.x, w.x, c.center.x, end, b.lo.x, b.hi.x);
+    arcExtreme<false>(u.y, w.y, c.center.y, end, b.lo.y, b.hi.y);
+    arcExtreme<false>(u.z, w.z, c.center.z, end, b.lo.z, b.hi.z);
+  }
   return b;
 }
 
