@@ -341,16 +341,28 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), end);
     growBox(swept, arcBox(circleOf(e.q, c_f, a_f), end));
     swept = inflated(swept, tol);
-    Search::box(fixed.edge_tree, fixed.edge_count, swept, [&](const uint32_t* prims, uint32_t count) {
+    auto candidates = [&](const uint32_t* prims, uint32_t count) {
       for (uint32_t j = 0; j < count; ++j) {
         const EdgeSeg<double>& f = fixed.edges[prims[j]];
-        if (!segmentBoxOverlaps(f.p, f.q, swept)) continue;  // a leaf's box holds several edges: 6 in 7 fall out here
+        if (!segmentBoxOverlaps(f.p, f.q, swept)) continue;  // a leaf's box holds several edges
         if (!edgeCanLead(f, -cross(a_f, f.p - c_f), -cross(a_f, f.q - c_f))) continue;
         if (!spanReaches(span, f.p, f.q, c_f, a_f, tol)) continue;  // never at the same radius and height
         const double ang = rotateEdgeEdge(e, c_f, a_f, f, tol, best);
         if (ang >= 0.0 && (!hit || ang < best)) best = ang, hit = true;
       }
-    });
+    };
+    // The fixed edges from their hierarchy, whose boxes hug them, not from the kd-tree, whose cells reach past them
+    // (`settle bench grasp`'s finger closing: 6.5% fewer instructions in all, W0 of `bench base` 1%). Written out
+    // here, not in a helper: GCC inlined the helper less, and W0 took 0.7% more.
+    if constexpr (UsesHierarchies<Search>::value) {
+      if (fixed.edge_bvh.node_count > 0) {
+        walkClusters(
+            fixed.edge_bvh, [&] { return best > 0.0; }, [&](const BvhNode& n) { return boxesOverlap(n.box, swept); },
+            candidates);
+        return;
+      }
+    }
+    Search::box(fixed.edge_tree, fixed.edge_count, swept, candidates);
   };
   // The moving edges a cluster at a time (moving.edge_bvh), as the vertices: a cluster whose swept ball holds no fixed
   // feature edge is dropped with one lookup (on W0, 42 edges a query are turned where 601 were).
