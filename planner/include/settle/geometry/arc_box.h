@@ -26,10 +26,11 @@ SETTLE_HD void followLimit(ArcSpan& s, double limit) {
 /// Widens [lo, hi] to the extremes of one coordinate, centre + x cos s + y sin s, that lie in the sector s in
 /// [0, span] (given its cos and sin): largest where (cos s, sin s) points along (x, y), least where it points against
 /// it. That direction is past the start when y >= 0 and before the end when x sin(span) - y cos(span) >= 0 (within a
-/// slack, which only grows the box): both must hold in a sector of at most half a turn (Wide false), one in a wider.
+/// slack, which only grows the box; the caller's, one for all three coordinates): both must hold in a sector of at
+/// most half a turn (Wide false), one in a wider.
 template <bool Wide>
-SETTLE_HD void arcExtreme(double x, double y, double centre, const ArcSpan& end, double& lo, double& hi) {
-  const double slack = 1e-9 * (absT(x) + absT(y));
+SETTLE_HD void arcExtreme(double x, double y, double centre, const ArcSpan& end, double slack, double& lo,
+                          double& hi) {
   const double e = x * end.sin_d - y * end.cos_d;
   const bool top = Wide ? (y >= -slack || e >= -slack) : (y >= -slack && e >= -slack);
   const bool bottom = Wide ? (y <= slack || e <= slack) : (y <= slack && e <= slack);
@@ -58,14 +59,17 @@ SETTLE_HD Box3<double> arcBox(const Circle<double>& c, const ArcSpan& end) {
     growBox(b, c.center + amp);
     return b;
   }
+  // the sector tests' rounding, 1e-9 (|x| + |y|) at most for every coordinate, from the radius (|u| = |w| = r): one
+  // square root where each coordinate's own slack cost W0 of `settle bench base` 6% more instructions in all
+  const double slack = 2e-9 * std::sqrt(norm2(c.u));
   if (span > kPi<double>()) {
-    arcExtreme<true>(u.x, w.x, c.center.x, end, b.lo.x, b.hi.x);
-    arcExtreme<true>(u.y, w.y, c.center.y, end, b.lo.y, b.hi.y);
-    arcExtreme<true>(u.z, w.z, c.center.z, end, b.lo.z, b.hi.z);
+    arcExtreme<true>(u.x, w.x, c.center.x, end, slack, b.lo.x, b.hi.x);
+    arcExtreme<true>(u.y, w.y, c.center.y, end, slack, b.lo.y, b.hi.y);
+    arcExtreme<true>(u.z, w.z, c.center.z, end, slack, b.lo.z, b.hi.z);
   } else {
-    arcExtreme<false>(u.x, w.x, c.center.x, end, b.lo.x, b.hi.x);
-    arcExtreme<false>(u.y, w.y, c.center.y, end, b.lo.y, b.hi.y);
-    arcExtreme<false>(u.z, w.z, c.center.z, end, b.lo.z, b.hi.z);
+    arcExtreme<false>(u.x, w.x, c.center.x, end, slack, b.lo.x, b.hi.x);
+    arcExtreme<false>(u.y, w.y, c.center.y, end, slack, b.lo.y, b.hi.y);
+    arcExtreme<false>(u.z, w.z, c.center.z, end, slack, b.lo.z, b.hi.z);
   }
   return b;
 }
