@@ -20,7 +20,7 @@ void setHi(Box& b, int k, double v) { (k == 0 ? b.hi.x : k == 1 ? b.hi.y : b.hi.
 
 constexpr int kBins = 16;
 constexpr double kTraversalCost = 1.0;
-constexpr double kIntersectCost = 1.5;
+constexpr double kIntersectCost = 0.5;
 
 struct Builder {
   std::span<const Box> boxes;
