@@ -11,6 +11,11 @@ namespace {
 using detail::boxOf;
 using detail::toV3;
 
+/// 1 - cos of the largest angle between the faces around a vertex inside a flat region: their normals' rounding
+/// (a CAD mesh's coplanar faces, from float coordinates, differ by about 1e-7 rad). A vertex that far from flat lies
+/// within 1e-6 x the region's size of its plane, far inside any contact tolerance.
+constexpr double kFlatVertex = 1e-12;
+
 /// The cone of face normals around each vertex of a watertight mesh (geo::VertexCone); none for any other mesh, whose
 /// surface need not bound a solid.
 std::vector<geo::VertexCone> buildVertexCones(const Mesh& mesh) {
@@ -26,8 +31,9 @@ std::vector<geo::VertexCone> buildVertexCones(const Mesh& mesh) {
   std::vector<geo::VertexCone> cones(mesh.vertices.size());
   for (size_t v = 0; v < cones.size(); ++v) {
     const double c = least_cos[v];
-    // a margin of 1e-6 over the rounding of the normals: a velocity grazing a face is never dropped
-    const double sin_half = c > 1e-3 ? std::sqrt(std::max(0.0, 1.0 - c * c)) + 1e-6 : 2.0;
+    // a margin of 1e-6 over the rounding of the normals: a velocity grazing a face is never dropped; a vertex inside a
+    // flat region never leads (VertexCone)
+    const double sin_half = c >= 1.0 - kFlatVertex ? -1.5 : c > 1e-3 ? std::sqrt(std::max(0.0, 1.0 - c * c)) + 1e-6 : 2.0;
     cones[v] = {toV3(sum[v]), sin_half};
   }
   return cones;

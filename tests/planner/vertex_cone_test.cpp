@@ -1,6 +1,7 @@
-// Vertex cones (geo::VertexCone): the cull that drops vertices moving into their own solid. It must never change an
-// answer: on real meshes at random poses near contact, translations and rotations answer the same with the cones as
-// with every vertex tested (the kd-tree path itself is held to brute force by the property test).
+// Vertex cones (geo::VertexCone): the cull that drops vertices moving into their own solid, and every vertex inside a
+// flat region. It must never change an answer: on real meshes at random poses near contact, translations and rotations
+// answer the same with the cones as with every vertex tested (the kd-tree path itself is held to brute force by the
+// property test).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -47,6 +48,68 @@ geo::FirstContact rotate(const geo::MeshView& m, const geo::MeshView& f, const R
 bool same(const geo::FirstContact& a, const geo::FirstContact& b) {
   if (a.hit != b.hit) return false;
   return std::abs(a.amount - b.amount) <= std::max(1e-9 * std::max(std::abs(a.amount), std::abs(b.amount)), 1e-12);
+}
+
+/// The box [-1, 1]^3 with each face an n x n grid of squares: (n - 1)^2 vertices inside each face, in its plane.
+Mesh gridBox(int n) {
+  Mesh m;
+  m.name = "grid box";
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = -1; side <= 1; side += 2) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const uint32_t base = static_cast<uint32_t>(m.vertices.size());
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+          Vec3 p;
+          p[axis] = side;
+          p[u] = -1.0 + 2.0 * i / n;
+          p[v] = -1.0 + 2.0 * j / n;
+          m.vertices.push_back(p);
+        }
+      auto at = [&](int i, int j) { return base + static_cast<uint32_t>(i * (n + 1) + j); };
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          // (u, v, axis) is right-handed: counter-clockwise seen from +axis faces out on the + side
+          if (side > 0) {
+            m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+            m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+          } else {
+            m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+            m.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+          }
+        }
+    }
+  finalizeMesh(m);
+  return m;
+}
+
+TEST(VertexCone, FlatVerticesNeverLead) {
+  const Mesh box = gridBox(4);
+  ASSERT_TRUE(box.stats.watertight);
+  ASSERT_EQ(box.vertices.size(), 98u);  // 8 corners, 12 x 3 on the edges, 6 x 9 inside the faces
+  const MeshData data(box, 1e-6);
+  const geo::MeshView& view = data.view();
+  std::mt19937_64 rng(3);
+  int flat = 0;
+  for (uint32_t i = 0; i < box.vertices.size(); ++i) {
+    const Vec3& p = box.vertices[i];
+    const int on_faces = (std::abs(std::abs(p.x()) - 1) < 1e-12) + (std::abs(std::abs(p.y()) - 1) < 1e-12) +
+                         (std::abs(std::abs(p.z()) - 1) < 1e-12);
+    const Vec3 out = p.normalized();  // out of the box, at every vertex
+    if (on_faces == 1) {
+      ++flat;
+      EXPECT_FALSE(geo::vertexCanLead(view, i, v3(out))) << "vertex " << i << " inside a face";
+      for (int k = 0; k < 20; ++k) EXPECT_FALSE(geo::vertexCanLead(view, i, v3(bench::randomUnit(rng))));
+    } else {
+      EXPECT_TRUE(geo::vertexCanLead(view, i, v3(out))) << "vertex " << i << " on an edge or corner of the box";
+    }
+  }
+  EXPECT_EQ(flat, 54);
+  // a box of 12 triangles has no vertex inside a face: its corners keep their cones
+  const Mesh cube = makeBox(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+  const MeshData plain(cube, 1e-6);
+  for (uint32_t i = 0; i < cube.vertices.size(); ++i)
+    EXPECT_TRUE(geo::vertexCanLead(plain.view(), i, v3(cube.vertices[i]))) << "corner " << i;
 }
 
 TEST(VertexCone, CubeCornerDropsOnlyMotionsIntoTheCube) {
@@ -127,6 +190,51 @@ TEST(VertexCone, RealMeshesAnswerAsWithoutTheCull) {
     }
   }
   EXPECT_GE(culled_meshes, objects.size() / 2) << "too few watertight objects: the test would not test the cull";
+  EXPECT_GE(queries, 900u);
+}
+
+
+// Meshes with flat regions inside (a grid box, the Schunk SDH's CAD fingers, a third of whose vertices lie inside flat
+// faces) against YCB objects: the same answers with the flat vertices dropped as with every vertex tested, each mesh
+// moving and fixed.
+TEST(VertexCone, FlatRegionsAnswerAsWithEveryVertex) {
+  SETTLE_REQUIRE_DATA();
+  const fs::path data = test::dataDir();
+  const fs::path sdh = data / "grippers/schunk_description/meshes/sdh";
+  std::vector<Mesh> parts{gridBox(6)};
+  for (Vec3& v : parts[0].vertices) v = v.cwiseProduct(Vec3(0.02, 0.03, 0.05));  // at a finger's size
+  finalizeMesh(parts[0]);
+  for (const char* f : {"finger.stl", "finger_tip.stl"}) parts.push_back(loadMesh((sdh / f).string()));
+  size_t queries = 0, flat = 0;
+  for (const char* obj : {"MustardBottle", "CrackerBox", "PowerDrill"}) {
+    const Mesh object = simplifyMesh(loadMesh((data / "objects/ycb" / (std::string(obj) + ".obj")).string()), 1000);
+    for (const Mesh& part : parts) {
+      ASSERT_TRUE(part.stats.watertight) << part.name;
+      const double tol = defaultTolerance(part, object);
+      const MeshData m(part, tol), f(object, tol);
+      for (const geo::VertexCone& c : m.vertexCones()) flat += c.sin_half < -1;
+      geo::MeshView m_all = m.view(), f_all = f.view();
+      m_all.vertex_cones = nullptr;
+      f_all.vertex_cones = nullptr;
+      const bench::FclMesh fcl_part(part), fcl_object(object);
+      std::mt19937_64 rng(11);
+      for (const auto& s : bench::sampleNearContact(part, object, fcl_part, fcl_object, 40, tol, rng)) {
+        const TranslationQuery t = bench::randomTranslation(s, part, 0, 1, rng);
+        EXPECT_TRUE(same(translate(m.view(), f.view(), t, tol), translate(m_all, f_all, t, tol))) << part.name;
+        const RotationQuery r = bench::randomRotation(s, part, 0, 1, rng);
+        const geo::FirstContact with = rotate(m.view(), f.view(), r, tol), without = rotate(m_all, f_all, r, tol);
+        EXPECT_TRUE(same(with, without)) << part.name << " on " << obj << ": " << with.amount << " vs "
+                                         << without.amount;
+        RotationQuery back = r;  // the object turning the other way round against the part
+        back.moving_pose = r.fixed_pose;
+        back.fixed_pose = r.moving_pose;
+        back.axis = -r.axis;
+        EXPECT_TRUE(same(rotate(f.view(), m.view(), back, tol), rotate(f_all, m_all, back, tol))) << part.name;
+        queries += 3;
+      }
+    }
+  }
+  EXPECT_GE(flat, 3u * (150 + 60)) << "the parts should have flat vertices to drop";
   EXPECT_GE(queries, 900u);
 }
 

@@ -12,7 +12,12 @@ namespace settle::geo {
 /// contact: the point it would touch lay inside the solid just before, so another pair touched earlier (the same
 /// argument that drops flat and concave edges, MeshEdge::feature). The velocity is fixed in the mesh's frame along a
 /// translation and a rotation alike, so the test holds for the whole motion. sin_half > 1: never dropped (a vertex
-/// of an open or non-manifold surface, or one whose faces spread over a half-space).
+/// of an open or non-manifold surface, or one whose faces spread over a half-space). sin_half < -1: always dropped, a
+/// vertex inside a flat region (every face around it in one plane): whatever it touches first, the region touches
+/// there too, and a flat piece meets a surface first at a corner of where they meet (the distance to a plane is
+/// affine along it), which is another pair's contact: a vertex of the other mesh on the region, an edge crossing the
+/// region's boundary edge, or a vertex of that boundary (on CAD meshes a third of a part's vertices are such, the
+/// Schunk SDH's finger).
 struct VertexCone {
   V3<double> axis;
   double sin_half;
