@@ -33,7 +33,9 @@ std::vector<geo::VertexCone> buildVertexCones(const Mesh& mesh) {
     const double c = least_cos[v];
     // a margin of 1e-6 over the rounding of the normals: a velocity grazing a face is never dropped; a vertex inside a
     // flat region never leads (VertexCone)
-    const double sin_half = c >= 1.0 - kFlatVertex ? -1.5 : c > 1e-3 ? std::sqrt(std::max(0.0, 1.0 - c * c)) + 1e-6 : 2.0;
+    const double sin_half = c >= 1.0 - kFlatVertex ? -1.5
+                            : c > 1e-3             ? std::sqrt(std::max(0.0, 1.0 - c * c)) + 1e-6
+                                                   : 2.0;
     cones[v] = {toV3(sum[v]), sin_half};
   }
   return cones;
