@@ -32,6 +32,8 @@ settle_add_test(placement_ranking_test SOURCES planner/placement_ranking_test.cp
 settle_add_test(property_test SOURCES planner/property_test.cpp ../app/bench/fcl_stepping.cpp LIBS settle_core settle_io fcl LABELS property)
 target_include_directories(property_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
 settle_add_test(cli_test SOURCES app/cli_test.cpp LIBS settle_core settle_io nlohmann_json::nlohmann_json LABELS cli)
+settle_add_test(bench_timing_test SOURCES app/bench_timing_test.cpp LIBS settle_core LABELS unit)
+target_include_directories(bench_timing_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
 settle_add_test(place_cli_test SOURCES app/place_cli_test.cpp LIBS settle_core settle_io nlohmann_json::nlohmann_json LABELS cli)
 settle_add_test(scene_test SOURCES io/scene_test.cpp LIBS settle_core settle_io LABELS unit)
 settle_add_test(draw_list_test SOURCES render/draw_list_test.cpp LIBS settle_render_scene settle_io LABELS unit)

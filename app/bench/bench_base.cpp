@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_timing.h"
 #include "bench/fcl_stepping.h"
 #include "commands/backend_choice.h"
 #include "settle/backend.h"
@@ -24,7 +25,6 @@ namespace settle::bench {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
 /// A pair the benchmark times: W0 is the paper's setting (both simplified to 1000 triangles), "full" the object as
@@ -40,53 +40,7 @@ constexpr const char* kObject = "objects/ycb/MustardBottle.obj";
 constexpr const char* kArea = "areas/busbin.stl";
 constexpr double kRotationStep = M_PI / 180;  // the baseline's 1-degree steps
 constexpr double kTranslationSteps = 100;      // the baseline steps 1/100 of the object's diagonal
-constexpr double kBudgetSeconds = 20;         // a method's repeats stop once they took this long (one at least)
 constexpr int kCudaRepeatFactor = 4;          // a CUDA batch takes milliseconds: more repeats, a steadier median
-
-struct Timing {
-  double seconds = 0;  // median over the runs
-  int runs = 0;
-};
-
-Timing medianOf(std::vector<double> times) {
-  std::sort(times.begin(), times.end());
-  const size_t n = times.size();
-  return {n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]), static_cast<int>(n)};
-}
-
-template <class F>
-double secondsOf(F&& fn) {
-  const Clock::time_point t0 = Clock::now();
-  fn();
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-/// The median time of fn over up to `repeats` runs, fewer once the budget is spent.
-template <class F>
-Timing timeMedian(int repeats, F&& fn) {
-  std::vector<double> times;
-  const Clock::time_point start = Clock::now();
-  for (int r = 0; r < std::max(1, repeats); ++r) {
-    times.push_back(secondsOf(fn));
-    if (std::chrono::duration<double>(Clock::now() - start).count() > kBudgetSeconds) break;
-  }
-  return medianOf(std::move(times));
-}
-
-/// The median times of a and b over up to `repeats` runs each, a and b taking turns: on a shared machine a slow spell
-/// then falls on both, and their ratio (the figure the issue asks for) holds steadier than when a runs all its
-/// repeats before b starts (kd-tree and FCL stepping on W0: 14.8x one run, its two-thread rate 2.4x its one-thread).
-template <class A, class B>
-std::pair<Timing, Timing> timeAlternating(int repeats, A&& a, B&& b) {
-  std::vector<double> ta, tb;
-  const Clock::time_point start = Clock::now();
-  for (int r = 0; r < std::max(1, repeats); ++r) {
-    ta.push_back(secondsOf(a));
-    tb.push_back(secondsOf(b));
-    if (std::chrono::duration<double>(Clock::now() - start).count() > 2 * kBudgetSeconds) break;
-  }
-  return {medianOf(std::move(ta)), medianOf(std::move(tb))};
-}
 
 void solve(QueryBackend& b, const std::vector<TranslationQuery>& q, std::vector<Motion>& out) { b.translate(q, out); }
 void solve(QueryBackend& b, const std::vector<RotationQuery>& q, std::vector<Motion>& out) { b.rotate(q, out); }

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_timing.h"
 #include "bench/fcl_stepping.h"
 #include "commands/backend_choice.h"
 #include "settle/error.h"
@@ -22,14 +23,11 @@ namespace settle::bench {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
 constexpr const char* kObject = "objects/ycb/MustardBottle.obj";
 constexpr const char* kGripper = "grippers/schunk_description/urdf/sdh.urdf";
 constexpr double kStep = std::numbers::pi / 180;  // the stepping baseline's 1 degree
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 // One finger-closing step of the trace: the joint, and the hand state it started from.
 struct CloseStep {
@@ -124,9 +122,8 @@ json runGraspBench(const GraspBenchOptions& o) {
     }
   }
   std::vector<Motion> motions(queries.size());
-  const auto te = Clock::now();
-  const size_t asked = rotateTogether(*exact_backend, queries, step_of, steps.size(), motions);
-  const double exact_ms = msSince(te);
+  size_t asked = 0;
+  auto exact = [&] { asked = rotateTogether(*exact_backend, queries, step_of, steps.size(), motions); };
 
   // stepping: 1 degree at a time, every turning link collided with the object at every step, one thread
   std::vector<std::unique_ptr<FclMesh>> fcl_links(sdh.links.size());
@@ -134,24 +131,28 @@ json runGraspBench(const GraspBenchOptions& o) {
     if (!sdh.links[l].mesh.triangles.empty()) fcl_links[l] = std::make_unique<FclMesh>(sdh.links[l].mesh);
   const FclMesh fcl_object(object);
   size_t checks = 0;
-  const auto ts = Clock::now();
-  for (const CloseStep& s : steps) {
-    const double limit = jointRange(sdh, s.joint).second - s.q[s.joint];
-    if (!(limit > 0)) continue;
-    const std::vector<TurningLink> links = turningLinks(sdh, s);
-    for (double a = kStep; a <= limit + 1e-12; a += kStep) {
-      bool hit = false;
-      for (const TurningLink& t : links) {
-        ++checks;
-        if (fclCollide(*fcl_links[t.link], turned(t, a), fcl_object, Pose::Identity())) {
-          hit = true;
-          break;
+  auto stepping = [&] {
+    checks = 0;
+    for (const CloseStep& s : steps) {
+      const double limit = jointRange(sdh, s.joint).second - s.q[s.joint];
+      if (!(limit > 0)) continue;
+      const std::vector<TurningLink> links = turningLinks(sdh, s);
+      for (double a = kStep; a <= limit + 1e-12; a += kStep) {
+        bool hit = false;
+        for (const TurningLink& t : links) {
+          ++checks;
+          if (fclCollide(*fcl_links[t.link], turned(t, a), fcl_object, Pose::Identity())) {
+            hit = true;
+            break;
+          }
         }
+        if (hit) break;
       }
-      if (hit) break;
     }
-  }
-  const double stepping_ms = msSince(ts);
+  };
+  // in turns, so that a slow spell of a shared machine falls on both
+  const auto [exact_t, stepping_t] = timeAlternating(o.repeats, exact, stepping);
+  const double exact_ms = 1000 * exact_t.seconds, stepping_ms = 1000 * stepping_t.seconds;
 
   const double total_s = r.timing.total_ms / 1000;
   return {{"schema", "settle.bench.grasp/1"},
@@ -181,6 +182,7 @@ json runGraspBench(const GraspBenchOptions& o) {
             {"exact_ms", exact_ms},
             {"stepping_checks", checks},
             {"stepping_ms", stepping_ms},
+            {"runs", exact_t.runs},
             {"speedup", exact_ms > 0 ? stepping_ms / exact_ms : 0}}},
           {"targets", {{"total_s", 2.0}, {"speedup", 20.0}}}};
 }
@@ -199,9 +201,10 @@ void printGraspBench(const json& r) {
               p["quality_ms"].get<double>(), p["hand_translations"].get<size_t>(), p["hand_rotations"].get<size_t>(),
               p["rotation_queries"].get<size_t>());
   std::printf("  finger closing, %zu joint steps: exact %.1f ms (%zu queries), 1-degree stepping with FCL %.1f ms "
-              "(%zu collision checks): %.1fx\n",
+              "(%zu collision checks): %.1fx (medians of %d runs in turns)\n",
               c["steps"].get<size_t>(), c["exact_ms"].get<double>(), c["exact_queries"].get<size_t>(),
-              c["stepping_ms"].get<double>(), c["stepping_checks"].get<size_t>(), c["speedup"].get<double>());
+              c["stepping_ms"].get<double>(), c["stepping_checks"].get<size_t>(), c["speedup"].get<double>(),
+              c["runs"].get<int>());
   const double total_s = p["total_ms"].get<double>() / 1000, speedup = c["speedup"].get<double>();
   std::printf("  targets: total <= 2 s (%s, %.2f s), >= 20x faster than stepping (%s)\n",
               total_s <= 2 ? "met" : "missed", total_s, speedup >= 20 ? "met" : "missed");

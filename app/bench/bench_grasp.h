@@ -14,6 +14,7 @@ struct GraspBenchOptions {
   std::string hand;          // the SDH's hand file (default: assets/grippers/hands/schunk_sdh.hand.json)
   int threads = 0;           // 0: all cores
   int turns = 1;
+  int repeats = 3;           // the finger closing's exact and stepping runs, in turns (medians)
   std::string backend = "cpu";
 };
 

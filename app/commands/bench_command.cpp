@@ -81,6 +81,8 @@ void addBenchCommand(CLI::App& root) {
   grasp->add_option("--threads", go->threads, "Threads of the planner (0: all cores)")->check(CLI::NonNegativeNumber);
   grasp->add_option("--turns", go->turns, "Approaches per surface patch")->check(CLI::PositiveNumber);
   grasp->add_option("--backend", go->backend, "auto, cpu or cuda");
+  grasp->add_option("--repeats", go->repeats, "Runs of the finger closing, exact and stepping in turns (medians)")
+      ->check(CLI::PositiveNumber);
   grasp->callback([go, gjson] {
     const nlohmann::json r = bench::runGraspBench(*go);
     if (*gjson)
