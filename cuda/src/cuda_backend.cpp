@@ -131,8 +131,7 @@ class CudaBackend final : public QueryBackend {
   }
 
   void translate(std::span<const TranslationQuery> queries, std::span<Motion> out) override {
-    if (out.size() != queries.size()) throw Error("translate: output size differs from the batch");
-    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    detail::checkBatch(queries, out, meshes_.size(), "translate");
     std::vector<cuda::DeviceTranslation> dq(queries.size());
     for (size_t i = 0; i < queries.size(); ++i) {
       const TranslationQuery& q = queries[i];
@@ -148,16 +147,9 @@ class CudaBackend final : public QueryBackend {
 
   void rotate(std::span<const RotationQuery> queries, std::span<Motion> out) override { rotateBatch(queries, {}, out); }
 
-  // the default rounds of grouped queries ask each round after the first here: its windows start where the last ended
-  void rotateFrom(std::span<const RotationQuery> queries, std::span<const double> searched,
-                  std::span<Motion> out) override {
-    if (searched.size() != queries.size()) throw Error("rotate: searched angles differ in size from the batch");
-    rotateBatch(queries, searched, out);
-  }
 
   void contacts(std::span<const ContactQuery> queries, std::span<Contacts> out) override {
-    if (out.size() != queries.size()) throw Error("contacts: output size differs from the batch");
-    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    detail::checkBatch(queries, out, meshes_.size(), "contacts");
     const size_t n = static_cast<size_t>(batchSize(queries.size(), "contacts"));
     if (n == 0) return;
     select();
@@ -205,11 +197,17 @@ class CudaBackend final : public QueryBackend {
     }
   }
 
+ protected:
+  // the default rounds of grouped queries ask each round after the first here: its windows start where the last ended
+  void rotatePast(std::span<const RotationQuery> queries, std::span<const double> searched,
+                  std::span<Motion> out) override {
+    rotateBatch(queries, searched, out);
+  }
+
  private:
   // searched: empty, or how far each query is known to have no contact
   void rotateBatch(std::span<const RotationQuery> queries, std::span<const double> searched, std::span<Motion> out) {
-    if (out.size() != queries.size()) throw Error("rotate: output size differs from the batch");
-    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    detail::checkBatch(queries, out, meshes_.size(), "rotate");
     std::vector<cuda::DeviceRotation> dq(queries.size());
     for (size_t i = 0; i < queries.size(); ++i) {
       const RotationQuery& q = queries[i];

@@ -1,9 +1,12 @@
 #pragma once
 // Conversions between the Eigen host types and the plain geometry types, shared by the backends.
 #include <initializer_list>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "settle/backend.h"
+#include "settle/error.h"
 #include "settle/geometry/queries.h"
 
 namespace settle::detail {
@@ -34,5 +37,12 @@ Contacts finishContacts(std::vector<geo::RawContact> raw, const Pose& fixed_pose
 void checkQuery(const TranslationQuery& q, size_t mesh_count);
 void checkQuery(const RotationQuery& q, size_t mesh_count);
 void checkQuery(const ContactQuery& q, size_t mesh_count);
+
+/// A batch's checks: one answer slot per query, and every query as checkQuery asks (`what` names the call).
+template <class Query, class Answer>
+void checkBatch(std::span<const Query> queries, std::span<Answer> out, size_t mesh_count, const char* what) {
+  if (out.size() != queries.size()) throw Error(std::string(what) + ": output size differs from the batch");
+  for (const Query& q : queries) checkQuery(q, mesh_count);
+}
 
 }  // namespace settle::detail

@@ -32,8 +32,7 @@ class HostBackend final : public QueryBackend {
   }
 
   void translate(std::span<const TranslationQuery> queries, std::span<Motion> out) override {
-    if (out.size() != queries.size()) throw Error("translate: output size differs from the batch");
-    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    detail::checkBatch(queries, out, meshes_.size(), "translate");
     forEach(queries.size(), [&](size_t i) { out[i] = answer(queries[i]); });
   }
 
@@ -41,15 +40,9 @@ class HostBackend final : public QueryBackend {
     rotateBatch(queries, {}, out);
   }
 
-  void rotateFrom(std::span<const RotationQuery> queries, std::span<const double> searched,
-                  std::span<Motion> out) override {
-    if (searched.size() != queries.size()) throw Error("rotate: searched angles differ in size from the batch");
-    rotateBatch(queries, searched, out);
-  }
 
   void contacts(std::span<const ContactQuery> queries, std::span<Contacts> out) override {
-    if (out.size() != queries.size()) throw Error("contacts: output size differs from the batch");
-    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    detail::checkBatch(queries, out, meshes_.size(), "contacts");
     forEach(queries.size(), [&](size_t i) {
       const ContactQuery& q = queries[i];
       const Pose m2f = q.fixed_pose.inverse() * q.moving_pose;
@@ -74,14 +67,19 @@ class HostBackend final : public QueryBackend {
     return byGroup(queries, group, groups, out, detail::kTranslationRounds);
   }
 
+ protected:
+  void rotatePast(std::span<const RotationQuery> queries, std::span<const double> searched,
+                  std::span<Motion> out) override {
+    rotateBatch(queries, searched, out);
+  }
+
  private:
   const geo::MeshView& view(MeshId id) const { return meshes_[id]->view(); }
 
   // searched: empty, or how far each query is known to have no contact (one loop for both, so that the search is
   // compiled once: a second copy for rotate alone took 0.9% more instructions on W0)
   void rotateBatch(std::span<const RotationQuery> queries, std::span<const double> searched, std::span<Motion> out) {
-    if (out.size() != queries.size()) throw Error("rotate: output size differs from the batch");
-    for (const auto& q : queries) detail::checkQuery(q, meshes_.size());
+    detail::checkBatch(queries, out, meshes_.size(), "rotate");
     forEach(queries.size(), [&](size_t i) { out[i] = answer(queries[i], searched.empty() ? 0.0 : searched[i]); });
   }
 

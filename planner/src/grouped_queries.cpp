@@ -65,10 +65,13 @@ size_t QueryBackend::translateGrouped(std::span<const TranslationQuery> queries,
                   [&](auto batch, auto, auto answers) { translate(batch, answers); });
 }
 
-// A backend that cannot start a search past 0 searches from 0: the same answers.
 void QueryBackend::rotateFrom(std::span<const RotationQuery> queries, std::span<const double> searched,
                               std::span<Motion> out) {
   if (searched.size() != queries.size()) throw Error("rotate: searched angles differ in size from the batch");
+  rotatePast(queries, searched, out);
+}
+
+void QueryBackend::rotatePast(std::span<const RotationQuery> queries, std::span<const double>, std::span<Motion> out) {
   rotate(queries, out);
 }
 

@@ -24,14 +24,16 @@ class BatchesOnly final : public QueryBackend {
   void translate(std::span<const TranslationQuery> q, std::span<Motion> out) override { inner_.translate(q, out); }
   void rotate(std::span<const RotationQuery> q, std::span<Motion> out) override { inner_.rotate(q, out); }
   void contacts(std::span<const ContactQuery> q, std::span<Contacts> out) override { inner_.contacts(q, out); }
+  std::vector<std::vector<std::pair<double, double>>> rounds;
+
+ protected:
   // each round's batch is kept: its queries' limits and where each is said to be free up to
-  void rotateFrom(std::span<const RotationQuery> q, std::span<const double> searched,
+  void rotatePast(std::span<const RotationQuery> q, std::span<const double> searched,
                   std::span<Motion> out) override {
     std::vector<std::pair<double, double>>& round = rounds.emplace_back();
     for (size_t i = 0; i < q.size(); ++i) round.emplace_back(q[i].max_angle, searched[i]);
     inner_.rotateFrom(q, searched, out);
   }
-  std::vector<std::vector<std::pair<double, double>>> rounds;
 
  private:
   QueryBackend& inner_;

@@ -66,13 +66,16 @@ class QueryBackend {
   virtual void contacts(std::span<const ContactQuery> queries, std::span<Contacts> out) = 0;
   /// As rotate, for queries known to have no contact before searched[i] (a later round of grouped queries: the round
   /// before searched that far and found none), so that a search may start there. The answers are rotate's as long as
-  /// that holds; searched[i] outside (0, max_angle) means nothing is known. The default ignores it.
-  virtual void rotateFrom(std::span<const RotationQuery> queries, std::span<const double> searched,
-                          std::span<Motion> out);
+  /// that holds; searched[i] outside (0, max_angle) means nothing is known. Checks the sizes, then asks rotatePast.
+  void rotateFrom(std::span<const RotationQuery> queries, std::span<const double> searched, std::span<Motion> out);
   double tolerance() const { return options_.tolerance; }
 
  protected:
   explicit QueryBackend(BackendOptions options) : options_(options) {}
+
+  /// rotateFrom's work, the sizes checked. The default ignores searched: a search from 0 gives the same answers.
+  virtual void rotatePast(std::span<const RotationQuery> queries, std::span<const double> searched,
+                          std::span<Motion> out);
 
   // Queries in groups of which only each group's least first contact counts (grouped_queries.h, which checks the
   // spans and calls these). The default asks the whole batch in rounds of growing limits, one batch a round; a backend
