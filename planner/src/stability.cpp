@@ -331,6 +331,42 @@ void requireRoundedEdges(Stability& s, const Contacts& contacts, const std::vect
                "the centre of mass projects too near a support edge on a wire or sharp edge of the area");
 }
 
+void requireSmoothSupport(Stability& s, const Contacts& contacts, const Contacts& support,
+                          const StabilityParams& params) {
+  if (!s.stable || s.leaning || s.cradled || support.size() != contacts.size()) return;
+  const Vec3 n = s.plane_normal.normalized();
+  const PlaneFrame frame(n, s.plane_point);
+  std::vector<Vec2> points;
+  bool moved = false;
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    const Contact& c = contacts[i];
+    // the contacts that held it in analyseStability: below the centre of mass, pushing up, on its plane
+    if ((c.point - s.com).dot(s.gravity) <= 0 || c.normal.dot(-s.gravity) <= 0.05 ||
+        std::abs((c.point - s.plane_point).dot(n)) > params.plane_tolerance)
+      continue;
+    points.push_back(frame.flat(support[i].point));
+    moved = moved || support[i].point != c.point;
+  }
+  if (!moved) return;
+  const std::vector<Vec2> hull = convexHull2d(points);
+  const Vec2 p = frame.flat(s.com_projection);
+  const double needed = std::tan(params.tipping_angle) * std::abs((s.com - s.plane_point).dot(n));
+  if (hull.size() >= 3 && insideDistance(hull, p) > needed) return;
+  Vec2 out(1, 0);
+  if (hull.size() >= 3) {
+    out = acrossNearestEdge(hull, p);
+  } else if (hull.size() == 2) {  // a line of support: it rolls off across the line, to the side of the centre of mass
+    const Vec2 along = (hull[1] - hull[0]).normalized();
+    out = (p - hull[0]) - along * along.dot(p - hull[0]);
+    if (out.norm() < 1e-12) out = Vec2(-along.y(), along.x());
+  } else if (hull.size() == 1 && (p - hull[0]).norm() > 1e-12) {
+    out = p - hull[0];
+  }
+  failAcross(s, frame.along(out.normalized()).normalized(),
+             "a curved part of the object rests on a wire or edge at a point and rolls off it (only its facets' width "
+             "held it)");
+}
+
 namespace {
 /// The torque arm the equilibrium tests scale torques by: the contacts' reach from the centre of mass.
 double torqueArm(const Contacts& contacts, const Vec3& com) {

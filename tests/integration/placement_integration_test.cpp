@@ -21,7 +21,11 @@
 // the CrackerBox's held 5 of 9; the CrackerBox settled from 12 drops on a synthetic grid of 2 mm rods and released
 // again held 8 of 12 (7 without the 1 mm release lift, 5 with two friction directions, 3 of 10 with 100 solver
 // iterations, 2 of 11 as GImpact's triangles). The 1 cm and 5 degree rule then cannot confirm 90% of any planner's
-// wire placements.
+// wire placements. Session 15 looked at the MasterChefCan again: its best placements lay on its side across a post's
+// end and the rim wire, hanging outside the rack, held only by the width of one facet of the simplified can (1.5 cm,
+// a margin of 9 degrees a round can lacks); Bullet dropped them. Smooth support (a curved part of the object on a
+// wire touches it at one point: requireSmoothSupport) took them out: 32 of 58 hold (55%; MasterChefCan 6 of 10,
+// CrackerBox 9 of 10, TomatoSoupCan 5 of 10), counter top 74 of 80 as without it, bus bin 75 of 80 (76 without).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,7 +67,9 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   ASSERT_EQ(objects.size(), 8u);
   // For looking into failures (the share is then not checked): SETTLE_INTEGRATION_OBJECTS=Banana,PowerDrill plans only
   // these, SETTLE_INTEGRATION_TOP=N keeps N placements, SETTLE_INTEGRATION_TIPPING=DEG sets the tipping angle,
-  // SETTLE_INTEGRATION_EDGE_MM=MM the edge radius and SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check;
+  // SETTLE_INTEGRATION_EDGE_MM=MM the edge radius, SETTLE_INTEGRATION_FRICTION=MU the planner's friction,
+  // SETTLE_INTEGRATION_SMOOTH=0|1 smooth support and
+  // SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check;
   // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way, and
   // SETTLE_INTEGRATION_SELF also lets Bullet settle each placement and releases it again where Bullet came to rest:
   // how far Bullet agrees with itself there.
@@ -72,7 +78,9 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   const char* tip = std::getenv("SETTLE_INTEGRATION_TIPPING");
   const char* edge = std::getenv("SETTLE_INTEGRATION_EDGE_MM");
   const char* balance = std::getenv("SETTLE_INTEGRATION_BALANCE");
-  const bool exploring = only || top || tip || edge || balance;
+  const char* friction = std::getenv("SETTLE_INTEGRATION_FRICTION");
+  const char* smooth = std::getenv("SETTLE_INTEGRATION_SMOOTH");
+  const bool exploring = only || top || tip || edge || balance || friction || smooth;
   const bool verbose = std::getenv("SETTLE_INTEGRATION_VERBOSE") != nullptr;
   if (only) {
     const std::string list = std::string(",") + only + ",";
@@ -84,6 +92,8 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   if (tip) p.tipping_angle = std::atof(tip);
   if (edge) p.edge_radius = std::atof(edge) / 1000;
   if (balance) p.balance = std::atoi(balance) != 0;
+  if (friction) p.friction = std::atof(friction);
+  if (smooth) p.smooth_support = std::atoi(smooth) != 0;
   p.orientations = 6;
   p.com = CentreOfMass::VolumeCentroid;  // what Bullet's rigid body has
   int checked = 0, held = 0;
@@ -145,7 +155,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
 
 // The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
 #ifdef SETTLE_INTEGRATION_RACK
-INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration, ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.40}),
+INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration, ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.50}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,

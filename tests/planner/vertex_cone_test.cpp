@@ -19,6 +19,7 @@
 #include "settle/shapes.h"
 #include "settle/simplify.h"
 #include "geo_support.h"
+#include "test_meshes.h"
 #include "test_support.h"
 
 namespace settle {
@@ -27,6 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using test::rigid;
+using test::gridBox;
 using test::v3;
 
 geo::FirstContact translate(const geo::MeshView& m, const geo::MeshView& f, const TranslationQuery& q, double tol) {
@@ -50,38 +52,6 @@ bool same(const geo::FirstContact& a, const geo::FirstContact& b) {
   return std::abs(a.amount - b.amount) <= std::max(1e-9 * std::max(std::abs(a.amount), std::abs(b.amount)), 1e-12);
 }
 
-/// The box [-1, 1]^3 with each face an n x n grid of squares: (n - 1)^2 vertices inside each face, in its plane.
-Mesh gridBox(int n) {
-  Mesh m;
-  m.name = "grid box";
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = -1; side <= 1; side += 2) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      const uint32_t base = static_cast<uint32_t>(m.vertices.size());
-      for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) {
-          Vec3 p;
-          p[axis] = side;
-          p[u] = -1.0 + 2.0 * i / n;
-          p[v] = -1.0 + 2.0 * j / n;
-          m.vertices.push_back(p);
-        }
-      auto at = [&](int i, int j) { return base + static_cast<uint32_t>(i * (n + 1) + j); };
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-          // (u, v, axis) is right-handed: counter-clockwise seen from +axis faces out on the + side
-          if (side > 0) {
-            m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-            m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-          } else {
-            m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
-            m.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
-          }
-        }
-    }
-  finalizeMesh(m);
-  return m;
-}
 
 TEST(VertexCone, FlatVerticesNeverLead) {
   const Mesh box = gridBox(4);

@@ -26,6 +26,8 @@ struct PlacementParams {
                                 // from rim point to rim point at 0.0005)
   double edge_radius = 0.001;   // metres: support on a wire or sharp edge of the area tips about a crest this far
                                 // inside (Bullet's two collision margins round every edge by 1 mm; a 4 mm wire by 2)
+  bool smooth_support = true;  // a curved part of the object on a wire supports it at a point, not along a facet
+                               // (ObjectNormals::smoothSupport)
   bool balance = false;         // ask every stable pose for static equilibrium with friction under the tipping
                                 // angle's tilts (a pose on wires, posts or rims that the heuristic rejects gets
                                 // it either way: acceptBalanced)

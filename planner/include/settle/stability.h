@@ -36,6 +36,13 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
 void requireRoundedEdges(Stability& s, const Contacts& contacts, const std::vector<bool>& level,
                          const StabilityParams& params);
 
+/// A stable pose must stay stable with `support` (ObjectNormals::smoothSupport of `contacts`, one for one: a curved
+/// part of the object on a wire touches it at one point, not along a facet's width): its support contacts' hull,
+/// with those points, must hold the centre of mass's projection by the tipping angle's margin; else the pose becomes
+/// unstable, failing the way it rolls. Leaning and cradled poses are left as they are (their equilibrium decides).
+void requireSmoothSupport(Stability& s, const Contacts& contacts, const Contacts& support,
+                          const StabilityParams& params);
+
 /// Static equilibrium with friction (static_equilibrium.h, mu = params.friction): forces inside the contacts'
 /// friction cones must balance the weight with gravity tilted by params.tipping_angle in every direction; else the
 /// stable pose becomes unstable, failing toward the tilt it cannot take (a contact on a rod's steep flank carries
