@@ -204,7 +204,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
       if (!n.stability->stable) return;
       requireRoundedEdges(*n.stability, n.contacts, level, sp);
       // where the object's curved side lies on a wire it touches at a point, not along a facet's width
-      if (sharp && params.smooth_support)
+      if (sharp && params.smooth_support && n.stability->stable)
         requireSmoothSupport(*n.stability, n.contacts, object_normals.smoothSupport(n.contacts, level, n.pose), sp);
       if (params.balance && !n.stability->cradled) requireBalance(*n.stability, n.contacts, sp);
       n.quality = n.stability->stable ? placementQuality(*n.stability, levelMargin(*n.stability, n.contacts, level, sp))
