@@ -13,6 +13,11 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 
+// A support candidate (the paper's): a contact below the centre of mass whose normal pushes against gravity.
+bool carries(const Contact& c, const Vec3& com, const Vec3& gravity) {
+  return (c.point - com).dot(gravity) > 0 && c.normal.dot(-gravity) > 0.05;
+}
+
 double cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
 }
@@ -201,7 +206,7 @@ Stability analyseStability(const Contacts& contacts, const Vec3& com, const Vec3
   // Support candidates: contacts below the centre of mass (the paper) that push against gravity.
   std::vector<Vec3> below;
   for (const Contact& c : contacts)
-    if ((c.point - com).dot(gravity) > 0 && c.normal.dot(-gravity) > 0.05) below.push_back(c.point);
+    if (carries(c, com, gravity)) below.push_back(c.point);
   if (below.empty()) {
     s.failure_direction = gravity;
     s.reason = "no support below the centre of mass";
@@ -341,8 +346,7 @@ void requireSmoothSupport(Stability& s, const Contacts& contacts, const Contacts
   for (size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
     // the contacts that held it in analyseStability: below the centre of mass, pushing up, on its plane
-    if ((c.point - s.com).dot(s.gravity) <= 0 || c.normal.dot(-s.gravity) <= 0.05 ||
-        std::abs((c.point - s.plane_point).dot(n)) > params.plane_tolerance)
+    if (!carries(c, s.com, s.gravity) || std::abs((c.point - s.plane_point).dot(n)) > params.plane_tolerance)
       continue;
     points.push_back(frame.flat(support[i].point));
     moved = moved || support[i].point != c.point;
@@ -456,7 +460,7 @@ double levelMargin(const Stability& s, const Contacts& contacts, const std::vect
   for (size_t i = 0; i < contacts.size(); ++i) {
     if (!level[i]) continue;
     const Contact& c = contacts[i];
-    const bool below = (c.point - s.com).dot(g) > 0 && c.normal.dot(-g) > 0.05;
+    const bool below = carries(c, s.com, g);
     if (!s.leaning && below && std::abs((c.point - s.plane_point).dot(n)) <= params.plane_tolerance)
       points.push_back(c.point);
     if (s.leaning && (below || ((c.point - s.com).dot(s.gravity) > 0 && c.normal.dot(-s.gravity) > 1e-3)))
