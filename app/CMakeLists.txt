@@ -11,6 +11,7 @@ target_compile_options(settle_physics PRIVATE -Wall -Wextra)
 add_executable(settle
   main.cpp
   commands/common.cpp
+  commands/cli_checks.cpp
   commands/mesh_command.cpp
   commands/query_command.cpp
   commands/bench_command.cpp

@@ -1,6 +1,7 @@
 // settle: placement and power-grasp planning for sensor-modelled objects.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +12,13 @@ int main(int argc, char** argv) {
   CLI::App app{"settle: plans where to put an object down and how to power-grasp it, and shows every step."};
   app.set_version_flag("--version", std::string("settle ") + SETTLE_VERSION);
   app.require_subcommand(1);
+  // one line, as settle's own errors read (CLI11's default adds "Run with --help for more information." below)
+  app.failure_message([](const CLI::App* root, const CLI::Error& e) {
+    std::string command = "settle";  // and the subcommands parsed before the failure
+    for (const CLI::App* a = root; a && !a->get_subcommands().empty(); a = a->get_subcommands().front())
+      command += " " + a->get_subcommands().front()->get_name();
+    return "settle: error: " + std::string(e.what()) + " (see " + command + " --help)\n";
+  });
   settle::app::addMeshCommand(app);
   settle::app::addQueryCommand(app);
   settle::app::addBenchCommand(app);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/backend_choice.h"
+#include "commands/cli_checks.h"
 #include "commands/commands.h"
 #include "commands/grasp_pictures.h"
 #include "commands/common.h"
@@ -222,25 +223,25 @@ void addGraspCommand(CLI::App& root) {
   cmd->add_option("--hand", o->hand, "hand file (settle.hand/1; default: beside the URDF, NAME.hand.json)");
   cmd->add_option("--area", o->area, "an area the object stands on: an obstacle for the hand");
   cmd->add_option("--object-pose", o->object_pose, "with --area: the object's pose on it, 16 numbers row-major");
-  cmd->add_option("--scale", o->scale, "units of the mesh files (0.01 for cm)")->check(CLI::PositiveNumber);
+  cmd->add_option("--scale", o->scale, "units of the mesh files (0.01 for cm)")->check(positiveNumber());
   cmd->add_option("--up", o->up, "up axis of the mesh files")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->add_option("--triangles", o->triangles, "simplify the object to this many triangles first (0: as it is)");
   cmd->add_option("--presets", o->presets, "positioning presets to try, comma-separated (default: all the hand's)");
   cmd->add_option("--turns", o->turns, "approaches per surface patch, turned about the approach axis")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--max-turns", o->max_turns,
                   "with fewer than --top grasps, plan again with twice the turns, up to this many (1: one pass)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--base-steps", o->base_steps, "base rotations after the approach, at most")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_option("--max-candidates", o->max_candidates, "approach candidates, largest patches first (0: all)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--friction", o->friction, "Coulomb friction of the grasp quality")->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
+  cmd->add_option("--friction", o->friction, "Coulomb friction of the grasp quality")->check(nonNegativeNumber());
   cmd->add_option("--min-weight", o->min_weight,
                   "reject grasps that carry the object's weight only under a squeeze above 1/W weights (0: keep all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_option("--com", o->com, "torque origin: volume (default), surface or vertex centroid");
-  cmd->add_option("--top", o->top, "grasps to keep")->check(CLI::PositiveNumber);
+  cmd->add_option("--top", o->top, "grasps to keep")->check(positiveNumber());
   cmd->add_option("--backend", o->backend, "auto, cpu or cuda");
   cmd->add_option("--out", o->out, "write the result (settle.grasps/1)");
   cmd->add_option("--trace", o->trace, "write the trace (settle.trace/1)");

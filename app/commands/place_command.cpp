@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands/backend_choice.h"
+#include "commands/cli_checks.h"
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "commands/placement_pictures.h"
@@ -145,13 +146,13 @@ struct DemoOptions {
 
 void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
   cmd->add_option("--gravity", o.gravity, "x,y,z direction of gravity (default from the scene, else 0,0,-1)");
-  cmd->add_option("--spacing", o.spacing, "distance between initial positions (m)")->check(CLI::PositiveNumber);
+  cmd->add_option("--spacing", o.spacing, "distance between initial positions (m)")->check(positiveNumber());
   cmd->add_option("--depth", o.depth, "largest tree depth");
   cmd->add_option("--orientations", o.orientations, "extra initial orientations (faces down, turns about gravity)");
   cmd->add_option("--object-pose", o.object_pose, "the object's given orientation, 16 numbers row-major");
   cmd->add_option("--triangles", o.triangles, "simplify the object to this many triangles first (0: as it is)");
   cmd->add_option("--area-triangles", o.area_triangles, "simplify the area first (0: as it is)");
-  cmd->add_option("--top", o.top, "placements to keep")->check(CLI::PositiveNumber);
+  cmd->add_option("--top", o.top, "placements to keep")->check(positiveNumber());
   cmd->add_option("--com", o.com, "centre of mass: vertex (mean of vertices, the paper's), surface or volume");
   cmd->add_option("--friction", o.friction, "support planes steeper than atan(friction) do not hold");
   cmd->add_option("--support", o.support, "surfaces this share of the object's size apart count as supporting");
@@ -170,7 +171,7 @@ void addPlaceCommand(CLI::App& root) {
   cmd->add_option("--scene", o->scene, "scene file (settle.scene/1)");
   cmd->add_option("--object", o->object, "object mesh");
   cmd->add_option("--area", o->area, "placement area mesh");
-  cmd->add_option("--scale", o->scale, "units of both mesh files (0.01 for cm)")->check(CLI::PositiveNumber);
+  cmd->add_option("--scale", o->scale, "units of both mesh files (0.01 for cm)")->check(positiveNumber());
   cmd->add_option("--up", o->up, "up axis of both mesh files")->check(CLI::IsMember({"x", "y", "z"}));
   addPlaceOptions(cmd, *o);
   cmd->callback([o] { runPlace(*o); });

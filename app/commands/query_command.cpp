@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands/backend_choice.h"
+#include "commands/cli_checks.h"
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "settle/backend.h"
@@ -32,10 +33,10 @@ void addCommon(CLI::App* cmd, QueryOptions& o) {
   cmd->add_option("--moving-pose", o.moving_pose, "16 numbers, row-major: moving mesh frame to world");
   cmd->add_option("--fixed-pose", o.fixed_pose, "16 numbers, row-major: fixed mesh frame to world");
   cmd->add_option("--tolerance", o.tolerance, "contact tolerance in metres (default: 1e-5 of the larger diagonal)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_option("--moving-scale", o.moving_scale, "units of the moving mesh file (0.01 for cm)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--fixed-scale", o.fixed_scale, "units of the fixed mesh file")->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
+  cmd->add_option("--fixed-scale", o.fixed_scale, "units of the fixed mesh file")->check(positiveNumber());
   cmd->add_option("--moving-up", o.moving_up, "up axis of the moving mesh file")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->add_option("--fixed-up", o.fixed_up, "up axis of the fixed mesh file")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->add_option("--backend", o.backend, "auto (the CPU: faster than the CUDA backend so far), cpu or cuda");

@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "commands/cli_checks.h"
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "physics/bullet_check.h"
@@ -206,7 +207,7 @@ void addValidateCommand(CLI::App& root) {
                   "they were planned for");
   cmd->add_option("--object", o->object, "with --grasps: the object mesh they were planned for");
   cmd->add_option("--scale", o->scale, "with --object: units of the mesh file (0.01 for cm)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--up", o->up, "with --object: up axis of the mesh file")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->add_option("--triangles", o->triangles,
                   "with --grasps: simplify the object to this many triangles, as settle grasp did (0: as it is)")

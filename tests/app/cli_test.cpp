@@ -53,6 +53,22 @@ TEST_F(Cli, UnknownOptionFails) {
   const Outcome r = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --bogus 1");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+  // one line, as settle's own errors, naming the command whose help explains it
+  EXPECT_EQ(r.err.rfind("settle: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("(see settle query translate --help)"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST_F(Cli, OutOfRangeNumbersReadPlainly) {
+  // CLI11's own checks spelled out DBL_MAX (309 digits) as the top of the range
+  for (const std::string& bad : {std::string("-1"), std::string("0"), std::string("nan"), std::string("2x")}) {
+    const Outcome r = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --moving-scale " + bad);
+    EXPECT_NE(r.code, 0) << bad;
+    EXPECT_NE(r.err.find("--moving-scale: must be a positive number, got " + bad), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 200u) << r.err;
+  }
+  const Outcome ok = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --moving-scale 0.01");
+  EXPECT_EQ(ok.code, 0) << ok.err;
 }
 
 TEST_F(Cli, TranslateAnswersJson) {
