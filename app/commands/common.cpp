@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "settle/error.h"
+#include "settle/io/atomic_write.h"
 
 namespace settle::app {
 namespace {
@@ -71,6 +72,12 @@ nlohmann::json toJson(const Contacts& contacts) {
   nlohmann::json out = nlohmann::json::array();
   for (const Contact& c : contacts) out.push_back(toJson(c));
   return out;
+}
+
+void requireOutputs(const std::string& out, const std::string& trace, const std::string& snapshot_dir) {
+  if (!out.empty()) requireWritable(out);
+  if (!trace.empty()) requireWritable(trace);
+  if (!snapshot_dir.empty()) requireCreatableFolder(snapshot_dir);
 }
 
 CentreOfMass parseCentreOfMass(const std::string& s) {

@@ -16,6 +16,10 @@ Vec3 parseVec3(const std::string& text, const std::string& option);
 /// 16 comma-separated numbers, row-major -> rigid pose; throws for a non-rigid or malformed matrix.
 Pose parsePose(const std::string& text, const std::string& option);
 
+/// Throws settle::Error for an output path that cannot be written (an empty one is not asked for): the result and
+/// trace files, and the snapshot folder to be created. Called before planning, so a typo fails at once.
+void requireOutputs(const std::string& out, const std::string& trace, const std::string& snapshot_dir);
+
 /// --com: vertex, surface or volume; throws settle::Error otherwise.
 CentreOfMass parseCentreOfMass(const std::string& text);
 /// A progress bar on standard error (only where it is a terminal): "  LABEL [####....] done/all UNIT".

@@ -108,6 +108,7 @@ void runGrasp(GraspOptions o) {
   p.min_weight = o.min_weight;
   p.presets = splitList(o.presets);
   p.com = parseCentreOfMass(o.com);
+  requireOutputs(o.out, o.trace, o.snapshot);
   BackendOptions bo;
   bo.tolerance = defaultTolerance(object, object);
   auto backend = makeBackend(o.backend, bo);
@@ -139,6 +140,7 @@ struct PlanOptions {
 // settle plan: place the object, then grasp it where it stands (the best placement), the area an obstacle.
 void runPlan(const PlanOptions& o) {
   const Scene scene = loadScene(o.scene);
+  requireOutputs("", "", o.out_dir);
   if (!scene.area) throw Error(o.scene + ": area: plan needs an area to place the object on");
   const Mesh full = loadSceneMesh(scene, scene.object, "object");
   const Mesh object = simplifyMesh(full, 1000);

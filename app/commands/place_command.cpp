@@ -124,6 +124,7 @@ void runPlace(PlaceOptions o) {
   p.tipping_angle = o.tipping;
   p.support = o.support;
   p.com = parseCentreOfMass(o.com);
+  requireOutputs(o.out, o.trace, o.snapshot);
   auto backend = makeBackend(o.backend, object, area);
   Trace trace;
   PlacementResult r = planPlacements(object, area, p, *backend, &trace, object_pose, placeProgress);

@@ -166,6 +166,11 @@ TEST_F(Cli, GraspOfABoxWritesRankedForceClosureGrasps) {
   EXPECT_NE(none.out.find("rejected as weak"), std::string::npos) << none.out;
   const Outcome bad = settle("grasp --object " + box + " --min-weight -1");
   EXPECT_NE(bad.code, 0);
+  // an output folder that does not exist is told before planning, not after
+  const Outcome nowhere = settle("grasp --object " + box + " --triangles 0 --out " + (dir_ / "none" / "g.json").string());
+  EXPECT_EQ(nowhere.code, 1);
+  EXPECT_NE(nowhere.err.find("does not exist"), std::string::npos) << nowhere.err;
+  EXPECT_TRUE(nowhere.out.empty()) << nowhere.out;
   // and the picture of one of them
   const fs::path png = dir_ / "grasp.png";
   const Outcome s = settle("snapshot --object " + box + " --grasps " + out.string() + " --grasp 0 --out " + png.string());

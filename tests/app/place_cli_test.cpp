@@ -101,5 +101,31 @@ TEST_F(PlaceCli, BadInputWritesNothing) {
   EXPECT_FALSE(fs::exists(trace));
 }
 
+TEST_F(PlaceCli, AnOutputThatCannotBeWrittenFailsBeforePlanning) {
+  // a typo in an output path is told at once, not after the planning (whose summary table would come first)
+  const std::string trace = path("t.json");
+  std::ofstream(path("a_file")) << "x";
+  const struct {
+    std::string options, says;
+  } cases[] = {
+      {"--out " + path("no_such_folder/r.json") + " --trace " + trace, "does not exist"},
+      {"--out " + path("a_file/r.json") + " --trace " + trace, "is not a folder"},
+      {"--out " + dir_.string() + " --trace " + trace, "it is a folder"},
+      {"--trace " + trace + " --snapshot " + path("a_file"), "it is a file"},
+  };
+  for (const auto& c : cases) {
+    const CliOutcome r = place(plane_, c.options);
+    EXPECT_EQ(r.code, 1) << c.options;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << "planned first:\n" << r.out;
+    EXPECT_FALSE(fs::exists(trace)) << c.options;
+  }
+  // a snapshot folder that does not exist yet is made
+  const CliOutcome made = place(plane_, "--snapshot " + path("new/pictures"));
+  EXPECT_EQ(made.code, 0) << made.err;
+  EXPECT_TRUE(fs::is_directory(path("new/pictures")));
+}
+
 }  // namespace
 }  // namespace settle::test

@@ -1,5 +1,7 @@
 #include "settle/io/atomic_write.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <system_error>
 
@@ -21,6 +23,39 @@ void commitWrite(const std::string& path, bool ok) {
     fs::remove(tmp, ignored);
     throw Error(path + ": cannot write: " + ec.message());
   }
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Why `folder` (existing or not) cannot take new files, or "" when it can.
+std::string folderProblem(const fs::path& folder) {
+  std::error_code ec;
+  const fs::path shown = folder.empty() ? fs::path(".") : folder;
+  if (!fs::exists(shown, ec)) return "folder " + shown.string() + " does not exist";
+  if (!fs::is_directory(shown, ec)) return shown.string() + " is not a folder";
+  if (::access(shown.c_str(), W_OK | X_OK) != 0) return "folder " + shown.string() + " is not writable";
+  return "";
+}
+
+}  // namespace
+
+void requireWritable(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(path + ": cannot write: it is a folder");
+  const std::string problem = folderProblem(fs::path(path).parent_path());
+  if (!problem.empty()) throw Error(path + ": cannot write: " + problem);
+}
+
+void requireCreatableFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::path p = fs::absolute(dir, ec);
+  if (ec) throw Error(dir + ": cannot create the folder: " + ec.message());
+  if (fs::exists(p, ec) && !fs::is_directory(p, ec)) throw Error(dir + ": cannot create the folder: it is a file");
+  while (!fs::exists(p, ec) && p.has_parent_path() && p.parent_path() != p) p = p.parent_path();
+  const std::string problem = folderProblem(p);
+  if (!problem.empty()) throw Error(dir + ": cannot create the folder: " + problem);
 }
 
 }  // namespace settle

@@ -11,4 +11,11 @@ inline std::string temporaryPath(const std::string& path) { return path + ".tmp"
 /// throws settle::Error naming `path`.
 void commitWrite(const std::string& path, bool ok);
 
+/// Throws settle::Error naming `path` unless a file can be written there: its folder exists, is a folder and is
+/// writable. Asked before a long run, so that a typo in an output path fails at once rather than after the planning.
+void requireWritable(const std::string& path);
+/// The same for a folder that a run will create (with its parents): the nearest one that exists must be a writable
+/// folder.
+void requireCreatableFolder(const std::string& dir);
+
 }  // namespace settle
