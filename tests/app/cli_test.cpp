@@ -167,7 +167,8 @@ TEST_F(Cli, GraspOfABoxWritesRankedForceClosureGrasps) {
   const Outcome bad = settle("grasp --object " + box + " --min-weight -1");
   EXPECT_NE(bad.code, 0);
   // an output folder that does not exist is told before planning, not after
-  const Outcome nowhere = settle("grasp --object " + box + " --triangles 0 --out " + (dir_ / "none" / "g.json").string());
+  const Outcome nowhere =
+      settle("grasp --object " + box + " --triangles 0 --out " + (dir_ / "none" / "g.json").string());
   EXPECT_EQ(nowhere.code, 1);
   EXPECT_NE(nowhere.err.find("does not exist"), std::string::npos) << nowhere.err;
   EXPECT_TRUE(nowhere.out.empty()) << nowhere.out;

@@ -26,6 +26,10 @@
 // a margin of 9 degrees a round can lacks); Bullet dropped them. Smooth support (a curved part of the object on a
 // wire touches it at one point: requireSmoothSupport) took them out: 32 of 58 hold (55%; MasterChefCan 6 of 10,
 // CrackerBox 9 of 10, TomatoSoupCan 5 of 10), counter top 74 of 80 as without it, bus bin 75 of 80 (76 without).
+// Session 16 planned the rack from 24 initial orientations instead of 6 (faces down and turns about gravity; on wires
+// few starts end stable: the Banana had one stable pose): 45 of 79 hold (57%), where 32 of 58 did, and every object
+// has at least three that hold (the Banana 3 of 9, Scissors 7 of 10, MustardBottle 7 of 10, where they had 0 of 1,
+// 1 of 5, 3 of 5). The counter top with 24 held 71 of 80 (89%; 74 with 6), so the other areas keep 6.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -51,6 +55,7 @@ struct AreaCase {
   const char* file;
   char up;
   double min_share;  // of all top-10 placements of the eight objects that hold in Bullet
+  int orientations;  // extra initial orientations (PlacementParams::orientations)
 };
 
 class PlacementIntegration : public ::testing::TestWithParam<AreaCase> {};
@@ -68,7 +73,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   // For looking into failures (the share is then not checked): SETTLE_INTEGRATION_OBJECTS=Banana,PowerDrill plans only
   // these, SETTLE_INTEGRATION_TOP=N keeps N placements, SETTLE_INTEGRATION_TIPPING=DEG sets the tipping angle,
   // SETTLE_INTEGRATION_EDGE_MM=MM the edge radius, SETTLE_INTEGRATION_FRICTION=MU the planner's friction,
-  // SETTLE_INTEGRATION_SMOOTH=0|1 smooth support and
+  // SETTLE_INTEGRATION_SMOOTH=0|1 smooth support, SETTLE_INTEGRATION_ORIENTATIONS=N the initial orientations and
   // SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check;
   // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way, and
   // SETTLE_INTEGRATION_SELF also lets Bullet settle each placement and releases it again where Bullet came to rest:
@@ -80,7 +85,8 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   const char* balance = std::getenv("SETTLE_INTEGRATION_BALANCE");
   const char* friction = std::getenv("SETTLE_INTEGRATION_FRICTION");
   const char* smooth = std::getenv("SETTLE_INTEGRATION_SMOOTH");
-  const bool exploring = only || top || tip || edge || balance || friction || smooth;
+  const char* orientations = std::getenv("SETTLE_INTEGRATION_ORIENTATIONS");
+  const bool exploring = only || top || tip || edge || balance || friction || smooth || orientations;
   const bool verbose = std::getenv("SETTLE_INTEGRATION_VERBOSE") != nullptr;
   if (only) {
     const std::string list = std::string(",") + only + ",";
@@ -94,7 +100,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   if (balance) p.balance = std::atoi(balance) != 0;
   if (friction) p.friction = std::atof(friction);
   if (smooth) p.smooth_support = std::atoi(smooth) != 0;
-  p.orientations = 6;
+  p.orientations = orientations ? std::max(0, std::atoi(orientations)) : c.orientations;
   p.com = CentreOfMass::VolumeCentroid;  // what Bullet's rigid body has
   int checked = 0, held = 0;
   std::printf("%-14s %-22s %7s %9s %s\n", "object", "area", "stable", "plan ms", "held in Bullet");
@@ -155,11 +161,13 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
 
 // The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
 #ifdef SETTLE_INTEGRATION_RACK
-INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration, ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.50}),
+INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration,
+                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.50, 24}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
-                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.90}, AreaCase{"busbin.stl", 'z', 0.90}),
+                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.90, 6},
+                                           AreaCase{"busbin.stl", 'z', 0.90, 6}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #endif
 
