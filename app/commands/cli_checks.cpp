@@ -39,4 +39,15 @@ const CLI::Validator& nonNegativeNumber() {
   return check;
 }
 
+const CLI::Validator& positiveWholeNumber() {
+  static const CLI::Validator check(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (digits && text.find_first_not_of('0') != std::string::npos) return {};
+        return "must be a positive whole number, got " + text;
+      },
+      "N>0");
+  return check;
+}
+
 }  // namespace settle::app

@@ -9,5 +9,7 @@ namespace settle::app {
 const CLI::Validator& positiveNumber();
 /// A finite number not below zero: "must be zero or a positive number, got -1".
 const CLI::Validator& nonNegativeNumber();
+/// Digits only, not all zeros: "must be a positive whole number, got 0".
+const CLI::Validator& positiveWholeNumber();
 
 }  // namespace settle::app

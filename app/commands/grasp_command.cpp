@@ -13,6 +13,7 @@
 #include "commands/common.h"
 #include "settle/error.h"
 #include "settle/grasp.h"
+#include "settle/io/atomic_write.h"
 #include "settle/io/gripper_io.h"
 #include "settle/io/grasps_io.h"
 #include "settle/io/mesh_io.h"
@@ -140,7 +141,7 @@ struct PlanOptions {
 // settle plan: place the object, then grasp it where it stands (the best placement), the area an obstacle.
 void runPlan(const PlanOptions& o) {
   const Scene scene = loadScene(o.scene);
-  requireOutputs("", "", o.out_dir);
+  requireCreatableFolder(o.out_dir);
   if (!scene.area) throw Error(o.scene + ": area: plan needs an area to place the object on");
   const Mesh full = loadSceneMesh(scene, scene.object, "object");
   const Mesh object = simplifyMesh(full, 1000);

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "commands/cli_checks.h"
 #include "commands/commands.h"
 #include "settle/io/mesh_io.h"
 #include "settle/simplify.h"
@@ -108,15 +109,8 @@ void addMeshCommand(CLI::App& root) {
   // a non-positive or non-finite scale is rejected by loadMesh, with the file named
   info->add_option("--scale", opts->scale, "Multiply file coordinates by this (0.01 for centimetres)");
   info->add_option("--up", opts->up, "The file's up axis")->check(CLI::IsMember({"x", "y", "z"}));
-  const CLI::Validator positive(
-      [](std::string& text) {
-        return (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos &&
-                text.find_first_not_of('0') != std::string::npos)
-                   ? std::string()
-                   : "must be a positive whole number, got " + text;
-      },
-      "N>0");
-  info->add_option("--triangles", opts->triangles, "Simplify to at most this many triangles first")->check(positive);
+  info->add_option("--triangles", opts->triangles, "Simplify to at most this many triangles first")
+      ->check(positiveWholeNumber());
   info->add_option("--out", opts->out, "Write the (simplified) mesh here: .obj or .ply");
   info->add_flag("--json", opts->json, "Print a JSON object instead of text");
   info->callback([opts] { runMeshInfo(*opts); });

@@ -69,6 +69,9 @@ TEST_F(Cli, OutOfRangeNumbersReadPlainly) {
   }
   const Outcome ok = settle("query translate --moving " + cube_ + " --fixed " + plane_ + " --moving-scale 0.01");
   EXPECT_EQ(ok.code, 0) << ok.err;
+  const Outcome none = settle("mesh info " + cube_ + " --triangles 0");
+  EXPECT_NE(none.code, 0);
+  EXPECT_NE(none.err.find("--triangles: must be a positive whole number, got 0"), std::string::npos) << none.err;
 }
 
 TEST_F(Cli, TranslateAnswersJson) {
