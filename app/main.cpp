@@ -17,7 +17,13 @@ int main(int argc, char** argv) {
     std::string command = "settle";  // and the subcommands parsed before the failure
     for (const CLI::App* a = root; a && !a->get_subcommands().empty(); a = a->get_subcommands().front())
       command += " " + a->get_subcommands().front()->get_name();
-    return "settle: error: " + std::string(e.what()) + " (see " + command + " --help)\n";
+    std::string message = e.what();
+    // CLI11 calls a word that names no command (or an option that settle lacks) a missing subcommand
+    if (root->get_subcommands().empty() && !root->remaining().empty()) {
+      const std::string word = root->remaining().front();
+      message = (word.rfind('-', 0) == 0 ? "unknown option '" : "unknown command '") + word + "'";
+    }
+    return "settle: error: " + message + " (see " + command + " --help)\n";
   });
   settle::app::addMeshCommand(app);
   settle::app::addQueryCommand(app);

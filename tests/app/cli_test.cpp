@@ -59,6 +59,17 @@ TEST_F(Cli, UnknownOptionFails) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+TEST_F(Cli, UnknownCommandIsNamed) {
+  // CLI11 alone says "A subcommand is required" for a mistyped command
+  const Outcome r = settle("palce --object x");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("unknown command 'palce' (see settle --help)"), std::string::npos) << r.err;
+  const Outcome o = settle("--verbose");
+  EXPECT_NE(o.err.find("unknown option '--verbose'"), std::string::npos) << o.err;
+  const Outcome none = settle("");
+  EXPECT_NE(none.err.find("A subcommand is required"), std::string::npos) << none.err;
+}
+
 TEST_F(Cli, OutOfRangeNumbersReadPlainly) {
   // CLI11's own checks spelled out DBL_MAX (309 digits) as the top of the range
   for (const std::string& bad : {std::string("-1"), std::string("0"), std::string("nan"), std::string("2x")}) {
