@@ -207,7 +207,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
       if (sharp && params.smooth_support && n.stability->stable)
         requireSmoothSupport(*n.stability, n.contacts, object_normals.smoothSupport(n.contacts, level, n.pose), sp);
       if (params.balance && !n.stability->cradled) requireBalance(*n.stability, n.contacts, sp);
-      n.quality = n.stability->stable ? placementQuality(*n.stability, levelMargin(*n.stability, n.contacts, level, sp))
+      n.quality = n.stability->stable ? placementQuality(*n.stability, steadyMargin(*n.stability, n.contacts, level, sp))
                                       : 0.0;
     });
     std::vector<Step> next;

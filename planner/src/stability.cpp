@@ -478,6 +478,12 @@ double levelMargin(const Stability& s, const Contacts& contacts, const std::vect
   return level_support.hull.size() < 3 ? 0.0 : std::max(0.0, tippingMargin(level_support));
 }
 
+double steadyMargin(const Stability& s, const Contacts& contacts, const std::vector<bool>& level,
+                    const StabilityParams& params) {
+  const bool on_a_face = std::find(level.begin(), level.end(), true) != level.end();
+  return on_a_face ? levelMargin(s, contacts, level, params) : std::max(0.0, tippingMargin(s));
+}
+
 AreaFaces::AreaFaces(const Mesh& area, double radius, double crease)
     : area_(area), radius_(radius), cos_crease_(std::cos(crease)) {
   std::vector<geo::Box3<double>> boxes;

@@ -107,6 +107,28 @@ TEST(Stability, TippingMarginIsTheLeastAngleOverAHullEdge) {
   EXPECT_GT(placementQuality(s, tippingMargin(s)), placementQuality(s, three));
 }
 
+TEST(Stability, SteadinessOnWiresAloneIsTheTippingMargin) {
+  Contacts square;
+  for (double x : {-0.1, 0.1})
+    for (double y : {-0.1, 0.1}) square.push_back({{x, y, 0}, {0, 0, 1}, ContactKind::VertexFace});
+  const Stability s = analyseStability(square, {0.02, 0, 0.1}, {0, 0, -1}, {});
+  ASSERT_TRUE(s.stable);
+  const std::vector<bool> wires(4, false), faces(4, true);
+  // Nothing on a face of the area (a wire rack): the whole support's margin.
+  EXPECT_NEAR(steadyMargin(s, square, wires, {}), tippingMargin(s), 1e-9);
+  EXPECT_GT(steadyMargin(s, square, wires, {}), 0.0);
+  // Any contact on a face: only the support on faces counts (a pose on a rim of a bin stays unsteady).
+  EXPECT_EQ(steadyMargin(s, square, {true, false, false, false}, {}), 0.0);
+  EXPECT_EQ(steadyMargin(s, square, {true, true, false, false}, {}), levelMargin(s, square, {true, true, false, false}, {}));
+  EXPECT_NEAR(steadyMargin(s, square, faces, {}), tippingMargin(s), 1e-9);
+  // On wires a pose that must tip further rates higher, where the level margin alone rated every such pose alike.
+  const Stability steep = analyseStability(square, {0.02, 0, 0.4}, {0, 0, -1}, {});
+  ASSERT_TRUE(steep.stable);
+  EXPECT_EQ(levelMargin(s, square, wires, {}), levelMargin(steep, square, wires, {}));
+  EXPECT_GT(placementQuality(s, steadyMargin(s, square, wires, {})), placementQuality(s, 0.0));
+  EXPECT_GT(steadyMargin(s, square, wires, {}), steadyMargin(steep, square, wires, {}));
+}
+
 // A box face down on rods along y (contacts at y = -0.05 and 0.05 on each), its centre of mass at (x, 0, h).
 Contacts boxOnRods(std::initializer_list<double> xs) {
   Contacts c;

@@ -59,8 +59,9 @@ void acceptBalanced(Stability& s, const Contacts& contacts, const Vec3& gravity,
 ///   compactness = sqrt(A) / (sqrt(A) + h)   (h: height of the centre of mass over the support plane, A: hull area)
 ///   centricity  = d(p) / d(c)               (distance to the hull's boundary of the projected centre of mass p and of
 ///                                            the hull's centroid c)
-///   steadiness  = min(1, tan(level_margin)) (level_margin: levelMargin, the least tipping angle over the support that
-///                                            rests on faces of the area; 1 from 45 degrees on)
+///   steadiness  = min(1, tan(m))            (m: steadyMargin, the least tipping angle over the support that rests on
+///                                            faces of the area, or where none does, over all of it; 1 from 45
+///                                            degrees on)
 ///   quality     = (compactness + centricity + steadiness) / 3; zero when unstable.
 /// The paper's two quotients are relative to the hull itself: a sliver of a hull under the centre of mass (a can on
 /// its side, a banana on its back, a box bridging a narrow strip) rates as well as a broad one. Steadiness is absolute.
@@ -80,6 +81,13 @@ double tippingMargin(const Stability& s);
 /// level contacts below the centre of mass and those on the wall it leans on, projected along gravity.
 double levelMargin(const Stability& s, const Contacts& contacts, const std::vector<bool>& level,
                    const StabilityParams& params);
+
+/// The margin steadiness rates (placementQuality): the level margin where any contact rests on a face of the area, so
+/// that on a counter or in a bin a pose on a rim or an edge rates as unsteady; where none does (a wire rack, whose
+/// wires are all sharp), the tipping margin, its sharp edges already rounded (requireRoundedEdges): else every pose
+/// there rates zero and the ranking cannot tell a can cradled deep between tines from one that a nudge rolls off.
+double steadyMargin(const Stability& s, const Contacts& contacts, const std::vector<bool>& level,
+                    const StabilityParams& params);
 
 /// Tells the points of an area (world frame) that lie on one of its faces from those on a sharp edge or corner of it
 /// (a rim, the edge of a counter or shelf an object would hang over, a wire): a point is on a face when the area's
