@@ -30,6 +30,9 @@
 // few starts end stable: the Banana had one stable pose): 45 of 79 hold (57%), where 32 of 58 did, and every object
 // has at least three that hold (the Banana 3 of 9, Scissors 7 of 10, MustardBottle 7 of 10, where they had 0 of 1,
 // 1 of 5, 3 of 5). The counter top with 24 held 71 of 80 (89%; 74 with 6), so the other areas keep 6.
+// Session 17: steadiness on the rack (nothing there rests on a face, so it rated zero for every pose) from the tipping
+// margin (steadyMargin), and trees 8 deep (2-3 times the distinct stable poses to rank): 51 of 80 hold (64%; PowerDrill
+// 8 of 10 where 4, Banana 5 of 10 where 3 of 9); the floor follows to 60%.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,6 +59,7 @@ struct AreaCase {
   char up;
   double min_share;  // of all top-10 placements of the eight objects that hold in Bullet
   int orientations;  // extra initial orientations (PlacementParams::orientations)
+  int depth;         // largest tree depth (PlacementParams::depth)
 };
 
 class PlacementIntegration : public ::testing::TestWithParam<AreaCase> {};
@@ -73,7 +77,8 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   // For looking into failures (the share is then not checked): SETTLE_INTEGRATION_OBJECTS=Banana,PowerDrill plans only
   // these, SETTLE_INTEGRATION_TOP=N keeps N placements, SETTLE_INTEGRATION_TIPPING=DEG sets the tipping angle,
   // SETTLE_INTEGRATION_EDGE_MM=MM the edge radius, SETTLE_INTEGRATION_FRICTION=MU the planner's friction,
-  // SETTLE_INTEGRATION_SMOOTH=0|1 smooth support, SETTLE_INTEGRATION_ORIENTATIONS=N the initial orientations and
+  // SETTLE_INTEGRATION_SMOOTH=0|1 smooth support, SETTLE_INTEGRATION_ORIENTATIONS=N the initial orientations,
+  // SETTLE_INTEGRATION_DEPTH=N the largest tree depth and
   // SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check;
   // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way, and
   // SETTLE_INTEGRATION_SELF also lets Bullet settle each placement and releases it again where Bullet came to rest:
@@ -102,6 +107,8 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   if (smooth) p.smooth_support = std::atoi(smooth) != 0;
   p.orientations = orientations ? std::max(0, std::atoi(orientations)) : c.orientations;
   p.com = CentreOfMass::VolumeCentroid;  // what Bullet's rigid body has
+  p.depth = c.depth;
+  if (const char* d = std::getenv("SETTLE_INTEGRATION_DEPTH")) p.depth = std::max(1, std::atoi(d));
   int checked = 0, held = 0;
   std::printf("%-14s %-22s %7s %9s %s\n", "object", "area", "stable", "plan ms", "held in Bullet");
   for (const fs::path& file : objects) {
@@ -162,12 +169,12 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
 // The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
 #ifdef SETTLE_INTEGRATION_RACK
 INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration,
-                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.50, 24}),
+                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.60, 24, 8}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
-                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.90, 6},
-                                           AreaCase{"busbin.stl", 'z', 0.90, 6}),
+                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.90, 6, 5},
+                                           AreaCase{"busbin.stl", 'z', 0.90, 6, 5}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #endif
 
