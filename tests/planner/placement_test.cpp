@@ -43,10 +43,16 @@ Mesh makeOpenBox(double w, double h, double t) {
   return m;
 }
 
-TEST(Stability, PlanarSupportPolygon) {
+// Four contacts at the corners of a 20 cm square on the plane z = 0, pushing up.
+Contacts squareSupport() {
   Contacts square;
   for (double x : {-0.1, 0.1})
     for (double y : {-0.1, 0.1}) square.push_back({{x, y, 0}, {0, 0, 1}, ContactKind::VertexFace});
+  return square;
+}
+
+TEST(Stability, PlanarSupportPolygon) {
+  const Contacts square = squareSupport();
   const Stability inside = analyseStability(square, {0.02, 0, 0.1}, {0, 0, -1}, {});
   EXPECT_TRUE(inside.stable);
   EXPECT_EQ(inside.hull.size(), 4u);
@@ -89,9 +95,7 @@ TEST(Stability, AThinHullTipsAcrossItsNearestEdge) {
 }
 
 TEST(Stability, TippingMarginIsTheLeastAngleOverAHullEdge) {
-  Contacts square;
-  for (double x : {-0.1, 0.1})
-    for (double y : {-0.1, 0.1}) square.push_back({{x, y, 0}, {0, 0, 1}, ContactKind::VertexFace});
+  const Contacts square = squareSupport();
   const Stability s = analyseStability(square, {0.02, 0, 0.1}, {0, 0, -1}, {});
   ASSERT_TRUE(s.stable);
   EXPECT_NEAR(tippingMargin(s), std::atan(0.08 / 0.1), 1e-9);  // over the edge at x = 0.1
@@ -108,9 +112,7 @@ TEST(Stability, TippingMarginIsTheLeastAngleOverAHullEdge) {
 }
 
 TEST(Stability, SteadinessOnWiresAloneIsTheTippingMargin) {
-  Contacts square;
-  for (double x : {-0.1, 0.1})
-    for (double y : {-0.1, 0.1}) square.push_back({{x, y, 0}, {0, 0, 1}, ContactKind::VertexFace});
+  const Contacts square = squareSupport();
   const Stability s = analyseStability(square, {0.02, 0, 0.1}, {0, 0, -1}, {});
   ASSERT_TRUE(s.stable);
   const std::vector<bool> wires(4, false), faces(4, true);
@@ -119,7 +121,8 @@ TEST(Stability, SteadinessOnWiresAloneIsTheTippingMargin) {
   EXPECT_GT(steadyMargin(s, square, wires, {}), 0.0);
   // Any contact on a face: only the support on faces counts (a pose on a rim of a bin stays unsteady).
   EXPECT_EQ(steadyMargin(s, square, {true, false, false, false}, {}), 0.0);
-  EXPECT_EQ(steadyMargin(s, square, {true, true, false, false}, {}), levelMargin(s, square, {true, true, false, false}, {}));
+  const std::vector<bool> half{true, true, false, false};
+  EXPECT_EQ(steadyMargin(s, square, half, {}), levelMargin(s, square, half, {}));
   EXPECT_NEAR(steadyMargin(s, square, faces, {}), tippingMargin(s), 1e-9);
   // On wires a pose that must tip further rates higher, where the level margin alone rated every such pose alike.
   const Stability steep = analyseStability(square, {0.02, 0, 0.4}, {0, 0, -1}, {});
