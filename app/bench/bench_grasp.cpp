@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <thread>
@@ -106,11 +107,13 @@ json runGraspBench(const GraspBenchOptions& o) {
   const MeshId object_id = exact_backend->addMesh(object);
   std::vector<RotationQuery> queries;
   std::vector<size_t> step_of;
+  std::vector<double> scale_of;  // a query's angle per unit of its step's joint angle
   for (const CloseStep& s : steps) {
     const double limit = jointRange(sdh, s.joint).second - s.q[s.joint];
     if (!(limit > 0)) continue;
     for (const TurningLink& t : turningLinks(sdh, s)) {
       step_of.push_back(&s - steps.data());
+      scale_of.push_back(std::abs(t.scale));
       RotationQuery q;
       q.moving = link_ids[t.link];
       q.fixed = object_id;
@@ -125,34 +128,92 @@ json runGraspBench(const GraspBenchOptions& o) {
   size_t asked = 0;
   auto exact = [&] { asked = rotateTogether(*exact_backend, queries, step_of, steps.size(), motions); };
 
-  // stepping: 1 degree at a time, every turning link collided with the object at every step, one thread
+  // stepping: 1 degree at a time, every turning link collided with the object at every step, one thread; then, as
+  // GraspIt!'s auto-grasp interpolates its joints back to the moment of contact, the first colliding step bisected
+  // (on the links that collide there) until it moves no vertex by more than the contact tolerance
   std::vector<std::unique_ptr<FclMesh>> fcl_links(sdh.links.size());
   for (size_t l = 0; l < sdh.links.size(); ++l)
     if (!sdh.links[l].mesh.triangles.empty()) fcl_links[l] = std::make_unique<FclMesh>(sdh.links[l].mesh);
   const FclMesh fcl_object(object);
-  size_t checks = 0;
-  auto stepping = [&] {
-    checks = 0;
-    for (const CloseStep& s : steps) {
-      const double limit = jointRange(sdh, s.joint).second - s.q[s.joint];
-      if (!(limit > 0)) continue;
-      const std::vector<TurningLink> links = turningLinks(sdh, s);
-      for (double a = kStep; a <= limit + 1e-12; a += kStep) {
-        bool hit = false;
-        for (const TurningLink& t : links) {
-          ++checks;
-          if (fclCollide(*fcl_links[t.link], turned(t, a), fcl_object, Pose::Identity())) {
-            hit = true;
-            break;
+  struct SteppedJoint {
+    std::vector<TurningLink> links;
+    double limit = 0, precision = 0;  // joint angles
+  };
+  std::vector<SteppedJoint> stepped(steps.size());
+  for (size_t i = 0; i < steps.size(); ++i) {
+    SteppedJoint& sj = stepped[i];
+    sj.limit = jointRange(sdh, steps[i].joint).second - steps[i].q[steps[i].joint];
+    sj.links = turningLinks(sdh, steps[i]);
+    double reach = 0;  // the farthest a vertex moves per radian of the joint
+    for (const TurningLink& t : sj.links)
+      for (const Vec3& v : sdh.links[t.link].mesh.vertices) {
+        const Vec3 w = t.pose * v - t.point;
+        reach = std::max(reach, std::abs(t.scale) * (w - w.dot(t.axis) * t.axis).norm());
+      }
+    sj.precision = reach > 0 ? bo.tolerance / reach : kStep;
+  }
+  size_t checks = 0, interpolation_checks = 0;
+  std::vector<double> stepped_angle(steps.size()), contact_angle(steps.size());
+  auto step = [&](bool interpolate) {
+    size_t& counter = interpolate ? interpolation_checks : checks;
+    counter = 0;
+    for (size_t i = 0; i < steps.size(); ++i) {
+      const SteppedJoint& sj = stepped[i];
+      double& out = interpolate ? contact_angle[i] : stepped_angle[i];
+      out = sj.limit;
+      if (!(sj.limit > 0)) continue;
+      auto collides = [&](const TurningLink& t, double a) {
+        ++counter;
+        return fclCollide(*fcl_links[t.link], turned(t, a), fcl_object, Pose::Identity());
+      };
+      for (double a = kStep; a <= sj.limit + 1e-12; a += kStep) {
+        std::vector<const TurningLink*> hit;
+        for (const TurningLink& t : sj.links)
+          if (collides(t, a)) {
+            hit.push_back(&t);
+            if (!interpolate) break;
           }
+        if (hit.empty()) continue;
+        double lo = a - kStep, hi = a;
+        while (interpolate && hi - lo > sj.precision) {
+          const double mid = 0.5 * (lo + hi);
+          bool any = false;
+          for (const TurningLink* t : hit) any = any || collides(*t, mid);
+          (any ? hi : lo) = mid;
         }
-        if (hit) break;
+        out = lo;
+        break;
       }
     }
   };
-  // in turns, so that a slow spell of a shared machine falls on both
-  const auto [exact_t, stepping_t] = timeAlternating(o.repeats, exact, stepping);
-  const double exact_ms = 1000 * exact_t.seconds, stepping_ms = 1000 * stepping_t.seconds;
+  auto stepping = [&] { step(false); };
+  auto interpolating = [&] { step(true); };
+  // in turns, so that a slow spell of a shared machine falls on all three
+  const auto [exact_t, stepping_t, interpolating_t] = timeInTurns(o.repeats, exact, stepping, interpolating);
+  const double exact_ms = 1000 * exact_t.seconds, stepping_ms = 1000 * stepping_t.seconds,
+               interpolating_ms = 1000 * interpolating_t.seconds;
+
+  // where the exact contact angle and the interpolated stepping's differ (a contact FCL steps over, or one it finds
+  // only as an overlap)
+  std::vector<double> exact_angle(steps.size());
+  for (size_t i = 0; i < steps.size(); ++i) exact_angle[i] = stepped[i].limit;
+  for (size_t q = 0; q < queries.size(); ++q)
+    if (motions[q].hit && scale_of[q] > 0)
+      exact_angle[step_of[q]] = std::min(exact_angle[step_of[q]], motions[q].amount / scale_of[q]);
+  double worst = 0;
+  size_t differ = 0, touching = 0;  // steps whose angles differ; of them, exact contacts FCL measures as touching
+  for (size_t i = 0; i < steps.size(); ++i) {
+    if (!(stepped[i].limit > 0)) continue;
+    const double d = std::abs(exact_angle[i] - contact_angle[i]);
+    worst = std::max(worst, d);
+    if (!(d > 2 * stepped[i].precision)) continue;
+    ++differ;
+    // is the exact contact a touch FCL's overlap test passes by? its distance there is within the tolerance
+    double gap = std::numeric_limits<double>::infinity();
+    for (const TurningLink& t : stepped[i].links)
+      gap = std::min(gap, fclDistance(*fcl_links[t.link], turned(t, exact_angle[i]), fcl_object, Pose::Identity()));
+    if (gap <= bo.tolerance) ++touching;
+  }
 
   const double total_s = r.timing.total_ms / 1000;
   return {{"schema", "settle.bench.grasp/1"},
@@ -182,8 +243,14 @@ json runGraspBench(const GraspBenchOptions& o) {
             {"exact_ms", exact_ms},
             {"stepping_checks", checks},
             {"stepping_ms", stepping_ms},
-            {"runs", exact_t.runs},
-            {"speedup", exact_ms > 0 ? stepping_ms / exact_ms : 0}}},
+            {"speedup", exact_ms > 0 ? stepping_ms / exact_ms : 0},
+            {"interpolating_checks", interpolation_checks},
+            {"interpolating_ms", interpolating_ms},
+            {"interpolating_speedup", exact_ms > 0 ? interpolating_ms / exact_ms : 0},
+            {"max_angle_difference", worst},
+            {"steps_differing", differ},
+            {"steps_differing_touching", touching},
+            {"runs", exact_t.runs}}},
           {"targets", {{"total_s", 2.0}, {"speedup", 20.0}}}};
 }
 
@@ -205,9 +272,21 @@ void printGraspBench(const json& r) {
               c["steps"].get<size_t>(), c["exact_ms"].get<double>(), c["exact_queries"].get<size_t>(),
               c["stepping_ms"].get<double>(), c["stepping_checks"].get<size_t>(), c["speedup"].get<double>(),
               c["runs"].get<int>());
-  const double total_s = p["total_ms"].get<double>() / 1000, speedup = c["speedup"].get<double>();
-  std::printf("  targets: total <= 2 s (%s, %.2f s), >= 20x faster than stepping (%s)\n",
-              total_s <= 2 ? "met" : "missed", total_s, speedup >= 20 ? "met" : "missed");
+  std::printf("  with contact interpolation (bisection to the contact tolerance after the first colliding step, as "
+              "GraspIt! does): %.1f ms (%zu checks): %.1fx; exact and interpolated contact angles differ by at most "
+              "%.2g rad, beyond the bisection precision in %zu of %zu steps (in %zu of them FCL's distance at the exact "
+              "contact is within the tolerance: a touch its overlap test passes by)\n",
+              c["interpolating_ms"].get<double>(), c["interpolating_checks"].get<size_t>(),
+              c["interpolating_speedup"].get<double>(), c["max_angle_difference"].get<double>(),
+              c["steps_differing"].get<size_t>(), c["steps"].get<size_t>(),
+              c["steps_differing_touching"].get<size_t>());
+  const double total_s = p["total_ms"].get<double>() / 1000;
+  auto verdict = [](double x) { return x >= 20 ? "met" : "missed"; };
+  std::printf("  targets: total <= 2 s (%s, %.2f s), >= 20x faster than stepping (%s: %.1fx 1-degree steps alone, "
+              "%s: %.1fx with contact interpolation)\n",
+              total_s <= 2 ? "met" : "missed", total_s, verdict(c["speedup"].get<double>()),
+              c["speedup"].get<double>(), verdict(c["interpolating_speedup"].get<double>()),
+              c["interpolating_speedup"].get<double>());
 }
 
 }  // namespace settle::bench

@@ -2,7 +2,9 @@
 // `settle bench grasp`: the grasp planner with the Schunk SDH on the MustardBottle simplified to 1000 triangles, all
 // approach candidates, on the CPU backend; and in the same run the stepping alternative for the finger closing:
 // each closing joint turned in 1-degree steps with a collision check (FCL) per step, as GraspIt!'s auto-grasp does,
-// from the same start states, against the exact rotations of those same steps.
+// from the same start states, against the exact rotations of those same steps; once the steps alone (contacts to a
+// degree), once with the first colliding step bisected to the contact tolerance, as GraspIt!'s auto-grasp goes on to
+// do (`Robot::interpolateJoints`), so both methods end at the contact.
 #include <string>
 
 #include <nlohmann/json.hpp>

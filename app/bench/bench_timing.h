@@ -2,6 +2,7 @@
 // Median wall times for the benchmarks, and two methods timed in turns: on a shared machine a slow spell then falls
 // on both, and their ratio (the figure the issues ask for) holds steadier than when one runs all its repeats first.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <utility>
 #include <vector>
@@ -42,19 +43,29 @@ Timing timeMedian(int repeats, F&& fn) {
   return medianOf(std::move(times));
 }
 
-/// The median times of a and b over up to `repeats` runs each, a and b taking turns (kd-tree and FCL stepping on W0
-/// of `bench base`: 14.8x in one run when the kd-tree ran all its repeats first, its two-thread rate then 2.4x its
-/// one-thread on 2 cores: its repeats had fallen in a slow spell).
-template <class A, class B>
-std::pair<Timing, Timing> timeAlternating(int repeats, A&& a, B&& b) {
-  std::vector<double> ta, tb;
+/// The median times of each method over up to `repeats` runs each, the methods taking turns (kd-tree and FCL stepping
+/// on W0 of `bench base`: 14.8x in one run when the kd-tree ran all its repeats first, its two-thread rate then 2.4x
+/// its one-thread on 2 cores: its repeats had fallen in a slow spell).
+template <class... F>
+std::array<Timing, sizeof...(F)> timeInTurns(int repeats, F&&... methods) {
+  std::array<std::vector<double>, sizeof...(F)> times;
   const auto start = std::chrono::steady_clock::now();
   for (int r = 0; r < std::max(1, repeats); ++r) {
-    ta.push_back(secondsOf(a));
-    tb.push_back(secondsOf(b));
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > 2 * kBudgetSeconds) break;
+    size_t i = 0;
+    ((times[i++].push_back(secondsOf(methods))), ...);
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+        sizeof...(F) * kBudgetSeconds)
+      break;
   }
-  return {medianOf(std::move(ta)), medianOf(std::move(tb))};
+  std::array<Timing, sizeof...(F)> out;
+  for (size_t i = 0; i < out.size(); ++i) out[i] = medianOf(std::move(times[i]));
+  return out;
+}
+
+template <class A, class B>
+std::pair<Timing, Timing> timeAlternating(int repeats, A&& a, B&& b) {
+  const auto [ta, tb] = timeInTurns(repeats, a, b);
+  return {ta, tb};
 }
 
 }  // namespace settle::bench

@@ -1,5 +1,5 @@
-// The benchmarks' timing: medians, and two methods timed in turns (so that a slow spell of a shared machine falls on
-// both and their ratio holds). No clock is asserted on, only what is timed and in which order.
+// The benchmarks' timing: medians, and methods timed in turns (so that a slow spell of a shared machine falls on
+// all and their ratios hold). No clock is asserted on, only what is timed and in which order.
 #include <string>
 #include <vector>
 
@@ -29,6 +29,13 @@ TEST(BenchTiming, TwoMethodsTakeTurns) {
   const auto [c, d] = timeAlternating(0, [&] { once += 'c'; }, [&] { once += 'd'; });  // at least one run each
   EXPECT_EQ(once, "cd");
   EXPECT_EQ(c.runs + d.runs, 2);
+}
+
+TEST(BenchTiming, ThreeMethodsTakeTurnsInOrder) {
+  std::string order;
+  const auto t = timeInTurns(2, [&] { order += 'a'; }, [&] { order += 'b'; }, [&] { order += 'c'; });
+  EXPECT_EQ(order, "abcabc");
+  for (const Timing& m : t) EXPECT_EQ(m.runs, 2);
 }
 
 TEST(BenchTiming, MedianOfRepeats) {
