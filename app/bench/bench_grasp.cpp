@@ -29,6 +29,8 @@ using nlohmann::json;
 constexpr const char* kObject = "objects/ycb/MustardBottle.obj";
 constexpr const char* kGripper = "grippers/schunk_description/urdf/sdh.urdf";
 constexpr double kStep = std::numbers::pi / 180;  // the stepping baseline's 1 degree
+// GraspIt!'s interpolation back to the contact stops within half its contact threshold (Contact::THRESHOLD, 0.1 mm)
+constexpr double kInterpolationStop = 0.5 * 0.1e-3;
 
 // One finger-closing step of the trace: the joint, and the hand state it started from.
 struct CloseStep {
@@ -129,59 +131,60 @@ json runGraspBench(const GraspBenchOptions& o) {
   auto exact = [&] { asked = rotateTogether(*exact_backend, queries, step_of, steps.size(), motions); };
 
   // stepping: 1 degree at a time, every turning link collided with the object at every step, one thread; then, as
-  // GraspIt!'s auto-grasp interpolates its joints back to the moment of contact, the first colliding step bisected
-  // (on the links that collide there) until it moves no vertex by more than the contact tolerance
+  // GraspIt!'s auto-grasp goes on (`Robot::interpolateJoints`), the first colliding step bisected by the distance of
+  // the links that collide there until they are apart by less than half its contact threshold
   std::vector<std::unique_ptr<FclMesh>> fcl_links(sdh.links.size());
   for (size_t l = 0; l < sdh.links.size(); ++l)
     if (!sdh.links[l].mesh.triangles.empty()) fcl_links[l] = std::make_unique<FclMesh>(sdh.links[l].mesh);
   const FclMesh fcl_object(object);
   struct SteppedJoint {
     std::vector<TurningLink> links;
-    double limit = 0, precision = 0;  // joint angles
+    double limit = 0;  // joint angle
   };
   std::vector<SteppedJoint> stepped(steps.size());
   for (size_t i = 0; i < steps.size(); ++i) {
     SteppedJoint& sj = stepped[i];
     sj.limit = jointRange(sdh, steps[i].joint).second - steps[i].q[steps[i].joint];
     sj.links = turningLinks(sdh, steps[i]);
-    double reach = 0;  // the farthest a vertex moves per radian of the joint
-    for (const TurningLink& t : sj.links)
-      for (const Vec3& v : sdh.links[t.link].mesh.vertices) {
-        const Vec3 w = t.pose * v - t.point;
-        reach = std::max(reach, std::abs(t.scale) * (w - w.dot(t.axis) * t.axis).norm());
-      }
-    sj.precision = reach > 0 ? bo.tolerance / reach : kStep;
   }
-  size_t checks = 0, interpolation_checks = 0;
-  std::vector<double> stepped_angle(steps.size()), contact_angle(steps.size());
+  size_t checks = 0, interpolation_checks = 0, distances = 0;
+  std::vector<double> contact_angle(steps.size());
   auto step = [&](bool interpolate) {
     size_t& counter = interpolate ? interpolation_checks : checks;
     counter = 0;
+    if (interpolate) distances = 0;
     for (size_t i = 0; i < steps.size(); ++i) {
       const SteppedJoint& sj = stepped[i];
-      double& out = interpolate ? contact_angle[i] : stepped_angle[i];
-      out = sj.limit;
+      if (interpolate) contact_angle[i] = sj.limit;
       if (!(sj.limit > 0)) continue;
-      auto collides = [&](const TurningLink& t, double a) {
-        ++counter;
-        return fclCollide(*fcl_links[t.link], turned(t, a), fcl_object, Pose::Identity());
-      };
       for (double a = kStep; a <= sj.limit + 1e-12; a += kStep) {
         std::vector<const TurningLink*> hit;
-        for (const TurningLink& t : sj.links)
-          if (collides(t, a)) {
+        for (const TurningLink& t : sj.links) {
+          ++counter;
+          if (fclCollide(*fcl_links[t.link], turned(t, a), fcl_object, Pose::Identity())) {
             hit.push_back(&t);
             if (!interpolate) break;
           }
-        if (hit.empty()) continue;
-        double lo = a - kStep, hi = a;
-        while (interpolate && hi - lo > sj.precision) {
-          const double mid = 0.5 * (lo + hi);
-          bool any = false;
-          for (const TurningLink* t : hit) any = any || collides(*t, mid);
-          (any ? hi : lo) = mid;
         }
-        out = lo;
+        if (hit.empty()) continue;
+        if (!interpolate) break;
+        double lo = a - kStep, hi = a, at = lo;
+        for (int k = 0; k < 60; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          double d = std::numeric_limits<double>::infinity();
+          for (const TurningLink* t : hit) {
+            ++distances;
+            d = std::min(d, fclDistance(*fcl_links[t->link], turned(*t, mid), fcl_object, Pose::Identity()));
+            if (d <= 0) break;
+          }
+          if (d <= 0) {
+            hi = mid;
+          } else {
+            lo = at = mid;
+            if (d < kInterpolationStop) break;
+          }
+        }
+        contact_angle[i] = at;
         break;
       }
     }
@@ -193,22 +196,23 @@ json runGraspBench(const GraspBenchOptions& o) {
   const double exact_ms = 1000 * exact_t.seconds, stepping_ms = 1000 * stepping_t.seconds,
                interpolating_ms = 1000 * interpolating_t.seconds;
 
-  // where the exact contact angle and the interpolated stepping's differ (a contact FCL steps over, or one it finds
-  // only as an overlap)
+  // the two methods' contacts side by side: every exact contact should be a touch by FCL's distance, and a contact
+  // a degree or more apart is one that FCL's overlap test passed by (exact earlier) or one the exact search missed
   std::vector<double> exact_angle(steps.size());
+  std::vector<bool> exact_hit(steps.size(), false);
   for (size_t i = 0; i < steps.size(); ++i) exact_angle[i] = stepped[i].limit;
   for (size_t q = 0; q < queries.size(); ++q)
-    if (motions[q].hit && scale_of[q] > 0)
+    if (motions[q].hit && scale_of[q] > 0) {
       exact_angle[step_of[q]] = std::min(exact_angle[step_of[q]], motions[q].amount / scale_of[q]);
-  double worst = 0;
-  size_t differ = 0, touching = 0;  // steps whose angles differ; of them, exact contacts FCL measures as touching
+      exact_hit[step_of[q]] = true;
+    }
+  size_t exact_contacts = 0, touching = 0, fcl_passed = 0, exact_missed = 0;
   for (size_t i = 0; i < steps.size(); ++i) {
     if (!(stepped[i].limit > 0)) continue;
-    const double d = std::abs(exact_angle[i] - contact_angle[i]);
-    worst = std::max(worst, d);
-    if (!(d > 2 * stepped[i].precision)) continue;
-    ++differ;
-    // is the exact contact a touch FCL's overlap test passes by? its distance there is within the tolerance
+    if (exact_angle[i] < contact_angle[i] - kStep) ++fcl_passed;
+    if (contact_angle[i] < exact_angle[i] - kStep) ++exact_missed;
+    if (!exact_hit[i]) continue;
+    ++exact_contacts;
     double gap = std::numeric_limits<double>::infinity();
     for (const TurningLink& t : stepped[i].links)
       gap = std::min(gap, fclDistance(*fcl_links[t.link], turned(t, exact_angle[i]), fcl_object, Pose::Identity()));
@@ -220,6 +224,7 @@ json runGraspBench(const GraspBenchOptions& o) {
           {"workload", "Schunk SDH on MustardBottle@1000, all approach candidates, " + std::to_string(o.turns) +
                            " turn(s)"},
           {"backend", r.backend},
+          {"tolerance", bo.tolerance},
           {"device", app::backendDevice(*backend)},
           {"cores", std::thread::hardware_concurrency()},
           {"planner",
@@ -245,11 +250,13 @@ json runGraspBench(const GraspBenchOptions& o) {
             {"stepping_ms", stepping_ms},
             {"speedup", exact_ms > 0 ? stepping_ms / exact_ms : 0},
             {"interpolating_checks", interpolation_checks},
+            {"interpolating_distances", distances},
             {"interpolating_ms", interpolating_ms},
             {"interpolating_speedup", exact_ms > 0 ? interpolating_ms / exact_ms : 0},
-            {"max_angle_difference", worst},
-            {"steps_differing", differ},
-            {"steps_differing_touching", touching},
+            {"exact_contacts", exact_contacts},
+            {"exact_contacts_touching", touching},
+            {"steps_fcl_passed_a_touch", fcl_passed},
+            {"steps_exact_missed_a_contact", exact_missed},
             {"runs", exact_t.runs}}},
           {"targets", {{"total_s", 2.0}, {"speedup", 20.0}}}};
 }
@@ -272,14 +279,15 @@ void printGraspBench(const json& r) {
               c["steps"].get<size_t>(), c["exact_ms"].get<double>(), c["exact_queries"].get<size_t>(),
               c["stepping_ms"].get<double>(), c["stepping_checks"].get<size_t>(), c["speedup"].get<double>(),
               c["runs"].get<int>());
-  std::printf("  with contact interpolation (bisection to the contact tolerance after the first colliding step, as "
-              "GraspIt! does): %.1f ms (%zu checks): %.1fx; exact and interpolated contact angles differ by at most "
-              "%.2g rad, beyond the bisection precision in %zu of %zu steps (in %zu of them FCL's distance at the exact "
-              "contact is within the tolerance: a touch its overlap test passes by)\n",
+  std::printf("  with GraspIt!'s interpolation back to the contact (distance bisection of the first colliding step to "
+              "within 0.05 mm): %.1f ms (%zu checks, %zu distances): %.1fx\n",
               c["interpolating_ms"].get<double>(), c["interpolating_checks"].get<size_t>(),
-              c["interpolating_speedup"].get<double>(), c["max_angle_difference"].get<double>(),
-              c["steps_differing"].get<size_t>(), c["steps"].get<size_t>(),
-              c["steps_differing_touching"].get<size_t>());
+              c["interpolating_distances"].get<size_t>(), c["interpolating_speedup"].get<double>());
+  std::printf("  precision: %zu of %zu exact contacts are touches by FCL's distance (within %.2g m); a degree or more "
+              "apart: %zu steps where FCL's overlap test passed a touch, %zu where the exact search missed a contact\n",
+              c["exact_contacts_touching"].get<size_t>(), c["exact_contacts"].get<size_t>(),
+              r["tolerance"].get<double>(), c["steps_fcl_passed_a_touch"].get<size_t>(),
+              c["steps_exact_missed_a_contact"].get<size_t>());
   const double total_s = p["total_ms"].get<double>() / 1000;
   auto verdict = [](double x) { return x >= 20 ? "met" : "missed"; };
   std::printf("  targets: total <= 2 s (%s, %.2f s), >= 20x faster than stepping (%s: %.1fx 1-degree steps alone, "

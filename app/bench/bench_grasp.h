@@ -3,8 +3,9 @@
 // approach candidates, on the CPU backend; and in the same run the stepping alternative for the finger closing:
 // each closing joint turned in 1-degree steps with a collision check (FCL) per step, as GraspIt!'s auto-grasp does,
 // from the same start states, against the exact rotations of those same steps; once the steps alone (contacts to a
-// degree), once with the first colliding step bisected to the contact tolerance, as GraspIt!'s auto-grasp goes on to
-// do (`Robot::interpolateJoints`), so both methods end at the contact.
+// degree), once with the first colliding step bisected by distance until the links are within 0.05 mm of the object, as
+// GraspIt!'s auto-grasp goes on to do (`Robot::interpolateJoints`, half its 0.1 mm contact threshold). Every exact
+// contact is checked against FCL's distance.
 #include <string>
 
 #include <nlohmann/json.hpp>
