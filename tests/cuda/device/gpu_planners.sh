@@ -16,7 +16,7 @@ log="$OUT/planners.log"
   done
   for b in cpu cuda; do
     echo "== bench grasp --backend $b"
-    timeout 150 "$sd/bin/settle" bench grasp --data "$sd/data" --hand assets/grippers/hands/schunk_sdh.hand.json --backend $b 2>&1 | grep -E "planner|rotations|closing"
+    timeout 150 "$sd/bin/settle" bench grasp --repeats 1 --data "$sd/data" --hand assets/grippers/hands/schunk_sdh.hand.json --backend $b 2>&1 | grep -E "planner|rotations|closing"
   done
 } >"$log" 2>&1
 cat "$log"
