@@ -168,22 +168,25 @@ json runGraspBench(const GraspBenchOptions& o) {
         }
         if (hit.empty()) continue;
         if (!interpolate) break;
-        double lo = a - kStep, hi = a, at = lo;
-        for (int k = 0; k < 60; ++k) {
-          const double mid = 0.5 * (lo + hi);
+        // Robot::interpolateJoints: t from the last free step (0) toward the colliding one (1), halving its move
+        double t = 0, dt = 1;
+        for (int k = 0; k < 60 && t >= 0; ++k) {
+          dt *= 0.5;
           double d = std::numeric_limits<double>::infinity();
-          for (const TurningLink* t : hit) {
+          for (const TurningLink* l : hit) {
             ++distances;
-            d = std::min(d, fclDistance(*fcl_links[t->link], turned(*t, mid), fcl_object, Pose::Identity()));
+            d = std::min(d, fclDistance(*fcl_links[l->link], turned(*l, a - kStep + t * kStep), fcl_object,
+                                        Pose::Identity()));
             if (d <= 0) break;
           }
-          if (d <= 0) {
-            hi = mid;
-          } else {
-            lo = at = mid;
-            if (d < kInterpolationStop) break;
-          }
+          if (d <= 0)
+            t -= dt;
+          else if (d < kInterpolationStop)
+            break;
+          else
+            t += dt;
         }
+        const double at = a - kStep + std::max(t, 0.0) * kStep;
         contact_angle[i] = at;
         break;
       }
