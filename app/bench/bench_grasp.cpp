@@ -168,26 +168,15 @@ json runGraspBench(const GraspBenchOptions& o) {
         }
         if (hit.empty()) continue;
         if (!interpolate) break;
-        // Robot::interpolateJoints: t from the last free step (0) toward the colliding one (1), halving its move
-        double t = 0, dt = 1;
-        for (int k = 0; k < 60 && t >= 0; ++k) {
-          dt *= 0.5;
+        contact_angle[i] = interpolateToContact(a - kStep, a, kInterpolationStop, [&](double angle) {
           double d = std::numeric_limits<double>::infinity();
           for (const TurningLink* l : hit) {
             ++distances;
-            d = std::min(d, fclDistance(*fcl_links[l->link], turned(*l, a - kStep + t * kStep), fcl_object,
-                                        Pose::Identity()));
+            d = std::min(d, fclDistance(*fcl_links[l->link], turned(*l, angle), fcl_object, Pose::Identity()));
             if (d <= 0) break;
           }
-          if (d <= 0)
-            t -= dt;
-          else if (d < kInterpolationStop)
-            break;
-          else
-            t += dt;
-        }
-        const double at = a - kStep + std::max(t, 0.0) * kStep;
-        contact_angle[i] = at;
+          return d;
+        });
         break;
       }
     }

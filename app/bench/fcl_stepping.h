@@ -3,6 +3,7 @@
 //   - discrete collision and distance of two meshes at given poses (fcl::BVHModel<OBBRSS>),
 //   - the iterative baseline the paper compares against: step the motion, collide at each step, then bisect,
 //   - random poses of an object near contact with an area, seeded, checked free of interpenetration with FCL.
+#include <algorithm>
 #include <memory>
 #include <random>
 #include <vector>
@@ -44,6 +45,26 @@ Motion fclStepTranslate(const FclMesh& moving, const FclMesh& fixed, const Trans
                         double precision);
 Motion fclStepRotate(const FclMesh& moving, const FclMesh& fixed, const RotationQuery& q, double step,
                      double precision);
+
+/// GraspIt!'s interpolation back to the contact after a colliding step (its `Robot::interpolateJoints`): from the
+/// last free amount `from` toward the colliding `to`, the move halved each time, back where `distance_at` is 0 or
+/// less (in contact), forward where it is `stop` or more; ends at the first amount closer than `stop` and free, or
+/// at `from` where that is already in contact (GraspIt! then reports the interpolation failed and stays put).
+template <class Distance>
+double interpolateToContact(double from, double to, double stop, Distance&& distance_at) {
+  double t = 0, dt = 1;
+  for (int k = 0; k < 60 && t >= 0; ++k) {
+    dt *= 0.5;
+    const double d = distance_at(from + t * (to - from));
+    if (d <= 0)
+      t -= dt;
+    else if (d < stop)
+      break;
+    else
+      t += dt;
+  }
+  return from + std::max(t, 0.0) * (to - from);
+}
 
 /// A start pose of the moving mesh near contact with the fixed mesh (the fixed mesh at the identity).
 struct NearContactPose {
