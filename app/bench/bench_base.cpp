@@ -117,7 +117,7 @@ json benchKind(Scene& s, const std::vector<Q>& queries, size_t brute_n, int repe
 
   std::vector<Stepping> steps;
   for (const Q& q : queries) steps.push_back(stepping(q, s.moving, s.tol));
-  const auto [t1, tf] = timeAlternating(
+  const auto [t1, tf] = timeInTurns(
       repeats, [&] { solve(*s.kd1, queries, kd); },
       [&] {
         for (size_t i = 0; i < n; ++i) fcl[i] = fclSolve(*s.fcl_moving, *s.fcl_fixed, queries[i], steps[i]);

@@ -1,6 +1,6 @@
 #pragma once
-// Median wall times for the benchmarks, and two methods timed in turns: on a shared machine a slow spell then falls
-// on both, and their ratio (the figure the issues ask for) holds steadier than when one runs all its repeats first.
+// Median wall times for the benchmarks, and methods timed in turns: on a shared machine a slow spell then falls on
+// all of them, and their ratios (the figures the issues ask for) hold steadier than when each runs its repeats first.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -60,12 +60,6 @@ std::array<Timing, sizeof...(F)> timeInTurns(int repeats, F&&... methods) {
   std::array<Timing, sizeof...(F)> out;
   for (size_t i = 0; i < out.size(); ++i) out[i] = medianOf(std::move(times[i]));
   return out;
-}
-
-template <class A, class B>
-std::pair<Timing, Timing> timeAlternating(int repeats, A&& a, B&& b) {
-  const auto [ta, tb] = timeInTurns(repeats, a, b);
-  return {ta, tb};
 }
 
 }  // namespace settle::bench

@@ -20,13 +20,13 @@ TEST(BenchTiming, MedianOfOddEvenAndNone) {
 
 TEST(BenchTiming, TwoMethodsTakeTurns) {
   std::string order;
-  const auto [a, b] = timeAlternating(3, [&] { order += 'a'; }, [&] { order += 'b'; });
+  const auto [a, b] = timeInTurns(3, [&] { order += 'a'; }, [&] { order += 'b'; });
   EXPECT_EQ(order, "ababab");
   EXPECT_EQ(a.runs, 3);
   EXPECT_EQ(b.runs, 3);
   EXPECT_GE(a.seconds, 0);
   std::string once;
-  const auto [c, d] = timeAlternating(0, [&] { once += 'c'; }, [&] { once += 'd'; });  // at least one run each
+  const auto [c, d] = timeInTurns(0, [&] { once += 'c'; }, [&] { once += 'd'; });  // at least one run each
   EXPECT_EQ(once, "cd");
   EXPECT_EQ(c.runs + d.runs, 2);
 }
