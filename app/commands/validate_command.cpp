@@ -43,7 +43,8 @@ struct ValidateOptions {
   double friction = physics::BulletParams{}.friction;  // placements; grasps: ShakeParams{}.friction unless given
   bool friction_given = false;
   double hz = physics::BulletParams{}.hz;
-  double margin = physics::ShakeParams{}.margin;
+  double margin = physics::ShakeParams{}.margin;  // grasps; placements: BulletParams{}.margin unless given
+  bool margin_given = false;
   double squeeze = physics::ShakeParams{}.squeeze;
   double grip = physics::ShakeParams{}.grip;
   std::string shape = "tetrahedra";
@@ -74,12 +75,14 @@ void runValidatePlacements(const ValidateOptions& o) {
   physics::BulletParams params;
   params.friction = o.friction;
   params.hz = o.hz;
+  if (o.margin_given) params.margin = o.margin;
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
   physics::BulletScene bullet(object, area, params);
   const size_t n = o.top == 0 ? result.placements.size() : std::min<size_t>(o.top, result.placements.size());
-  std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, friction %g, 1 kg, hold = moved < %g cm "
-              "and turned < %g deg\n",
-              n, result.placements.size(), o.seconds, params.hz, params.friction, 100 * physics::kHoldDistance,
+  std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, friction %g, margin %g mm, 1 kg, hold = "
+              "moved < %g cm and turned < %g deg\n",
+              n, result.placements.size(), o.seconds, params.hz, params.friction, 1000 * params.margin,
+              100 * physics::kHoldDistance,
               physics::kHoldAngle * 180 / std::numbers::pi);
   std::printf("%5s %9s %7s %9s %11s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg", "held");
   size_t held = 0;
@@ -231,16 +234,17 @@ void addValidateCommand(CLI::App& root) {
                   "with --grasps: newtons the hand squeezes with at the planned pose, all contacts together")
       ->check(CLI::Range(0.1, 10000.0))
       ->capture_default_str();
-  cmd->add_option("--margin", o->margin,
-                  "with --grasps: Bullet's collision margin of each shape, metres (more than half the squeeze)")
-      ->check(CLI::Range(0.0, 0.005))
-      ->capture_default_str();
+  auto* margin = cmd->add_option("--margin", o->margin,
+                                 "Bullet's collision margin of each shape, metres (default 0.0001 for placements, "
+                                 "released that far up twice; 0.00015 for grasps, more than half the squeeze)")
+                     ->check(CLI::Range(0.0, 0.005));
   cmd->add_option("--shape", o->shape,
                   "the object's collision shape: tetrahedra (one per triangle, inside the surface; the default) or "
                   "gimpact (its triangles, which miss contacts)")
       ->check(CLI::IsMember({"tetrahedra", "gimpact"}));
-  cmd->callback([o, friction] {
+  cmd->callback([o, friction, margin] {
     o->friction_given = friction->count() > 0;
+    o->margin_given = margin->count() > 0;
     runValidate(*o);
   });
 }

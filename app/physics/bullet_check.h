@@ -19,8 +19,10 @@ struct BulletParams {
   double friction = 0.6;      // Coulomb coefficient between object and area (each body gets its square root, as
                               // Bullet multiplies them); wood or plastic on wood
   double restitution = 0.0;   // no bouncing: resting poses are what is checked
-  double margin = 0.0005;     // collision margin of each shape, metres; released 2 margins up (where Bullet's
-                              // surfaces touch), so "moved" includes that 1 mm
+  double margin = 0.0001;     // collision margin of each shape, metres; released 2 margins up (where Bullet's
+                              // surfaces touch), so "moved" includes that 0.2 mm. Small, because the margins
+                              // round every shape: at 0.5 mm a side a rack's 4 mm wire touched as a 6 mm one and
+                              // poses on wires settled 3-15 degrees away from where the meshes rest
   double depth = 0.004;       // tetrahedra: how far each sinks into the solid (at most half way to the other side)
   double hz = 240;            // fixed steps a second
   double gravity = 9.81;      // m/s^2 along the given direction

@@ -52,7 +52,9 @@ TEST(MassProperties, OpenMeshFallsBackToTheBoundingBox) {
 TEST(BulletCheck, BoxRestingFlatHolds) {
   const HoldResult r = holdsInBullet(cube(), floorSlab(), Pose::Identity(), kDown, 1.0);
   EXPECT_TRUE(r.held);
-  EXPECT_LT(r.moved, 0.0015);  // released 1 mm up, where the margins touch
+  // released 2 margins up, where the margins touch: the judge's rest must be within half a millimetre of
+  // the meshes' (margins of 0.5 mm made a rack's 4 mm wires touch as 6 mm ones)
+  EXPECT_LT(r.moved, 0.0005);
   EXPECT_LT(r.turned, 1 * kDeg);
 }
 
@@ -104,7 +106,7 @@ TEST(BulletCheck, DroppedBoxSettlesFlat) {
   EXPECT_GT(r.simulated_s, 0.1);  // a fall of 5 cm takes 0.1 s, then 0.25 s still
   EXPECT_LT(r.simulated_s, 2.0);
   EXPECT_GT(r.wall_ms, 0);
-  EXPECT_NEAR(r.final_pose.translation().z(), 0, 0.002);  // on the floor, not lifted by the margins
+  EXPECT_NEAR(r.final_pose.translation().z(), 0, 0.0003);  // on the floor, lifted by the margins only 0.2 mm
   EXPECT_GT((r.final_pose.linear() * Vec3::UnitZ()).z(), std::cos(2 * kDeg));
   test::expectNear(r.final_pose.translation().head<2>(), drop.translation().head<2>(), 0.01);
 }

@@ -33,6 +33,11 @@
 // Session 17: steadiness on the rack (nothing there rests on a face, so it rated zero for every pose) from the tipping
 // margin (steadyMargin), and trees 8 deep (2-3 times the distinct stable poses to rank): 51 of 80 hold (64%; PowerDrill
 // 8 of 10 where 4, Banana 5 of 10 where 3 of 9); the floor follows to 60%.
+// Session 19: the judge's collision margins, 0.5 mm a shape since the first commit, made the rack's 4 mm wires touch
+// as 6 mm ones, and poses on them settled 3-15 degrees away from where the meshes rest; at 0.1 mm (BulletParams)
+// the same placements hold RACK_HELD, the counter top 80 of 80 and the bus bin 79 of 80, and poses the planner
+// rejects with the centre of mass 5 mm or more outside the support still fail (of 30 such poses of three objects,
+// 2 held at 0.5 mm, 1 at 0.1 mm). The floors follow.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -79,7 +84,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   // SETTLE_INTEGRATION_EDGE_MM=MM the edge radius, SETTLE_INTEGRATION_FRICTION=MU the planner's friction,
   // SETTLE_INTEGRATION_SMOOTH=0|1 smooth support, SETTLE_INTEGRATION_ORIENTATIONS=N the initial orientations,
   // SETTLE_INTEGRATION_DEPTH=N the largest tree depth and
-  // SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check;
+  // SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check, SETTLE_INTEGRATION_MARGIN_MM=MM Bullet's collision margin;
   // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way, and
   // SETTLE_INTEGRATION_SELF also lets Bullet settle each placement and releases it again where Bullet came to rest:
   // how far Bullet agrees with itself there.
@@ -91,7 +96,8 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   const char* friction = std::getenv("SETTLE_INTEGRATION_FRICTION");
   const char* smooth = std::getenv("SETTLE_INTEGRATION_SMOOTH");
   const char* orientations = std::getenv("SETTLE_INTEGRATION_ORIENTATIONS");
-  const bool exploring = only || top || tip || edge || balance || friction || smooth || orientations;
+  const char* margin = std::getenv("SETTLE_INTEGRATION_MARGIN_MM");
+  const bool exploring = only || top || tip || edge || balance || friction || smooth || orientations || margin;
   const bool verbose = std::getenv("SETTLE_INTEGRATION_VERBOSE") != nullptr;
   if (only) {
     const std::string list = std::string(",") + only + ",";
@@ -118,7 +124,9 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     auto backend = makeCpuBackend(bo);
     const PlacementResult r = planPlacements(object, area, p, *backend);
     EXPECT_GE(r.placements.size(), 1u) << file.stem() << " on " << c.file << ": no stable placement";
-    physics::BulletScene bullet(loadMesh(file.string()), area);
+    physics::BulletParams judge;
+    if (margin) judge.margin = std::atof(margin) / 1000;
+    physics::BulletScene bullet(loadMesh(file.string()), area, judge);
     int ok = 0;
     for (const Placement& pl : r.placements) {
       const physics::HoldResult h = bullet.hold(pl.pose, r.gravity);
@@ -173,8 +181,8 @@ INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration,
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
-                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.90, 6, 5},
-                                           AreaCase{"busbin.stl", 'z', 0.90, 6, 5}),
+                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.95, 6, 5},
+                                           AreaCase{"busbin.stl", 'z', 0.95, 6, 5}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #endif
 

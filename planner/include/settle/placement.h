@@ -25,7 +25,7 @@ struct PlacementParams {
                                 // a fraction of a millimetre above the rest: the MustardBottle's, simplified, rocks
                                 // from rim point to rim point at 0.0005)
   double edge_radius = 0.001;   // metres: support on a wire or sharp edge of the area tips about a crest this far
-                                // inside (Bullet's two collision margins round every edge by 1 mm; a 4 mm wire by 2)
+                                // inside (a 4 mm wire is round, of radius 2 mm; a sheet's edge rounded or bent)
   bool smooth_support = true;  // a curved part of the object on a wire supports it at a point, not along a facet
                                // (ObjectNormals::smoothSupport)
   bool balance = false;         // ask every stable pose for static equilibrium with friction under the tipping
