@@ -78,9 +78,14 @@ json runPlaceBench(const PlaceBenchOptions& o) {
   const int sample = std::min<int>(o.bullet_positions, static_cast<int>(roots.size()));
   double bullet_ms = 0, build_ms = 0;
   int rested = 0, held_by_planner = 0;
+  const double settling_margin = 0.0005;
   if (sample > 0) {
     const auto tb = Clock::now();
-    physics::BulletScene scene(object, area);
+    // Bullet as a user settling objects would run it: margins of 0.5 mm, where it comes to rest in most drops (the
+    // judge's 0.1 mm places surfaces truer but jitters, and runs to the time limit twice as often)
+    physics::BulletParams settling;
+    settling.margin = settling_margin;
+    physics::BulletScene scene(object, area, settling);
     build_ms = msSince(tb);
     for (int i = 0; i < sample; ++i) {
       const TraceNode& root = *roots[size_t(i) * roots.size() / sample];
@@ -123,6 +128,7 @@ json runPlaceBench(const PlaceBenchOptions& o) {
             {"stable_leaves", r.stable_count}}},
           {"bullet",
            {{"positions_settled", sample},
+            {"margin_m", settling_margin},
             {"scene_build_ms", build_ms},
             {"ms_per_position", per_position},
             {"rested", rested},
@@ -147,9 +153,10 @@ void printPlaceBench(const json& r) {
               p["nodes"].get<size_t>(), p["translations"].get<size_t>(), p["translations_ms"].get<double>(),
               p["rotations"].get<size_t>(), p["rotations_ms"].get<double>(), p["contact_queries"].get<size_t>(),
               p["contacts_ms"].get<double>(), p["trees_stable"].get<int>());
-  std::printf("  Bullet:  %d positions settled, %.1f ms each (scene built in %.0f ms), %d rested (%.0f%%); all "
-              "positions: about %.0f ms\n",
-              b["positions_settled"].get<int>(), b["ms_per_position"].get<double>(), b["scene_build_ms"].get<double>(),
+  std::printf("  Bullet:  %d positions settled (margins %.1f mm), %.1f ms each (scene built in %.0f ms), %d rested "
+              "(%.0f%%); all positions: about %.0f ms\n",
+              b["positions_settled"].get<int>(), 1000 * b["margin_m"].get<double>(), b["ms_per_position"].get<double>(),
+              b["scene_build_ms"].get<double>(),
               b["rested"].get<int>(), 100 * b["rested_share"].get<double>(), b["estimated_all_ms"].get<double>());
   const double total_s = p["total_ms"].get<double>() / 1000, speedup = r["speedup_vs_bullet"].get<double>();
   std::printf("  speed-up over Bullet %.1fx (target 100x: %s); total %.2f s (target 2 s: %s)\n", speedup,

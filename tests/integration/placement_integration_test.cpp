@@ -35,7 +35,7 @@
 // 8 of 10 where 4, Banana 5 of 10 where 3 of 9); the floor follows to 60%.
 // Session 19: the judge's collision margins, 0.5 mm a shape since the first commit, made the rack's 4 mm wires touch
 // as 6 mm ones, and poses on them settled 3-15 degrees away from where the meshes rest; at 0.1 mm (BulletParams)
-// the same placements hold RACK_HELD, the counter top 80 of 80 and the bus bin 79 of 80, and poses the planner
+// the same placements hold 65 of 80 (81%), the counter top 80 of 80 and the bus bin 79 of 80, and poses the planner
 // rejects with the centre of mass 5 mm or more outside the support still fail (of 30 such poses of three objects,
 // 2 held at 0.5 mm, 1 at 0.1 mm). The floors follow.
 #include <gtest/gtest.h>
@@ -177,7 +177,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
 // The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
 #ifdef SETTLE_INTEGRATION_RACK
 INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration,
-                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.60, 24, 8}),
+                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.75, 24, 8}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
