@@ -236,7 +236,7 @@ void addValidateCommand(CLI::App& root) {
       ->capture_default_str();
   auto* margin = cmd->add_option("--margin", o->margin,
                                  "Bullet's collision margin of each shape, metres (default 0.0001 for placements, "
-                                 "released that far up twice; 0.00015 for grasps, more than half the squeeze)")
+                                 "released two margins up; 0.00015 for grasps, more than half the squeeze)")
                      ->check(CLI::Range(0.0, 0.005));
   cmd->add_option("--shape", o->shape,
                   "the object's collision shape: tetrahedra (one per triangle, inside the surface; the default) or "
