@@ -1,10 +1,13 @@
 // settle snapshot: headless pictures (OSMesa). Every picture is rendered to memory first and written only when all
 // succeeded, each through a temporary file, so bad input leaves no PNG behind.
 // With --grasps R.json --grasp K the quick look draws grasp K of a grasp result: the gripper at its base pose and
-// joint angles around the object, with its contacts.
+// joint angles around the object, with its contacts. With --scene S.json --placements R.json --placement K it draws
+// placement K of a placement result (or of what settle validate --out wrote: where Bullet left the object) as
+// settle place --snapshot does: OUT/placement_K.png and a close-up, OUT/placement_K_close.png.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@
 #include "settle/io/grasps_io.h"
 #include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
+#include "settle/io/results_io.h"
 #include "settle/io/scene.h"
 #include "settle/render/gl/renderer.h"
 #include "settle/render/scene_builder.h"
@@ -25,8 +29,8 @@ namespace fs = std::filesystem;
 
 struct SnapshotOptions {
   std::string scene, out, object, area, pose, up = "z", camera = "iso", context = "osmesa";
-  std::string grasps, gripper, hand;
-  int grasp = -1;
+  std::string grasps, gripper, hand, placements;
+  int grasp = -1, placement = -1;
   double scale = 1.0;
   int width = 1280, height = 720, samples = 4;
 };
@@ -35,6 +39,7 @@ struct SnapshotOptions {
 struct SnapshotJob {
   std::string path;
   render::DrawList list;
+  std::optional<Eigen::AlignedBox3d> frame;  // what the camera frames; the whole picture when empty
 };
 
 std::shared_ptr<const Mesh> shareMesh(Mesh mesh) { return std::make_shared<const Mesh>(std::move(mesh)); }
@@ -65,14 +70,49 @@ void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
   content.show_gravity = false;
 }
 
+// Placement K of a settle.placements/1 file in its scene: the object at its pose, its contacts, support hull and
+// centre of mass (all in the area's file frame, so moved with the scene's area pose). Two pictures: the scene and a
+// close-up of the object with 15% of its size around it.
+void addPlacementJobs(const SnapshotOptions& o, const Scene& scene, std::vector<SnapshotJob>& jobs) {
+  if (!scene.area) throw Error(o.scene + ": area: missing (a placement lies on an area)");
+  const PlacementResult r = readPlacements(o.placements);
+  if (o.placement < 0 || o.placement >= static_cast<int>(r.placements.size()))
+    throw Error(o.placements + ": --placement " + std::to_string(o.placement) + ": the file has " +
+                std::to_string(r.placements.size()) + " placements (0 to " +
+                std::to_string(int(r.placements.size()) - 1) + ")");
+  const Placement& p = r.placements[o.placement];
+  const Pose& area = scene.area->pose;
+  render::SceneContent content = sceneContent(scene);
+  content.object->pose = area * p.pose;
+  for (Contact c : p.contacts) {
+    c.point = area * c.point;
+    c.normal = area.linear() * c.normal;
+    content.contacts.push_back(c);
+  }
+  for (const Vec3& v : p.support_hull) content.support_polygon.push_back(area * v);
+  content.com = area * p.com;
+  content.title += "  placement " + std::to_string(p.rank) + "  quality " + std::to_string(p.quality).substr(0, 5) +
+                   (p.stable ? "" : "  (not stable)");
+  const render::DrawList list = render::buildDrawList(content);
+  Eigen::AlignedBox3d close;
+  for (const Vec3& v : content.object->mesh->vertices) close.extend(content.object->pose * v);
+  const Vec3 margin = Vec3::Constant(close.diagonal().norm() * 0.15);
+  close = Eigen::AlignedBox3d(close.min() - margin, close.max() + margin);
+  const std::string name = "placement_" + std::to_string(o.placement);
+  jobs.push_back({(fs::path(o.out) / (name + ".png")).string(), list, std::nullopt});
+  jobs.push_back({(fs::path(o.out) / (name + "_close.png")).string(), list, close});
+}
+
 std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
   std::vector<SnapshotJob> jobs;
   if (!o.scene.empty()) {
     const Scene scene = loadScene(o.scene);
+    if (!o.placements.empty()) addPlacementJobs(o, scene, jobs);  // reads everything before the folder is made
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (!fs::is_directory(o.out, ec)) throw Error(o.out + ": cannot create the output folder");
-    jobs.push_back({(fs::path(o.out) / "scene.png").string(), render::buildDrawList(sceneContent(scene))});
+    if (o.placements.empty())
+      jobs.push_back({(fs::path(o.out) / "scene.png").string(), render::buildDrawList(sceneContent(scene)), std::nullopt});
     return jobs;
   }
   // quick look: meshes straight from the command line
@@ -91,7 +131,7 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
   const fs::path parent = fs::path(o.out).parent_path();
   std::error_code ec;
   if (!parent.empty() && !fs::is_directory(parent, ec)) throw Error(o.out + ": folder " + parent.string() + " does not exist");
-  jobs.push_back({o.out, render::buildDrawList(content)});
+  jobs.push_back({o.out, render::buildDrawList(content), std::nullopt});
   return jobs;
 }
 
@@ -99,6 +139,9 @@ void runSnapshot(const SnapshotOptions& o) {
   if (o.scene.empty() == o.object.empty()) throw Error("snapshot: give either --scene or --object");
   if (o.grasps.empty() != (o.grasp < 0)) throw Error("snapshot: --grasps and --grasp go together");
   if (!o.grasps.empty() && o.object.empty()) throw Error("snapshot: --grasps draws around --object (the object planned for)");
+  if (o.placements.empty() != (o.placement < 0)) throw Error("snapshot: --placements and --placement go together");
+  if (!o.placements.empty() && o.scene.empty())
+    throw Error("snapshot: --placements draws in --scene (the scene the placements were planned for)");
   if (!o.scene.empty() && (!o.area.empty() || !o.pose.empty()))
     throw Error("snapshot: --area and --pose go with --object; a scene file names its own");
   const render::CameraView view = render::parseCameraView(o.camera, "--camera");
@@ -109,7 +152,7 @@ void runSnapshot(const SnapshotOptions& o) {
   const double aspect = double(o.width) / o.height;
   std::vector<render::Image> images;
   for (const SnapshotJob& job : jobs)
-    images.push_back(renderer.render(job.list, render::frameCamera(job.list.bounds(), view, aspect),
+    images.push_back(renderer.render(job.list, render::frameCamera(job.frame.value_or(job.list.bounds()), view, aspect),
                                      {o.width, o.height, o.samples}));
   for (size_t i = 0; i < jobs.size(); ++i) {
     render::writePng(images[i], jobs[i].path);
@@ -131,6 +174,10 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->add_option("--up", options->up, "quick look: the files' up axis, x, y or z");
   cmd->add_option("--grasps", options->grasps, "quick look: a grasp result (settle.grasps/1) to draw from");
   cmd->add_option("--grasp", options->grasp, "quick look: which grasp of --grasps (rank, from 0)");
+  cmd->add_option("--placements", options->placements,
+                  "with --scene: a placement result (settle.placements/1, or settle validate --out's) to draw from; "
+                  "writes OUT/placement_K.png and OUT/placement_K_close.png");
+  cmd->add_option("--placement", options->placement, "with --placements: which placement (rank, from 0)");
   cmd->add_option("--gripper", options->gripper, "quick look: the gripper URDF (default: the one the result names)");
   cmd->add_option("--hand", options->hand, "quick look: the gripper's hand file (default: beside the URDF)");
   cmd->add_option("--width", options->width, "image width in pixels")->check(CLI::Range(1, 8192));

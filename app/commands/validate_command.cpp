@@ -2,9 +2,12 @@
 // released at its planned pose (physics/bullet_check.h) and simulated under the scene's gravity; it held when it
 // moved less than 1 cm and turned less than 5 degrees. A grasp's hand is held still at the planned joint angles and
 // the object shaken by gravity in six directions in turn (physics/bullet_grasp.h); it held when the object moved
-// less than 1 cm in all six. Prints a table and the share that held; exits 0 whenever it ran.
+// less than 1 cm in all six. Prints a table and the share that held; exits 0 whenever it ran. With --out V.json the
+// placements checked are written again (settle.placements/1) where Bullet left them, each with a "validation" key
+// (planned pose, moved, turned, held), so settle snapshot --placements V.json draws what gave way.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <memory>
 #include <numbers>
@@ -21,6 +24,7 @@
 #include "physics/bullet_grasp.h"
 #include "settle/asset_gripper.h"
 #include "settle/error.h"
+#include "settle/io/atomic_write.h"
 #include "settle/io/grasps_io.h"
 #include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
@@ -34,7 +38,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ValidateOptions {
-  std::string scene, result, grasps;
+  std::string scene, result, grasps, out;
   std::string object, gripper, hand, up = "z";
   double scale = 1.0;
   int triangles = 1000;  // grasps: the object is simplified as settle grasp simplifies it
@@ -56,8 +60,45 @@ void checkCommon(const ValidateOptions& o) {
   if (!(o.friction >= 0)) throw Error("--friction: must not be negative");
 }
 
+// The checked placements where Bullet left them: the pose and centre of mass moved, contacts and support hull
+// dropped (they were the planned pose's), stable = held, and what happened under "validation".
+void writeSettled(const std::string& path, PlacementResult result, const std::vector<physics::HoldResult>& holds,
+                  const physics::BulletParams& params, double seconds) {
+  result.placements.resize(holds.size());
+  std::vector<Pose> planned;
+  for (size_t i = 0; i < holds.size(); ++i) {
+    Placement& p = result.placements[i];
+    planned.push_back(p.pose);
+    p.com = holds[i].final_pose * (p.pose.inverse() * p.com);
+    p.pose = holds[i].final_pose;
+    p.contacts.clear();
+    p.support_hull.clear();
+    p.stable = holds[i].held;
+  }
+  nlohmann::json j = toJson(result);
+  j["validation"] = {{"engine", "bullet"}, {"seconds", seconds}, {"hz", params.hz}, {"friction", params.friction},
+                     {"margin_m", params.margin}, {"hold_distance_m", physics::kHoldDistance},
+                     {"hold_angle_deg", physics::kHoldAngle * 180 / std::numbers::pi}};
+  for (size_t i = 0; i < holds.size(); ++i) {
+    nlohmann::json pose = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) pose.push_back({planned[i](r, 0), planned[i](r, 1), planned[i](r, 2), planned[i](r, 3)});
+    j["placements"][i]["validation"] = {{"planned_pose", pose}, {"moved_m", holds[i].moved},
+                                        {"turned_deg", holds[i].turned * 180 / std::numbers::pi},
+                                        {"held", holds[i].held}};
+  }
+  const std::string tmp = temporaryPath(path);
+  bool ok = false;
+  {
+    std::ofstream f(tmp);
+    f << j.dump(1) << "\n";
+    ok = bool(f);
+  }
+  commitWrite(path, ok);
+}
+
 void runValidatePlacements(const ValidateOptions& o) {
   if (o.scene.empty()) throw Error("validate --result: give the --scene the placements were planned for");
+  if (!o.out.empty()) requireWritable(o.out);
   if (!o.object.empty() || !o.gripper.empty() || !o.hand.empty())
     throw Error("--object, --gripper, --hand: only with --grasps (placements take the object from --scene)");
   const Scene scene = loadScene(o.scene);
@@ -86,9 +127,11 @@ void runValidatePlacements(const ValidateOptions& o) {
               physics::kHoldAngle * 180 / std::numbers::pi);
   std::printf("%5s %9s %7s %9s %11s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg", "held");
   size_t held = 0;
+  std::vector<physics::HoldResult> holds;
   for (size_t i = 0; i < n; ++i) {
     const Placement& p = result.placements[i];
     const physics::HoldResult r = bullet.hold(p.pose, gravity, o.seconds);
+    holds.push_back(r);
     held += r.held;
     std::printf("%5d %9.4f %7s %9.3f %11.3f %5s\n", p.rank, p.quality, p.stable ? "yes" : "no", 100 * r.moved,
                 r.turned * 180 / std::numbers::pi, r.held ? "yes" : "no");
@@ -98,10 +141,15 @@ void runValidatePlacements(const ValidateOptions& o) {
     std::printf("held: no placements to check\n");
   else
     std::printf("held: %zu of %zu (%.0f%%)\n", held, n, 100.0 * double(held) / double(n));
+  if (!o.out.empty()) {
+    writeSettled(o.out, result, holds, params, o.seconds);
+    std::printf("wrote %s (where Bullet left them)\n", o.out.c_str());
+  }
 }
 
 // Grasps: the hand held still at the planned joints, the object shaken by gravity along +-x, +-y, +-z in turn.
 void runValidateGrasps(ValidateOptions o) {
+  if (!o.out.empty()) throw Error("validate --out: only with --result (placements)");
   const GraspResult result = readGrasps(o.grasps);
   Mesh object;
   std::string object_file;
@@ -217,6 +265,9 @@ void addValidateCommand(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--gripper", o->gripper, "with --grasps: gripper URDF (default: the bundled settle_hand)");
   cmd->add_option("--hand", o->hand, "with --grasps: hand file (settle.hand/1; default: beside the URDF)");
+  cmd->add_option("--out", o->out,
+                  "with --result: write the checked placements where Bullet left them (settle.placements/1, with a "
+                  "validation key each), for settle snapshot --placements");
   cmd->add_option("--top", o->top, "check the first K (0: all)")->capture_default_str();
   cmd->add_option("--seconds", o->seconds, "simulated time after release (each direction, for grasps)")
       ->capture_default_str();

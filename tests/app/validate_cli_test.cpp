@@ -1,5 +1,5 @@
 // settle validate end to end: a hand-written result (a cube resting on a slab, and the same cube tilted on its edge)
-// gives a table and the share that held; bad input is one line and a non-zero exit.
+// gives a table and the share that held, and --out where Bullet left them; bad input is one line and a non-zero exit.
 
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli_support.h"
 
@@ -80,12 +81,39 @@ TEST_F(ValidateCliTest, TopLimitsTheRows) {
   EXPECT_NE(r.out.find("held: 1 of 1 (100%)"), std::string::npos) << r.out;
 }
 
+// --out writes the placements where Bullet left them: the flat cube where it was planned, the tilted one fallen flat
+// (its pose level again, its planned pose kept under "validation"), readable as a placements file.
+TEST_F(ValidateCliTest, OutWritesWhereBulletLeftThem) {
+  const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json") + " --top 2 --out " +
+                           path("settled.json"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const PlacementResult planned = readPlacements(path("result.json"));
+  const PlacementResult settled = readPlacements(path("settled.json"));
+  ASSERT_EQ(settled.placements.size(), 2u);
+  EXPECT_TRUE(settled.placements[0].stable);
+  EXPECT_FALSE(settled.placements[1].stable);
+  EXPECT_TRUE(settled.placements[1].contacts.empty());
+  // the flat cube stays put; the tilted one comes down flat: its z axis vertical again, its centre 5 cm up
+  EXPECT_LT((settled.placements[0].pose.translation() - planned.placements[0].pose.translation()).norm(), 0.001);
+  const Pose& fallen = settled.placements[1].pose;
+  EXPECT_GT(std::abs((fallen.linear() * Vec3::UnitZ()).z()), std::cos(2 * std::numbers::pi / 180));
+  EXPECT_NEAR((fallen * Vec3(0, 0, 0.05)).z(), 0.05, 0.001);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(path("settled.json")));
+  EXPECT_EQ(j["validation"]["engine"], "bullet");
+  EXPECT_EQ(j["placements"][1]["validation"]["held"], false);
+  EXPECT_GT(j["placements"][1]["validation"]["turned_deg"].get<double>(), 25.0);
+  EXPECT_NEAR(j["placements"][1]["validation"]["planned_pose"][0][3].get<double>(),
+              planned.placements[1].pose(0, 3), 1e-12);
+  EXPECT_FALSE(fs::exists(path("settled.json.tmp")));
+}
+
 TEST_F(ValidateCliTest, BadInputIsOneLineAndNonZero) {
   for (const std::string& args :
        {"--scene " + path("scene.json") + " --result " + path("missing.json"),
         "--scene " + path("scene.json") + " --result " + path("scene.json"),
         "--scene " + path("result.json") + " --result " + path("result.json"),
-        "--scene " + path("scene.json") + " --result " + path("result.json") + " --seconds 0"}) {
+        "--scene " + path("scene.json") + " --result " + path("result.json") + " --seconds 0",
+        "--scene " + path("scene.json") + " --result " + path("result.json") + " --out " + path("no/such/v.json")}) {
     const CommandRun r = run("validate " + args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_EQ(r.out.rfind("settle: error: ", 0), 0u) << r.out;

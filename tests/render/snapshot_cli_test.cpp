@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "settle/io/results_io.h"
 #include "settle/render/image.h"
 #include "test_support.h"
 
@@ -87,6 +88,46 @@ TEST_F(SnapshotCli, QuickLookWritesThePng) {
                        "1,0,0,0.02,0,1,0,0,0,0,1,0.01,0,0,0,1 --out " + out.string() + " --width 160 --height 120");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(render::readPng(out.string()).width, 160);
+}
+
+// A placement of a result drawn in its scene: the picture and its close-up, the object green in both and larger in the
+// close-up; a rank the file lacks is an error naming the file, with no PNG.
+TEST_F(SnapshotCli, PlacementOfAResult) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj", "scale": 0.1},
+    "area": {"mesh": "cube.obj", "pose": [[1, 0, 0, -0.5], [0, 1, 0, -0.5], [0, 0, 1, -1], [0, 0, 0, 1]]},
+    "gravity": [0, 0, -1]})");
+  PlacementResult result;
+  Placement p;
+  p.stable = true;
+  p.quality = 0.5;
+  p.pose.translation() = Vec3(0.45, 0.45, 1.0);  // area file frame: the block's top is z = 1 there
+  p.contacts = {{Vec3(0.5, 0.5, 1), Vec3(0, 0, 1), ContactKind::VertexFace}};
+  p.support_hull = {Vec3(0.5, 0.5, 1), Vec3(0.51, 0.5, 1), Vec3(0.51, 0.51, 1)};
+  p.com = Vec3(0.505, 0.505, 1.005);
+  result.placements = {p};
+  const std::string file = (dir_ / "result.json").string();
+  writePlacements(result, file);
+  const fs::path out = dir_ / "out";
+  const CliRun r = settle("snapshot --scene " + s + " --placements " + file + " --placement 0 --out " + out.string() +
+                          " --width 200 --height 150");
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto green = [](const render::Image& image) {
+    size_t n = 0;
+    for (size_t i = 0; i < image.rgba.size(); i += 4)
+      n += image.rgba[i + 1] > image.rgba[i] + 40 && image.rgba[i + 1] > image.rgba[i + 2] + 40;
+    return n;
+  };
+  const size_t wide = green(render::readPng((out / "placement_0.png").string()));
+  const size_t close = green(render::readPng((out / "placement_0_close.png").string()));
+  EXPECT_GT(wide, 0u);
+  EXPECT_GT(close, 4 * wide);
+  EXPECT_FALSE(fs::exists(out / "scene.png"));
+
+  const fs::path out2 = dir_ / "out2";
+  expectFailure(settle("snapshot --scene " + s + " --placements " + file + " --placement 1 --out " + out2.string()),
+                "result.json: --placement 1: the file has 1 placements", out2);
+  expectFailure(settle("snapshot --scene " + s + " --placements " + file + " --out " + out2.string()),
+                "--placements and --placement go together", out2);
 }
 
 TEST_F(SnapshotCli, MissingMesh) {
