@@ -47,6 +47,7 @@ struct ValidateOptions {
   double friction = physics::BulletParams{}.friction;  // placements; grasps: ShakeParams{}.friction unless given
   bool friction_given = false;
   double hz = physics::BulletParams{}.hz;
+  int iterations = physics::BulletParams{}.solver_iterations;  // placements
   double margin = physics::ShakeParams{}.margin;  // grasps; placements: BulletParams{}.margin unless given
   bool margin_given = false;
   double squeeze = physics::ShakeParams{}.squeeze;
@@ -76,7 +77,8 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
     p.stable = holds[i].held;
   }
   nlohmann::json j = toJson(result);
-  j["validation"] = {{"engine", "bullet"}, {"seconds", seconds}, {"hz", params.hz}, {"friction", params.friction},
+  j["validation"] = {{"engine", "bullet"}, {"seconds", seconds}, {"hz", params.hz},
+                     {"solver_iterations", params.solver_iterations}, {"friction", params.friction},
                      {"margin_m", params.margin}, {"hold_distance_m", physics::kHoldDistance},
                      {"hold_angle_deg", physics::kHoldAngle * 180 / std::numbers::pi}};
   for (size_t i = 0; i < holds.size(); ++i) {
@@ -116,13 +118,15 @@ void runValidatePlacements(const ValidateOptions& o) {
   physics::BulletParams params;
   params.friction = o.friction;
   params.hz = o.hz;
+  params.solver_iterations = o.iterations;
   if (o.margin_given) params.margin = o.margin;
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
   physics::BulletScene bullet(object, area, params);
   const size_t n = o.top == 0 ? result.placements.size() : std::min<size_t>(o.top, result.placements.size());
-  std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, friction %g, margin %g mm, 1 kg, hold = "
-              "moved < %g cm and turned < %g deg\n",
-              n, result.placements.size(), o.seconds, params.hz, params.friction, 1000 * params.margin,
+  std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, %d solver iterations, friction %g, margin "
+              "%g mm, 1 kg, hold = moved < %g cm and turned < %g deg\n",
+              n, result.placements.size(), o.seconds, params.hz, params.solver_iterations, params.friction,
+              1000 * params.margin,
               100 * physics::kHoldDistance,
               physics::kHoldAngle * 180 / std::numbers::pi);
   std::printf("%5s %9s %7s %9s %11s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg", "held");
@@ -276,6 +280,9 @@ void addValidateCommand(CLI::App& root) {
       "friction coefficient of both surfaces (default 0.6 for placements, wood or plastic on wood; 0.5 for grasps, "
       "rubber-padded fingers: the planner rates grasps with a cautious 0.2)");
   cmd->add_option("--hz", o->hz, "simulation steps a second")->check(CLI::Range(60.0, 10000.0))->capture_default_str();
+  cmd->add_option("--iterations", o->iterations, "with --result: Bullet's solver iterations a step")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_option("--squeeze", o->squeeze,
                   "with --grasps: how far (metres) every link presses into the object at the planned pose, as a "
                   "hand commanded a little past contact does; the overlaps are springs that add up to --grip")

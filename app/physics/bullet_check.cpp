@@ -36,9 +36,11 @@ struct BulletScene::Impl {
   Impl(const Mesh& object, const Mesh& area, const BulletParams& p) : params(p) {
     if (object.triangles.empty()) throw Error(object.name + ": the object has no triangles");
     if (area.triangles.empty()) throw Error(area.name + ": the area has no triangles");
-    if (!(p.hz >= 60) || !(p.margin >= 0) || !(p.friction >= 0) || !(p.gravity > 0))
-      throw Error("bullet: hz must be at least 60, margin and friction not negative, gravity positive");
+    if (!(p.hz >= 60) || !(p.margin >= 0) || !(p.friction >= 0) || !(p.gravity > 0) || p.solver_iterations < 1)
+      throw Error("bullet: hz must be at least 60, margin and friction not negative, gravity and solver iterations "
+                  "positive");
     registerGImpact(dispatcher);
+    world.getSolverInfo().m_numIterations = p.solver_iterations;
     area_bounds = area.bounds;
     object_size = object.diagonal();
 

@@ -25,6 +25,7 @@ struct BulletParams {
                               // poses on wires settled 3-15 degrees away from where the meshes rest
   double depth = 0.004;       // tetrahedra: how far each sinks into the solid (at most half way to the other side)
   double hz = 240;            // fixed steps a second
+  int solver_iterations = 10; // sequential-impulse iterations a step (Bullet's default)
   double gravity = 9.81;      // m/s^2 along the given direction
   ObjectShape shape = ObjectShape::Tetrahedra;
   // the object's collision shape is simplified to this many triangles first (0: as it is): the cost of a step grows

@@ -74,6 +74,18 @@ TEST_F(ValidateCliTest, PrintsATableAndTheShareThatHeld) {
   EXPECT_EQ(line.substr(line.size() - 2), "no") << line;
 }
 
+TEST_F(ValidateCliTest, SolverIterationsAreAnOption) {
+  const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
+                           " --top 2 --seconds 0.5 --iterations 40");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("40 solver iterations"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("held: 1 of 2 (50%)"), std::string::npos) << r.out;
+  const CommandRun bad = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
+                             " --iterations 0");
+  EXPECT_NE(bad.code, 0) << bad.out;
+  EXPECT_NE(bad.out.find("--iterations"), std::string::npos) << bad.out;
+}
+
 TEST_F(ValidateCliTest, TopLimitsTheRows) {
   const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
                     " --top 1 --seconds 0.25");
