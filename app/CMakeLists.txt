@@ -2,7 +2,8 @@
 # Debian's BulletConfig.cmake gives paths relative to BULLET_ROOT_DIR and lists libraries it does not ship
 # (BulletInverseDynamics), so name the three we use.
 find_package(Bullet REQUIRED)
-add_library(settle_physics STATIC physics/bullet_shapes.cpp physics/bullet_check.cpp physics/bullet_grasp.cpp)
+add_library(settle_physics STATIC physics/bullet_shapes.cpp physics/bullet_check.cpp physics/bullet_grasp.cpp
+            physics/forked_runs.cpp)
 target_include_directories(settle_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(settle_physics SYSTEM PUBLIC ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_link_libraries(settle_physics PUBLIC settle_core BulletDynamics BulletCollision LinearMath)

@@ -12,6 +12,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -22,6 +23,7 @@
 #include "commands/common.h"
 #include "physics/bullet_check.h"
 #include "physics/bullet_grasp.h"
+#include "physics/forked_runs.h"
 #include "settle/asset_gripper.h"
 #include "settle/error.h"
 #include "settle/io/atomic_write.h"
@@ -43,6 +45,7 @@ struct ValidateOptions {
   double scale = 1.0;
   int triangles = 1000;  // grasps: the object is simplified as settle grasp simplifies it
   int top = 10;          // 0: all
+  int jobs = 0;          // placements: processes side by side (0: one a core)
   double seconds = 1.0;
   double friction = physics::BulletParams{}.friction;  // placements; grasps: ShakeParams{}.friction unless given
   bool friction_given = false;
@@ -123,24 +126,38 @@ void runValidatePlacements(const ValidateOptions& o) {
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
   physics::BulletScene bullet(object, area, params);
   const size_t n = o.top == 0 ? result.placements.size() : std::min<size_t>(o.top, result.placements.size());
+  const int jobs = int(std::min<size_t>(o.jobs > 0 ? size_t(o.jobs) : std::max(1u, std::thread::hardware_concurrency()),
+                                         std::max<size_t>(n, 1)));
   std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, %d solver iterations, friction %g, margin "
-              "%g mm, 1 kg, hold = moved < %g cm and turned < %g deg\n",
+              "%g mm, 1 kg, hold = moved < %g cm and turned < %g deg; %d process%s\n",
               n, result.placements.size(), o.seconds, params.hz, params.solver_iterations, params.friction,
-              1000 * params.margin,
-              100 * physics::kHoldDistance,
-              physics::kHoldAngle * 180 / std::numbers::pi);
+              1000 * params.margin, 100 * physics::kHoldDistance, physics::kHoldAngle * 180 / std::numbers::pi, jobs,
+              jobs == 1 ? "" : "es");
   std::printf("%5s %9s %7s %9s %11s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg", "held");
   size_t held = 0;
   std::vector<physics::HoldResult> holds;
-  for (size_t i = 0; i < n; ++i) {
+  // a record: the final pose (16, row-major), metres moved, radians turned, held (0 or 1)
+  auto work = [&](size_t i) {
+    const physics::HoldResult r = bullet.hold(result.placements[i].pose, gravity, o.seconds);
+    std::vector<double> record;
+    for (int row = 0; row < 4; ++row)
+      for (int col = 0; col < 4; ++col) record.push_back(r.final_pose(row, col));
+    record.insert(record.end(), {r.moved, r.turned, r.held ? 1.0 : 0.0});
+    return record;
+  };
+  auto done = [&](size_t i, const std::vector<double>& record) {
+    physics::HoldResult r;
+    for (int row = 0; row < 4; ++row)
+      for (int col = 0; col < 4; ++col) r.final_pose(row, col) = record[size_t(4 * row + col)];
+    r.moved = record[16], r.turned = record[17], r.held = record[18] > 0.5;
     const Placement& p = result.placements[i];
-    const physics::HoldResult r = bullet.hold(p.pose, gravity, o.seconds);
     holds.push_back(r);
     held += r.held;
     std::printf("%5d %9.4f %7s %9.3f %11.3f %5s\n", p.rank, p.quality, p.stable ? "yes" : "no", 100 * r.moved,
                 r.turned * 180 / std::numbers::pi, r.held ? "yes" : "no");
     std::fflush(stdout);
-  }
+  };
+  physics::runForked(n, jobs, 19, work, done);
   if (n == 0)
     std::printf("held: no placements to check\n");
   else
@@ -273,6 +290,10 @@ void addValidateCommand(CLI::App& root) {
                   "with --result: write the checked placements where Bullet left them (settle.placements/1, with a "
                   "validation key each), for settle snapshot --placements");
   cmd->add_option("--top", o->top, "check the first K (0: all)")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs,
+                  "with --result: placements checked side by side in this many processes (0: one a core)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
   cmd->add_option("--seconds", o->seconds, "simulated time after release (each direction, for grasps)")
       ->capture_default_str();
   auto* friction = cmd->add_option(

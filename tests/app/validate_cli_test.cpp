@@ -86,6 +86,20 @@ TEST_F(ValidateCliTest, SolverIterationsAreAnOption) {
   EXPECT_NE(bad.out.find("--iterations"), std::string::npos) << bad.out;
 }
 
+// Side by side in processes, the table is the same, row for row, as in one.
+TEST_F(ValidateCliTest, JobsGiveTheSameTable) {
+  auto rows = [](const std::string& out) { return out.substr(out.find("\n rank") + 1); };
+  const std::string args = "validate --scene " + path("scene.json") + " --result " + path("result.json") + " --seconds 0.5";
+  const CommandRun one = run(args + " --jobs 1");
+  const CommandRun three = run(args + " --jobs 3");
+  ASSERT_EQ(one.code, 0) << one.out;
+  ASSERT_EQ(three.code, 0) << three.out;
+  EXPECT_NE(one.out.find("; 1 process\n"), std::string::npos) << one.out;
+  EXPECT_NE(three.out.find("; 3 processes\n"), std::string::npos) << three.out;
+  EXPECT_EQ(rows(one.out), rows(three.out));
+  EXPECT_NE(rows(three.out).find("held: 2 of 3 (67%)"), std::string::npos) << three.out;
+}
+
 TEST_F(ValidateCliTest, TopLimitsTheRows) {
   const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
                     " --top 1 --seconds 0.25");

@@ -84,7 +84,8 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   // SETTLE_INTEGRATION_EDGE_MM=MM the edge radius, SETTLE_INTEGRATION_FRICTION=MU the planner's friction,
   // SETTLE_INTEGRATION_SMOOTH=0|1 smooth support, SETTLE_INTEGRATION_ORIENTATIONS=N the initial orientations,
   // SETTLE_INTEGRATION_DEPTH=N the largest tree depth and
-  // SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check, SETTLE_INTEGRATION_MARGIN_MM=MM Bullet's collision margin;
+  // SETTLE_INTEGRATION_BALANCE=0|1 the equilibrium check, SETTLE_INTEGRATION_MARGIN_MM=MM Bullet's collision margin,
+  // SETTLE_INTEGRATION_ITERATIONS=N Bullet's solver iterations;
   // SETTLE_INTEGRATION_VERBOSE prints one line per placement (hull, margins, what Bullet did) either way, and
   // SETTLE_INTEGRATION_SELF also lets Bullet settle each placement and releases it again where Bullet came to rest:
   // how far Bullet agrees with itself there.
@@ -97,7 +98,9 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   const char* smooth = std::getenv("SETTLE_INTEGRATION_SMOOTH");
   const char* orientations = std::getenv("SETTLE_INTEGRATION_ORIENTATIONS");
   const char* margin = std::getenv("SETTLE_INTEGRATION_MARGIN_MM");
-  const bool exploring = only || top || tip || edge || balance || friction || smooth || orientations || margin;
+  const char* iterations = std::getenv("SETTLE_INTEGRATION_ITERATIONS");
+  const bool exploring =
+      only || top || tip || edge || balance || friction || smooth || orientations || margin || iterations;
   const bool verbose = std::getenv("SETTLE_INTEGRATION_VERBOSE") != nullptr;
   if (only) {
     const std::string list = std::string(",") + only + ",";
@@ -126,6 +129,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     EXPECT_GE(r.placements.size(), 1u) << file.stem() << " on " << c.file << ": no stable placement";
     physics::BulletParams judge;
     if (margin) judge.margin = std::atof(margin) / 1000;
+    if (iterations) judge.solver_iterations = std::max(1, std::atoi(iterations));
     physics::BulletScene bullet(loadMesh(file.string()), area, judge);
     int ok = 0;
     for (const Placement& pl : r.placements) {
