@@ -46,8 +46,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "physics/bullet_check.h"
+#include "physics/forked_runs.h"
 #include "settle/backend.h"
 #include "settle/io/mesh_io.h"
 #include "settle/placement.h"
@@ -131,9 +133,26 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     if (margin) judge.margin = std::atof(margin) / 1000;
     if (iterations) judge.solver_iterations = std::max(1, std::atoi(iterations));
     physics::BulletScene bullet(loadMesh(file.string()), area, judge);
+    // the holds side by side, one process a core (Bullet is not thread-safe): the rack's take minutes an object
+    std::vector<physics::HoldResult> holds;
+    physics::runForked(
+        r.placements.size(), int(std::max(1u, std::thread::hardware_concurrency())), 19,
+        [&](size_t i) {
+          const physics::HoldResult h = bullet.hold(r.placements[i].pose, r.gravity);
+          std::vector<double> record(h.final_pose.data(), h.final_pose.data() + 16);
+          record.insert(record.end(), {h.moved, h.turned, h.held ? 1.0 : 0.0});
+          return record;
+        },
+        [&](size_t, const std::vector<double>& record) {
+          physics::HoldResult h;
+          std::copy(record.begin(), record.begin() + 16, h.final_pose.data());
+          h.moved = record[16], h.turned = record[17], h.held = record[18] > 0.5;
+          holds.push_back(h);
+        });
     int ok = 0;
-    for (const Placement& pl : r.placements) {
-      const physics::HoldResult h = bullet.hold(pl.pose, r.gravity);
+    for (size_t i = 0; i < r.placements.size(); ++i) {
+      const Placement& pl = r.placements[i];
+      const physics::HoldResult& h = holds[i];
       ok += h.held;
       if (std::getenv("SETTLE_INTEGRATION_SELF")) {
         const physics::SettleResult s = bullet.settle(pl.pose, r.gravity, 5.0);
