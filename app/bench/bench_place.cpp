@@ -10,6 +10,7 @@
 
 #include "commands/backend_choice.h"
 #include "physics/bullet_check.h"
+#include "physics/forked_runs.h"
 #include "settle/error.h"
 #include "settle/initial_poses.h"
 #include "settle/io/mesh_io.h"
@@ -77,6 +78,7 @@ json runPlaceBench(const PlaceBenchOptions& o) {
     if (n.parent < 0) roots.push_back(&n);
   const int sample = std::min<int>(o.bullet_positions, static_cast<int>(roots.size()));
   double bullet_ms = 0, build_ms = 0;
+  const int processes = int(std::max(1u, std::thread::hardware_concurrency()));
   int rested = 0, held_by_planner = 0;
   const double settling_margin = 0.0005;
   if (sample > 0) {
@@ -87,13 +89,17 @@ json runPlaceBench(const PlaceBenchOptions& o) {
     settling.margin = settling_margin;
     physics::BulletScene scene(object, area, settling);
     build_ms = msSince(tb);
-    for (int i = 0; i < sample; ++i) {
-      const TraceNode& root = *roots[size_t(i) * roots.size() / sample];
-      const Pose start = Eigen::Translation3d(-0.005 * g) * root.pose;
-      const physics::SettleResult s = scene.settle(start, g, o.bullet_seconds);
-      bullet_ms += s.wall_ms;
-      rested += s.rested;
-    }
+    // on all cores, as the planner runs: one process a core (Bullet is not thread-safe); the wall time of them all
+    const auto ts = Clock::now();
+    physics::runForked(
+        size_t(sample), processes, 1,
+        [&](size_t i) {
+          const TraceNode& root = *roots[i * roots.size() / size_t(sample)];
+          const Pose start = Eigen::Translation3d(-0.005 * g) * root.pose;
+          return std::vector<double>{scene.settle(start, g, o.bullet_seconds).rested ? 1.0 : 0.0};
+        },
+        [&](size_t, const std::vector<double>& record) { rested += record[0] > 0.5; });
+    bullet_ms = msSince(ts);
   }
   // a tree ended stable when any node of it did
   std::vector<char> stable_root(roots.size(), 0);
@@ -129,8 +135,9 @@ json runPlaceBench(const PlaceBenchOptions& o) {
           {"bullet",
            {{"positions_settled", sample},
             {"margin_m", settling_margin},
+            {"processes", processes},
             {"scene_build_ms", build_ms},
-            {"ms_per_position", per_position},
+            {"ms_per_position", per_position},  // wall time over the processes, per position
             {"rested", rested},
             {"rested_share", sample > 0 ? double(rested) / sample : 0},
             {"estimated_all_ms", bullet_all}}},
@@ -153,9 +160,10 @@ void printPlaceBench(const json& r) {
               p["nodes"].get<size_t>(), p["translations"].get<size_t>(), p["translations_ms"].get<double>(),
               p["rotations"].get<size_t>(), p["rotations_ms"].get<double>(), p["contact_queries"].get<size_t>(),
               p["contacts_ms"].get<double>(), p["trees_stable"].get<int>());
-  std::printf("  Bullet:  %d positions settled (margins %.1f mm), %.1f ms each (scene built in %.0f ms), %d rested "
-              "(%.0f%%); all positions: about %.0f ms\n",
-              b["positions_settled"].get<int>(), 1000 * b["margin_m"].get<double>(), b["ms_per_position"].get<double>(),
+  std::printf("  Bullet:  %d positions settled (margins %.1f mm) in %d processes, %.1f ms each of wall time (scene built "
+              "in %.0f ms), %d rested (%.0f%%); all positions: about %.0f ms\n",
+              b["positions_settled"].get<int>(), 1000 * b["margin_m"].get<double>(), b["processes"].get<int>(),
+              b["ms_per_position"].get<double>(),
               b["scene_build_ms"].get<double>(),
               b["rested"].get<int>(), 100 * b["rested_share"].get<double>(), b["estimated_all_ms"].get<double>());
   const double total_s = p["total_ms"].get<double>() / 1000, speedup = r["speedup_vs_bullet"].get<double>();

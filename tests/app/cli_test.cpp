@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -203,6 +204,26 @@ TEST_F(Cli, GraspBadInputIsAOneLineError) {
   EXPECT_FALSE(fs::exists("x.png"));
 }
 
+
+// settle bench place on W0, briefly: the planner's counts, and Bullet's alternative settled on every core (one process a
+// core, as the planner runs on all of them) from a few of the same initial positions.
+TEST(BenchPlace, ReportsThePlannerAndBulletOnAllCores) {
+  SETTLE_REQUIRE_DATA();
+  const Outcome r = settle("bench place --data " + dataDir().string() + " --repeats 1 --bullet-positions 3 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "settle.bench.place/1");
+  EXPECT_EQ(j["trees"].get<int>(), j["initial_positions"].get<int>());
+  EXPECT_GT(j["planner"]["nodes"].get<int>(), j["trees"].get<int>());
+  EXPECT_GT(j["planner"]["trees_stable"].get<int>(), 0);
+  const nlohmann::json& b = j["bullet"];
+  EXPECT_EQ(b["positions_settled"].get<int>(), 3);
+  EXPECT_EQ(b["processes"].get<unsigned>(), std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_LE(b["rested"].get<int>(), 3);
+  EXPECT_GT(b["ms_per_position"].get<double>(), 0);
+  EXPECT_NEAR(j["speedup_vs_bullet"].get<double>(),
+              b["estimated_all_ms"].get<double>() / j["planner"]["total_ms"].get<double>(), 1e-9);
+}
 
 }  // namespace
 }  // namespace settle::test
