@@ -45,7 +45,7 @@ struct ValidateOptions {
   double scale = 1.0;
   int triangles = 1000;  // grasps: the object is simplified as settle grasp simplifies it
   int top = 10;          // 0: all
-  int jobs = 0;          // placements: processes side by side (0: one a core)
+  int jobs = 0;          // processes side by side (0: one a core)
   double seconds = 1.0;
   double friction = physics::BulletParams{}.friction;  // placements; grasps: ShakeParams{}.friction unless given
   bool friction_given = false;
@@ -62,6 +62,40 @@ void checkCommon(const ValidateOptions& o) {
   if (o.top < 0) throw Error("--top: must be 0 (all) or more");
   if (!(o.seconds > 0) || o.seconds > 600) throw Error("--seconds: must be positive (and at most 600)");
   if (!(o.friction >= 0)) throw Error("--friction: must not be negative");
+}
+
+// How many processes check n items side by side: --jobs, or one a core, and no more than there are items.
+int processes(int jobs, size_t n) {
+  const size_t k = jobs > 0 ? size_t(jobs) : std::max(1u, std::thread::hardware_concurrency());
+  return int(std::min<size_t>(k, std::max<size_t>(n, 1)));
+}
+
+// A shake result as a record of doubles for physics::runForked: per run gravity (3), moved, turned, start speed,
+// ejected, held; then worst, penetration, touching links, contact points, stiffness, penetrating, ejected, held.
+constexpr size_t kShakeRecord = 8 * physics::kShakeDirections + 8;
+
+std::vector<double> shakeRecord(const physics::ShakeResult& r) {
+  std::vector<double> d;
+  for (const physics::ShakeRun& run : r.runs)
+    d.insert(d.end(), {run.gravity.x(), run.gravity.y(), run.gravity.z(), run.moved, run.turned, run.start_speed,
+                       double(run.ejected), double(run.held)});
+  d.insert(d.end(), {double(r.worst), r.penetration, double(r.touching_links), double(r.contact_points), r.stiffness,
+                     double(r.penetrating), double(r.ejected), double(r.held)});
+  return d;
+}
+
+physics::ShakeResult shakeFromRecord(const std::vector<double>& d) {
+  physics::ShakeResult r;
+  size_t k = 0;
+  for (physics::ShakeRun& run : r.runs) {
+    run.gravity = Vec3(d[k], d[k + 1], d[k + 2]);
+    run.moved = d[k + 3], run.turned = d[k + 4], run.start_speed = d[k + 5];
+    run.ejected = d[k + 6] > 0.5, run.held = d[k + 7] > 0.5;
+    k += 8;
+  }
+  r.worst = int(d[k]), r.penetration = d[k + 1], r.touching_links = int(d[k + 2]), r.contact_points = int(d[k + 3]);
+  r.stiffness = d[k + 4], r.penetrating = d[k + 5] > 0.5, r.ejected = d[k + 6] > 0.5, r.held = d[k + 7] > 0.5;
+  return r;
 }
 
 // The checked placements where Bullet left them: the pose and centre of mass moved, contacts and support hull
@@ -126,8 +160,7 @@ void runValidatePlacements(const ValidateOptions& o) {
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
   physics::BulletScene bullet(object, area, params);
   const size_t n = o.top == 0 ? result.placements.size() : std::min<size_t>(o.top, result.placements.size());
-  const int jobs = int(std::min<size_t>(o.jobs > 0 ? size_t(o.jobs) : std::max(1u, std::thread::hardware_concurrency()),
-                                         std::max<size_t>(n, 1)));
+  const int jobs = processes(o.jobs, n);
   std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, %d solver iterations, friction %g, margin "
               "%g mm, 1 kg, hold = moved < %g cm and turned < %g deg; %d process%s\n",
               n, result.placements.size(), o.seconds, params.hz, params.solver_iterations, params.friction,
@@ -227,22 +260,23 @@ void runValidateGrasps(ValidateOptions o) {
   params.grip = o.grip;
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
   physics::GraspShake shake(object, collision, gripper, params);
+  const int jobs = processes(o.jobs, n);
   std::printf("validating %zu of %zu grasps in Bullet: the hand still at the planned joints, the object (1 kg) pulled "
               "by gravity along +x -x +y -y +z -z in turn, %g s each at %g Hz, friction %g, grip %g N; held = "
-              "moved < %g cm in all six\n",
+              "moved < %g cm in all six; %d process%s\n",
               n, result.grasps.size(), params.seconds, params.hz, params.friction, params.grip,
-              100 * physics::kShakeHoldDistance);
+              100 * physics::kShakeHoldDistance, jobs, jobs == 1 ? "" : "es");
   std::printf("%5s %9s %6s %9s  %s %6s %6s %5s\n", "rank", "epsilon", "worst", "moved cm",
               "    +x     -x     +y     -y     +z     -z", "links", "pen mm", "held");
   size_t held = 0;
-  for (size_t i = 0; i < n; ++i) {
+  auto done = [&](size_t i, const std::vector<double>& record) {
     const Grasp& g = result.grasps[i];
-    const physics::ShakeResult r = shake.shake(values[i], g.base_pose);
+    const physics::ShakeResult r = shakeFromRecord(record);
     held += r.held;
     if (r.penetrating) {  // not simulated: a link starts inside the object
       std::printf("%5d %9.5f %6s %9s  %41s %6d %6.2f %5s  penetrating\n", g.rank, g.quality.epsilon, "-", "-", "-",
                   r.touching_links, 1000 * r.penetration, "no");
-      continue;
+      return;
     }
     std::printf("%5d %9.5f %6s %9.3f ", g.rank, g.quality.epsilon, physics::shakeDirectionName(r.worst),
                 100 * r.moved());
@@ -250,7 +284,10 @@ void runValidateGrasps(ValidateOptions o) {
     std::printf(" %6d %6.2f %5s%s\n", r.touching_links, 1000 * r.penetration, r.held ? "yes" : "no",
                 r.ejected ? "  ejected" : "");
     std::fflush(stdout);
-  }
+  };
+  physics::runForked(
+      n, jobs, kShakeRecord, [&](size_t i) { return shakeRecord(shake.shake(values[i], result.grasps[i].base_pose)); },
+      done);
   if (n == 0)
     std::printf("held: no grasps to check\n");
   else
@@ -290,8 +327,7 @@ void addValidateCommand(CLI::App& root) {
                   "with --result: write the checked placements where Bullet left them (settle.placements/1, with a "
                   "validation key each), for settle snapshot --placements");
   cmd->add_option("--top", o->top, "check the first K (0: all)")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs,
-                  "with --result: placements checked side by side in this many processes (0: one a core)")
+  cmd->add_option("--jobs", o->jobs, "placements or grasps checked side by side in this many processes (0: one a core)")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
   cmd->add_option("--seconds", o->seconds, "simulated time after release (each direction, for grasps)")

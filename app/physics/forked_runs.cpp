@@ -38,99 +38,96 @@ bool readAll(int fd, void* data, size_t bytes) {
   return true;
 }
 
-// A child's life: its items in order, each as a status (1 ok, -1 failed: the message follows) and the record.
-[[noreturn]] void worker(int fd, size_t first, size_t n, size_t step, size_t width,
-                         const std::function<std::vector<double>(size_t)>& work) {
-  for (size_t i = first; i < n; i += step) {
-    std::string failure;
-    std::vector<double> record;
-    try {
-      record = work(i);
-      if (record.size() != width) failure = "a record of " + std::to_string(record.size()) + " values, not " +
-                                            std::to_string(width);
-    } catch (const std::exception& e) {
-      failure = e.what();
-    }
-    const double status = failure.empty() ? 1 : -1;
-    bool ok = writeAll(fd, &status, sizeof status);
-    if (failure.empty()) {
-      ok = ok && writeAll(fd, record.data(), width * sizeof(double));
-    } else {
-      const size_t length = failure.size();
-      ok = ok && writeAll(fd, &length, sizeof length) && writeAll(fd, failure.data(), length);
-    }
-    if (!ok || !failure.empty()) ::_exit(1);
+// A child's life: one item, sent as a status (1 ok, -1 failed: the message follows) and the record.
+[[noreturn]] void worker(int fd, size_t i, size_t width, const std::function<std::vector<double>(size_t)>& work) {
+  std::string failure;
+  std::vector<double> record;
+  try {
+    record = work(i);
+    if (record.size() != width)
+      failure = "a record of " + std::to_string(record.size()) + " values, not " + std::to_string(width);
+  } catch (const std::exception& e) {
+    failure = e.what();
   }
-  ::_exit(0);  // no destructors, no atexit: the parent owns everything inherited
+  const double status = failure.empty() ? 1 : -1;
+  bool ok = writeAll(fd, &status, sizeof status);
+  if (failure.empty()) {
+    ok = ok && writeAll(fd, record.data(), width * sizeof(double));
+  } else {
+    const size_t length = failure.size();
+    ok = ok && writeAll(fd, &length, sizeof length) && writeAll(fd, failure.data(), length);
+  }
+  ::_exit(ok && failure.empty() ? 0 : 1);  // no destructors, no atexit: the parent owns everything inherited
+}
+
+struct Child {
+  pid_t pid = -1;
+  int fd = -1;
+};
+
+void reap(Child& c, bool kill) {
+  if (c.fd >= 0) ::close(c.fd);
+  if (c.pid > 0) {
+    if (kill) ::kill(c.pid, SIGKILL);
+    int status = 0;
+    while (::waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  c = Child{};
+}
+
+Child start(size_t i, size_t width, const std::function<std::vector<double>(size_t)>& work,
+            const std::vector<Child>& running) {
+  int p[2];
+  if (::pipe(p) != 0) throw Error(std::string("cannot start a worker process: ") + std::strerror(errno));
+  std::fflush(nullptr);  // else buffered output is written again by the child
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(p[0]);
+    for (const Child& c : running)
+      if (c.fd >= 0) ::close(c.fd);  // the other children's pipes
+    worker(p[1], i, width, work);
+  }
+  ::close(p[1]);
+  if (pid < 0) {
+    ::close(p[0]);
+    throw Error(std::string("cannot start a worker process: ") + std::strerror(errno));
+  }
+  return {pid, p[0]};
 }
 
 }  // namespace
 
 void runForked(size_t n, int jobs, size_t width, const std::function<std::vector<double>(size_t)>& work,
                const std::function<void(size_t, const std::vector<double>&)>& done) {
-  const size_t k = jobs < 1 ? 1 : std::min<size_t>(size_t(jobs), n);
-  if (k <= 1) {
-    for (size_t i = 0; i < n; ++i) done(i, work(i));
-    return;
-  }
-  std::fflush(nullptr);  // else buffered output is written once by every child too
-  std::vector<int> fds;
-  std::vector<pid_t> pids;
-  auto stop = [&](bool kill) {
-    for (int fd : fds) ::close(fd);
-    for (pid_t pid : pids) {
-      if (kill) ::kill(pid, SIGKILL);
-      int status = 0;
-      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-      }
-    }
-    fds.clear(), pids.clear();
-  };
-  for (size_t c = 0; c < k; ++c) {
-    int p[2];
-    if (::pipe(p) != 0) {
-      stop(true);
-      throw Error(std::string("cannot start worker processes: ") + std::strerror(errno));
-    }
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::close(p[0]);
-      for (int fd : fds) ::close(fd);  // the earlier children's pipes
-      worker(p[1], c, n, k, width, work);
-    }
-    ::close(p[1]);
-    if (pid < 0) {
-      ::close(p[0]);
-      stop(true);
-      throw Error(std::string("cannot start worker processes: ") + std::strerror(errno));
-    }
-    fds.push_back(p[0]);
-    pids.push_back(pid);
-  }
+  const size_t k = std::max<size_t>(1, std::min<size_t>(jobs < 1 ? 1 : size_t(jobs), n));
+  std::vector<Child> slots(k);  // item i runs in slot i % k
   try {
+    for (size_t i = 0; i < std::min(k, n); ++i) slots[i] = start(i, width, work, slots);
     std::vector<double> record(width);
     for (size_t i = 0; i < n; ++i) {
-      const int fd = fds[i % k];
+      Child& c = slots[i % k];
       double status = 0;
-      if (!readAll(fd, &status, sizeof status)) throw Error("a worker process died (item " + std::to_string(i) + ")");
+      if (!readAll(c.fd, &status, sizeof status)) throw Error("a worker process died (item " + std::to_string(i) + ")");
       if (status < 0) {
         size_t length = 0;
         std::string message;
-        if (readAll(fd, &length, sizeof length) && length < (1u << 20)) {
+        if (readAll(c.fd, &length, sizeof length) && length < (1u << 20)) {
           message.resize(length);
-          if (!readAll(fd, message.data(), length)) message.clear();
+          if (!readAll(c.fd, message.data(), length)) message.clear();
         }
         throw Error(message.empty() ? "a worker process failed (item " + std::to_string(i) + ")" : message);
       }
-      if (!readAll(fd, record.data(), width * sizeof(double)))
+      if (!readAll(c.fd, record.data(), width * sizeof(double)))
         throw Error("a worker process died (item " + std::to_string(i) + ")");
+      reap(c, false);
+      if (i + k < n) c = start(i + k, width, work, slots);
       done(i, record);
     }
   } catch (...) {
-    stop(true);
+    for (Child& c : slots) reap(c, true);
     throw;
   }
-  stop(false);
 }
 
 }  // namespace settle::physics

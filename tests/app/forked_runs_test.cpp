@@ -1,5 +1,5 @@
-// physics::runForked: records come back in item order from several processes; a worker that throws or dies is an
-// error naming it, not a hang or a short table.
+// physics::runForked: records come back in item order, each item run in a fresh child of the caller; a worker that
+// throws or dies is an error naming it, not a hang or a short table.
 #include <unistd.h>
 
 #include <cstdlib>
@@ -25,16 +25,21 @@ TEST(ForkedRuns, RecordsComeBackInOrderFromSeveralProcesses) {
         pids.insert(r[1]);
       });
   EXPECT_EQ(order, (std::vector<size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
-  EXPECT_EQ(pids.size(), 3u);
+  EXPECT_EQ(pids.size(), 10u);  // a process an item
   EXPECT_EQ(pids.count(double(::getpid())), 0u);
 }
 
-TEST(ForkedRuns, OneJobRunsInThisProcess) {
-  std::vector<double> seen;
-  runForked(
-      3, 1, 1, [](size_t) { return std::vector<double>{double(::getpid())}; },
-      [&](size_t, const std::vector<double>& r) { seen.push_back(r[0]); });
-  EXPECT_EQ(seen, std::vector<double>(3, double(::getpid())));
+// Every item starts from the caller's state as it was: what one item changes, the next does not see.
+TEST(ForkedRuns, EveryItemStartsFromTheCallersState) {
+  for (int jobs : {1, 2}) {
+    int counter = 0;
+    std::vector<double> seen;
+    runForked(
+        4, jobs, 1, [&](size_t) { return std::vector<double>{double(++counter)}; },
+        [&](size_t, const std::vector<double>& r) { seen.push_back(r[0]); });
+    EXPECT_EQ(seen, std::vector<double>(4, 1.0)) << jobs << " jobs";
+    EXPECT_EQ(counter, 0);
+  }
 }
 
 TEST(ForkedRuns, AWorkerThatThrowsIsAnErrorWithItsMessage) {

@@ -82,6 +82,21 @@ TEST_F(ValidateGraspCli, PrintsATableAndTheShareThatHeld) {
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
+// Side by side in processes, the table is the same, row for row, as in one.
+TEST_F(ValidateGraspCli, JobsGiveTheSameTable) {
+  auto rows = [](const std::string& out) { return out.substr(out.find("\n rank") + 1); };
+  const std::string args = "validate --grasps " + path("g.json") + " --object " + path("box.obj") +
+                           " --triangles 0 --seconds 0.25";
+  const CliOutcome one = runSettle(args + " --jobs 1");
+  const CliOutcome two = runSettle(args + " --jobs 2");
+  ASSERT_EQ(one.code, 0) << one.err;
+  ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_NE(one.out.find("; 1 process\n"), std::string::npos) << one.out;
+  EXPECT_NE(two.out.find("; 2 processes\n"), std::string::npos) << two.out;
+  EXPECT_EQ(rows(one.out), rows(two.out));
+  EXPECT_NE(rows(two.out).find("held: "), std::string::npos) << two.out;
+}
+
 TEST_F(ValidateGraspCli, WithoutFrictionNothingHolds) {
   // no grasp of a box by this hand cages it: each one needs friction
   const CliOutcome r = runSettle("validate --grasps " + path("g.json") + " --object " + path("box.obj") +

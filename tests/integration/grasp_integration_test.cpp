@@ -21,8 +21,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "physics/bullet_grasp.h"
+#include "physics/forked_runs.h"
 #include "settle/asset_gripper.h"
 #include "settle/backend.h"
 #include "settle/grasp.h"
@@ -102,8 +105,15 @@ TEST_P(GraspIntegration, EveryYcbObjectHasForceClosureGraspsThatHoldInTheShakeTe
       const double depth = deepestInside(object, gripper, linkPoses(gripper, q, g.base_pose));
       deepest = std::max(deepest, depth);
       EXPECT_LE(depth, 10 * bo.tolerance) << file.stem() << " grasp " << g.rank << ": a link is inside the object";
-      ok += shake.shake(q, g.base_pose).held;
     }
+    // the shakes side by side, one process a core (Bullet is not thread-safe)
+    physics::runForked(
+        r.grasps.size(), int(std::max(1u, std::thread::hardware_concurrency())), 1,
+        [&](size_t i) {
+          const Grasp& g = r.grasps[i];
+          return std::vector<double>{shake.shake(jointValues(gripper, g.joints, zeroValues(gripper)), g.base_pose).held};
+        },
+        [&](size_t, const std::vector<double>& record) { ok += record[0] > 0.5; });
     checked += static_cast<int>(r.grasps.size());
     held += ok;
     std::printf("%-14s %-12s %10d %10d %9.0f %12.4f %d of %zu\n", file.stem().c_str(), c.name, r.candidates,
