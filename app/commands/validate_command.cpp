@@ -70,34 +70,6 @@ int processes(int jobs, size_t n) {
   return int(std::min<size_t>(k, std::max<size_t>(n, 1)));
 }
 
-// A shake result as a record of doubles for physics::runForked: per run gravity (3), moved, turned, start speed,
-// ejected, held; then worst, penetration, touching links, contact points, stiffness, penetrating, ejected, held.
-constexpr size_t kShakeRecord = 8 * physics::kShakeDirections + 8;
-
-std::vector<double> shakeRecord(const physics::ShakeResult& r) {
-  std::vector<double> d;
-  for (const physics::ShakeRun& run : r.runs)
-    d.insert(d.end(), {run.gravity.x(), run.gravity.y(), run.gravity.z(), run.moved, run.turned, run.start_speed,
-                       double(run.ejected), double(run.held)});
-  d.insert(d.end(), {double(r.worst), r.penetration, double(r.touching_links), double(r.contact_points), r.stiffness,
-                     double(r.penetrating), double(r.ejected), double(r.held)});
-  return d;
-}
-
-physics::ShakeResult shakeFromRecord(const std::vector<double>& d) {
-  physics::ShakeResult r;
-  size_t k = 0;
-  for (physics::ShakeRun& run : r.runs) {
-    run.gravity = Vec3(d[k], d[k + 1], d[k + 2]);
-    run.moved = d[k + 3], run.turned = d[k + 4], run.start_speed = d[k + 5];
-    run.ejected = d[k + 6] > 0.5, run.held = d[k + 7] > 0.5;
-    k += 8;
-  }
-  r.worst = int(d[k]), r.penetration = d[k + 1], r.touching_links = int(d[k + 2]), r.contact_points = int(d[k + 3]);
-  r.stiffness = d[k + 4], r.penetrating = d[k + 5] > 0.5, r.ejected = d[k + 6] > 0.5, r.held = d[k + 7] > 0.5;
-  return r;
-}
-
 // The checked placements where Bullet left them: the pose and centre of mass moved, contacts and support hull
 // dropped (they were the planned pose's), stable = held, and what happened under "validation".
 void writeSettled(const std::string& path, PlacementResult result, const std::vector<physics::HoldResult>& holds,
@@ -169,20 +141,9 @@ void runValidatePlacements(const ValidateOptions& o) {
   std::printf("%5s %9s %7s %9s %11s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg", "held");
   size_t held = 0;
   std::vector<physics::HoldResult> holds;
-  // a record: the final pose (16, row-major), metres moved, radians turned, held (0 or 1)
-  auto work = [&](size_t i) {
-    const physics::HoldResult r = bullet.hold(result.placements[i].pose, gravity, o.seconds);
-    std::vector<double> record;
-    for (int row = 0; row < 4; ++row)
-      for (int col = 0; col < 4; ++col) record.push_back(r.final_pose(row, col));
-    record.insert(record.end(), {r.moved, r.turned, r.held ? 1.0 : 0.0});
-    return record;
-  };
+  auto work = [&](size_t i) { return physics::toRecord(bullet.hold(result.placements[i].pose, gravity, o.seconds)); };
   auto done = [&](size_t i, const std::vector<double>& record) {
-    physics::HoldResult r;
-    for (int row = 0; row < 4; ++row)
-      for (int col = 0; col < 4; ++col) r.final_pose(row, col) = record[size_t(4 * row + col)];
-    r.moved = record[16], r.turned = record[17], r.held = record[18] > 0.5;
+    const physics::HoldResult r = physics::holdFromRecord(record);
     const Placement& p = result.placements[i];
     holds.push_back(r);
     held += r.held;
@@ -190,7 +151,7 @@ void runValidatePlacements(const ValidateOptions& o) {
                 r.turned * 180 / std::numbers::pi, r.held ? "yes" : "no");
     std::fflush(stdout);
   };
-  physics::runForked(n, jobs, 19, work, done);
+  physics::runForked(n, jobs, physics::kHoldRecord, work, done);
   if (n == 0)
     std::printf("held: no placements to check\n");
   else
@@ -271,7 +232,7 @@ void runValidateGrasps(ValidateOptions o) {
   size_t held = 0;
   auto done = [&](size_t i, const std::vector<double>& record) {
     const Grasp& g = result.grasps[i];
-    const physics::ShakeResult r = shakeFromRecord(record);
+    const physics::ShakeResult r = physics::shakeFromRecord(record);
     held += r.held;
     if (r.penetrating) {  // not simulated: a link starts inside the object
       std::printf("%5d %9.5f %6s %9s  %41s %6d %6.2f %5s  penetrating\n", g.rank, g.quality.epsilon, "-", "-", "-",
@@ -286,7 +247,8 @@ void runValidateGrasps(ValidateOptions o) {
     std::fflush(stdout);
   };
   physics::runForked(
-      n, jobs, kShakeRecord, [&](size_t i) { return shakeRecord(shake.shake(values[i], result.grasps[i].base_pose)); },
+      n, jobs, physics::kShakeRecord,
+      [&](size_t i) { return physics::toRecord(shake.shake(values[i], result.grasps[i].base_pose)); },
       done);
   if (n == 0)
     std::printf("held: no grasps to check\n");

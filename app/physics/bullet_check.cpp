@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "settle/error.h"
@@ -153,6 +154,20 @@ SettleResult settleInBullet(const Mesh& object, const Mesh& area, const Pose& in
   BulletScene scene(object, area, params);
   SettleResult r = scene.settle(initial, gravity, max_seconds);
   r.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+std::vector<double> toRecord(const HoldResult& r) {
+  std::vector<double> d(r.final_pose.data(), r.final_pose.data() + 16);
+  d.insert(d.end(), {r.moved, r.turned, r.held ? 1.0 : 0.0});
+  return d;
+}
+
+HoldResult holdFromRecord(const std::vector<double>& d) {
+  if (d.size() != kHoldRecord) throw Error("bullet: a hold record of " + std::to_string(d.size()) + " values");
+  HoldResult r;
+  std::copy(d.begin(), d.begin() + 16, r.final_pose.data());
+  r.moved = d[16], r.turned = d[17], r.held = d[18] > 0.5;
   return r;
 }
 

@@ -8,6 +8,7 @@
 // only (gravity is given).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "physics/bullet_shapes.h"
 #include "settle/mesh.h"
@@ -78,5 +79,10 @@ HoldResult holdsInBullet(const Mesh& object, const Mesh& area, const Pose& pose,
 /// Drops the object from `initial` until it rests (builds a BulletScene; wall_ms includes building it).
 SettleResult settleInBullet(const Mesh& object, const Mesh& area, const Pose& initial, const Vec3& gravity,
                             double max_seconds = 5.0, const BulletParams& params = {});
+
+/// A HoldResult as a record of doubles (for runForked): the final pose's 16 entries, moved, turned, held.
+inline constexpr size_t kHoldRecord = 19;
+std::vector<double> toRecord(const HoldResult& r);
+HoldResult holdFromRecord(const std::vector<double>& record);
 
 }  // namespace settle::physics

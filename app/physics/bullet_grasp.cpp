@@ -236,4 +236,29 @@ ShakeResult GraspShake::shake(std::span<const Pose> link_poses) {
   return r;
 }
 
+std::vector<double> toRecord(const ShakeResult& r) {
+  std::vector<double> d;
+  for (const ShakeRun& run : r.runs)
+    d.insert(d.end(), {run.gravity.x(), run.gravity.y(), run.gravity.z(), run.moved, run.turned, run.start_speed,
+                       double(run.ejected), double(run.held)});
+  d.insert(d.end(), {double(r.worst), r.penetration, double(r.touching_links), double(r.contact_points), r.stiffness,
+                     double(r.penetrating), double(r.ejected), double(r.held)});
+  return d;
+}
+
+ShakeResult shakeFromRecord(const std::vector<double>& d) {
+  if (d.size() != kShakeRecord) throw Error("bullet shake: a record of " + std::to_string(d.size()) + " values");
+  ShakeResult r;
+  size_t k = 0;
+  for (ShakeRun& run : r.runs) {
+    run.gravity = Vec3(d[k], d[k + 1], d[k + 2]);
+    run.moved = d[k + 3], run.turned = d[k + 4], run.start_speed = d[k + 5];
+    run.ejected = d[k + 6] > 0.5, run.held = d[k + 7] > 0.5;
+    k += 8;
+  }
+  r.worst = int(d[k]), r.penetration = d[k + 1], r.touching_links = int(d[k + 2]), r.contact_points = int(d[k + 3]);
+  r.stiffness = d[k + 4], r.penetrating = d[k + 5] > 0.5, r.ejected = d[k + 6] > 0.5, r.held = d[k + 7] > 0.5;
+  return r;
+}
+
 }  // namespace settle::physics

@@ -138,4 +138,10 @@ class GraspShake {
   std::unique_ptr<Impl> impl_;
 };
 
+/// A ShakeResult as a record of doubles (for runForked): per run gravity (3), moved, turned, start speed, ejected,
+/// held; then worst, penetration, touching links, contact points, stiffness, penetrating, ejected, held.
+inline constexpr size_t kShakeRecord = 8 * kShakeDirections + 8;
+std::vector<double> toRecord(const ShakeResult& r);
+ShakeResult shakeFromRecord(const std::vector<double>& record);
+
 }  // namespace settle::physics

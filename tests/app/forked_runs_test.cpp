@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "physics/bullet_check.h"
+#include "physics/bullet_grasp.h"
 #include "physics/forked_runs.h"
 #include "settle/error.h"
 
@@ -72,6 +74,48 @@ TEST(ForkedRuns, AWorkerThatDiesIsAnError) {
                    2, 2, 2, [](size_t) { return std::vector<double>{0}; },  // one value where two were promised
                    [](size_t, const std::vector<double>&) {}),
                Error);
+}
+
+// What a worker sends back: hold and shake results as records of doubles, every field through and back.
+TEST(Records, HoldAndShakeResultsComeBackWhole) {
+  HoldResult h;
+  h.final_pose = Eigen::Translation3d(0.1, -0.2, 0.3) * Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
+  h.moved = 0.004, h.turned = 0.05, h.held = true;
+  const HoldResult h2 = holdFromRecord(toRecord(h));
+  EXPECT_TRUE(h2.final_pose.isApprox(h.final_pose, 0));
+  EXPECT_EQ(h2.moved, h.moved);
+  EXPECT_EQ(h2.turned, h.turned);
+  EXPECT_TRUE(h2.held);
+
+  ShakeResult s;
+  for (int i = 0; i < kShakeDirections; ++i) {
+    ShakeRun& run = s.runs[size_t(i)];
+    run.gravity = Vec3(i, -i, 0.5 * i);
+    run.moved = 0.001 * i, run.turned = 0.01 * i, run.start_speed = 0.1 * i;
+    run.ejected = i == 2, run.held = i != 2;
+  }
+  s.worst = 2, s.penetration = 2e-4, s.touching_links = 5, s.contact_points = 17, s.stiffness = 1234.5;
+  s.penetrating = false, s.ejected = true, s.held = false;
+  const ShakeResult s2 = shakeFromRecord(toRecord(s));
+  for (int i = 0; i < kShakeDirections; ++i) {
+    const ShakeRun &a = s.runs[size_t(i)], &b = s2.runs[size_t(i)];
+    EXPECT_EQ(a.gravity, b.gravity);
+    EXPECT_EQ(a.moved, b.moved);
+    EXPECT_EQ(a.turned, b.turned);
+    EXPECT_EQ(a.start_speed, b.start_speed);
+    EXPECT_EQ(a.ejected, b.ejected);
+    EXPECT_EQ(a.held, b.held);
+  }
+  EXPECT_EQ(s2.worst, 2);
+  EXPECT_EQ(s2.penetration, s.penetration);
+  EXPECT_EQ(s2.touching_links, 5);
+  EXPECT_EQ(s2.contact_points, 17);
+  EXPECT_EQ(s2.stiffness, s.stiffness);
+  EXPECT_FALSE(s2.penetrating);
+  EXPECT_TRUE(s2.ejected);
+  EXPECT_FALSE(s2.held);
+  EXPECT_THROW(holdFromRecord(std::vector<double>(3)), Error);
+  EXPECT_THROW(shakeFromRecord(std::vector<double>(3)), Error);
 }
 
 }  // namespace

@@ -108,12 +108,12 @@ TEST_P(GraspIntegration, EveryYcbObjectHasForceClosureGraspsThatHoldInTheShakeTe
     }
     // the shakes side by side, one process a core (Bullet is not thread-safe)
     physics::runForked(
-        r.grasps.size(), int(std::max(1u, std::thread::hardware_concurrency())), 1,
+        r.grasps.size(), int(std::max(1u, std::thread::hardware_concurrency())), physics::kShakeRecord,
         [&](size_t i) {
           const Grasp& g = r.grasps[i];
-          return std::vector<double>{shake.shake(jointValues(gripper, g.joints, zeroValues(gripper)), g.base_pose).held};
+          return physics::toRecord(shake.shake(jointValues(gripper, g.joints, zeroValues(gripper)), g.base_pose));
         },
-        [&](size_t, const std::vector<double>& record) { ok += record[0] > 0.5; });
+        [&](size_t, const std::vector<double>& record) { ok += physics::shakeFromRecord(record).held; });
     checked += static_cast<int>(r.grasps.size());
     held += ok;
     std::printf("%-14s %-12s %10d %10d %9.0f %12.4f %d of %zu\n", file.stem().c_str(), c.name, r.candidates,

@@ -136,19 +136,9 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     // the holds side by side, one process a core (Bullet is not thread-safe): the rack's take minutes an object
     std::vector<physics::HoldResult> holds;
     physics::runForked(
-        r.placements.size(), int(std::max(1u, std::thread::hardware_concurrency())), 19,
-        [&](size_t i) {
-          const physics::HoldResult h = bullet.hold(r.placements[i].pose, r.gravity);
-          std::vector<double> record(h.final_pose.data(), h.final_pose.data() + 16);
-          record.insert(record.end(), {h.moved, h.turned, h.held ? 1.0 : 0.0});
-          return record;
-        },
-        [&](size_t, const std::vector<double>& record) {
-          physics::HoldResult h;
-          std::copy(record.begin(), record.begin() + 16, h.final_pose.data());
-          h.moved = record[16], h.turned = record[17], h.held = record[18] > 0.5;
-          holds.push_back(h);
-        });
+        r.placements.size(), int(std::max(1u, std::thread::hardware_concurrency())), physics::kHoldRecord,
+        [&](size_t i) { return physics::toRecord(bullet.hold(r.placements[i].pose, r.gravity)); },
+        [&](size_t, const std::vector<double>& record) { holds.push_back(physics::holdFromRecord(record)); });
     int ok = 0;
     for (size_t i = 0; i < r.placements.size(); ++i) {
       const Placement& pl = r.placements[i];
