@@ -24,6 +24,7 @@
 #include "physics/bullet_check.h"
 #include "physics/bullet_grasp.h"
 #include "physics/forked_runs.h"
+#include "physics/ode_check.h"
 #include "settle/asset_gripper.h"
 #include "settle/error.h"
 #include "settle/io/atomic_write.h"
@@ -56,6 +57,7 @@ struct ValidateOptions {
   double squeeze = physics::ShakeParams{}.squeeze;
   double grip = physics::ShakeParams{}.grip;
   std::string shape = "tetrahedra";
+  std::string engine = "bullet";  // placements: bullet or ode
 };
 
 void checkCommon(const ValidateOptions& o) {
@@ -73,7 +75,7 @@ int processes(int jobs, size_t n) {
 // The checked placements where Bullet left them: the pose and centre of mass moved, contacts and support hull
 // dropped (they were the planned pose's), stable = held, and what happened under "validation".
 void writeSettled(const std::string& path, PlacementResult result, const std::vector<physics::HoldResult>& holds,
-                  const physics::BulletParams& params, double seconds) {
+                  const physics::BulletParams& params, double seconds, const std::string& engine) {
   result.placements.resize(holds.size());
   std::vector<Pose> planned;
   for (size_t i = 0; i < holds.size(); ++i) {
@@ -86,10 +88,13 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
     p.stable = holds[i].held;
   }
   nlohmann::json j = toJson(result);
-  j["validation"] = {{"engine", "bullet"}, {"seconds", seconds}, {"hz", params.hz},
-                     {"solver_iterations", params.solver_iterations}, {"friction", params.friction},
-                     {"margin_m", params.margin}, {"hold_distance_m", physics::kHoldDistance},
+  j["validation"] = {{"engine", engine}, {"seconds", seconds}, {"hz", params.hz}, {"friction", params.friction},
+                     {"hold_distance_m", physics::kHoldDistance},
                      {"hold_angle_deg", physics::kHoldAngle * 180 / std::numbers::pi}};
+  if (engine == "bullet") {
+    j["validation"]["solver_iterations"] = params.solver_iterations;
+    j["validation"]["margin_m"] = params.margin;
+  }
   for (size_t i = 0; i < holds.size(); ++i) {
     nlohmann::json pose = nlohmann::json::array();
     for (int r = 0; r < 4; ++r) pose.push_back({planned[i](r, 0), planned[i](r, 1), planned[i](r, 2), planned[i](r, 3)});
@@ -130,18 +135,36 @@ void runValidatePlacements(const ValidateOptions& o) {
   params.solver_iterations = o.iterations;
   if (o.margin_given) params.margin = o.margin;
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
-  physics::BulletScene bullet(object, area, params);
+  const bool ode = o.engine == "ode";
+  std::unique_ptr<physics::BulletScene> bullet;
+  std::unique_ptr<physics::OdeScene> ode_scene;
+  physics::OdeParams ode_params;
+  ode_params.friction = o.friction;
+  ode_params.hz = o.hz;
+  if (ode)
+    ode_scene = std::make_unique<physics::OdeScene>(object, area, ode_params);
+  else
+    bullet = std::make_unique<physics::BulletScene>(object, area, params);
   const size_t n = o.top == 0 ? result.placements.size() : std::min<size_t>(o.top, result.placements.size());
   const int jobs = processes(o.jobs, n);
-  std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, %d solver iterations, friction %g, margin "
-              "%g mm, 1 kg, hold = moved < %g cm and turned < %g deg; %d process%s\n",
-              n, result.placements.size(), o.seconds, params.hz, params.solver_iterations, params.friction,
-              1000 * params.margin, 100 * physics::kHoldDistance, physics::kHoldAngle * 180 / std::numbers::pi, jobs,
-              jobs == 1 ? "" : "es");
+  if (ode)
+    std::printf("validating %zu of %zu placements in ODE: %g s at %g Hz, exact LCP steps, friction %g, released %g mm "
+                "up, 1 kg, hold = moved < %g cm and turned < %g deg; %d process%s\n",
+                n, result.placements.size(), o.seconds, ode_params.hz, ode_params.friction, 1000 * ode_params.lift,
+                100 * physics::kHoldDistance, physics::kHoldAngle * 180 / std::numbers::pi, jobs, jobs == 1 ? "" : "es");
+  else
+    std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, %d solver iterations, friction %g, margin "
+                "%g mm, 1 kg, hold = moved < %g cm and turned < %g deg; %d process%s\n",
+                n, result.placements.size(), o.seconds, params.hz, params.solver_iterations, params.friction,
+                1000 * params.margin, 100 * physics::kHoldDistance, physics::kHoldAngle * 180 / std::numbers::pi, jobs,
+                jobs == 1 ? "" : "es");
   std::printf("%5s %9s %7s %9s %11s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg", "held");
   size_t held = 0;
   std::vector<physics::HoldResult> holds;
-  auto work = [&](size_t i) { return physics::toRecord(bullet.hold(result.placements[i].pose, gravity, o.seconds)); };
+  auto work = [&](size_t i) {
+    const Pose& pose = result.placements[i].pose;
+    return physics::toRecord(ode ? ode_scene->hold(pose, gravity, o.seconds) : bullet->hold(pose, gravity, o.seconds));
+  };
   auto done = [&](size_t i, const std::vector<double>& record) {
     const physics::HoldResult r = physics::holdFromRecord(record);
     const Placement& p = result.placements[i];
@@ -157,7 +180,7 @@ void runValidatePlacements(const ValidateOptions& o) {
   else
     std::printf("held: %zu of %zu (%.0f%%)\n", held, n, 100.0 * double(held) / double(n));
   if (!o.out.empty()) {
-    writeSettled(o.out, result, holds, params, o.seconds);
+    writeSettled(o.out, result, holds, params, o.seconds, o.engine);
     std::printf("wrote %s (where Bullet left them)\n", o.out.c_str());
   }
 }
@@ -165,6 +188,7 @@ void runValidatePlacements(const ValidateOptions& o) {
 // Grasps: the hand held still at the planned joints, the object shaken by gravity along +-x, +-y, +-z in turn.
 void runValidateGrasps(ValidateOptions o) {
   if (!o.out.empty()) throw Error("validate --out: only with --result (placements)");
+  if (o.engine != "bullet") throw Error("validate --engine " + o.engine + ": only with --result (grasps are shaken in Bullet)");
   const GraspResult result = readGrasps(o.grasps);
   Mesh object;
   std::string object_file;
@@ -299,6 +323,10 @@ void addValidateCommand(CLI::App& root) {
       "friction coefficient of both surfaces (default 0.6 for placements, wood or plastic on wood; 0.5 for grasps, "
       "rubber-padded fingers: the planner rates grasps with a cautious 0.2)");
   cmd->add_option("--hz", o->hz, "simulation steps a second")->check(CLI::Range(60.0, 10000.0))->capture_default_str();
+  cmd->add_option("--engine", o->engine,
+                  "with --result: the physics engine that judges: bullet, or ode (a second, independent judge)")
+      ->check(CLI::IsMember({"bullet", "ode"}))
+      ->capture_default_str();
   cmd->add_option("--iterations", o->iterations, "with --result: Bullet's solver iterations a step")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

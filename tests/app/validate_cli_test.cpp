@@ -100,6 +100,23 @@ TEST_F(ValidateCliTest, JobsGiveTheSameTable) {
   EXPECT_NE(rows(three.out).find("held: 2 of 3 (67%)"), std::string::npos) << three.out;
 }
 
+// The second judge: the same table from ODE, the same verdicts on these three, and its name in --out.
+TEST_F(ValidateCliTest, OdeJudgesToo) {
+  const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
+                           " --engine ode --out " + path("ode.json"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("placements in ODE"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("held: 2 of 3 (67%)"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(path("ode.json")));
+  EXPECT_EQ(j["validation"]["engine"], "ode");
+  EXPECT_EQ(j["placements"][1]["validation"]["held"], false);
+  EXPECT_EQ(r.out.find("ODE Message"), std::string::npos) << r.out;
+  const CommandRun bad = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
+                             " --engine physx");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("--engine"), std::string::npos) << bad.out;
+}
+
 TEST_F(ValidateCliTest, TopLimitsTheRows) {
   const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
                     " --top 1 --seconds 0.25");

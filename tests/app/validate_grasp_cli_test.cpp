@@ -97,6 +97,11 @@ TEST_F(ValidateGraspCli, JobsGiveTheSameTable) {
   EXPECT_NE(rows(two.out).find("held: "), std::string::npos) << two.out;
 }
 
+TEST_F(ValidateGraspCli, GraspsAreShakenInBulletOnly) {
+  const std::string args = "validate --grasps " + path("g.json") + " --object " + path("box.obj") + " --engine ode";
+  expectOneLineError(runSettle(args), "--engine ode: only with --result", args);
+}
+
 TEST_F(ValidateGraspCli, WithoutFrictionNothingHolds) {
   // no grasp of a box by this hand cages it: each one needs friction
   const CliOutcome r = runSettle("validate --grasps " + path("g.json") + " --object " + path("box.obj") +
