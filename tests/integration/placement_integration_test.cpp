@@ -50,6 +50,7 @@
 
 #include "physics/bullet_check.h"
 #include "physics/forked_runs.h"
+#include "physics/ode_check.h"
 #include "settle/backend.h"
 #include "settle/io/mesh_io.h"
 #include "settle/placement.h"
@@ -67,6 +68,7 @@ struct AreaCase {
   double min_share;  // of all top-10 placements of the eight objects that hold in Bullet
   int orientations;  // extra initial orientations (PlacementParams::orientations)
   int depth;         // largest tree depth (PlacementParams::depth)
+  double min_ode_share;  // the same in ODE, the second judge
 };
 
 class PlacementIntegration : public ::testing::TestWithParam<AreaCase> {};
@@ -120,7 +122,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   p.com = CentreOfMass::VolumeCentroid;  // what Bullet's rigid body has
   p.depth = c.depth;
   if (const char* d = std::getenv("SETTLE_INTEGRATION_DEPTH")) p.depth = std::max(1, std::atoi(d));
-  int checked = 0, held = 0;
+  int checked = 0, held = 0, ode_held = 0, both_held = 0;
   std::printf("%-14s %-22s %7s %9s %s\n", "object", "area", "stable", "plan ms", "held in Bullet");
   for (const fs::path& file : objects) {
     const Mesh object = simplifyMesh(loadMesh(file.string()), 1000);
@@ -139,11 +141,16 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
         r.placements.size(), int(std::max(1u, std::thread::hardware_concurrency())), physics::kHoldRecord,
         [&](size_t i) { return physics::toRecord(bullet.hold(r.placements[i].pose, r.gravity)); },
         [&](size_t, const std::vector<double>& record) { holds.push_back(physics::holdFromRecord(record)); });
-    int ok = 0;
+    // the second judge beside it (seconds where Bullet takes minutes on the rack): a verdict both give is physics
+    physics::OdeScene ode(loadMesh(file.string()), area);
+    int ok = 0, ode_ok = 0, both_ok = 0;
     for (size_t i = 0; i < r.placements.size(); ++i) {
       const Placement& pl = r.placements[i];
       const physics::HoldResult& h = holds[i];
+      const bool ode_held = ode.hold(pl.pose, r.gravity).held;
       ok += h.held;
+      ode_ok += ode_held;
+      both_ok += h.held && ode_held;
       if (std::getenv("SETTLE_INTEGRATION_SELF")) {
         const physics::SettleResult s = bullet.settle(pl.pose, r.gravity, 5.0);
         const physics::HoldResult h2 = bullet.hold(s.final_pose, r.gravity);
@@ -178,24 +185,29 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     }
     checked += static_cast<int>(r.placements.size());
     held += ok;
-    std::printf("%-14s %-22s %7d %9.0f %d of %zu\n", file.stem().c_str(), c.file, r.stable_count, r.timing.total_ms, ok,
-                r.placements.size());
+    ode_held += ode_ok;
+    both_held += both_ok;
+    std::printf("%-14s %-22s %7d %9.0f %d of %zu (ODE %d, both %d)\n", file.stem().c_str(), c.file, r.stable_count,
+                r.timing.total_ms, ok, r.placements.size(), ode_ok, both_ok);
     std::fflush(stdout);
   }
   const double share = checked ? double(held) / checked : 0;
-  std::printf("%s: %d of %d top-10 placements held (%.0f%%)\n", c.file, held, checked, 100 * share);
+  const double ode_share = checked ? double(ode_held) / checked : 0;
+  std::printf("%s: %d of %d top-10 placements held (%.0f%%); in ODE %d (%.0f%%), in both %d (%.0f%%)\n", c.file, held,
+              checked, 100 * share, ode_held, 100 * ode_share, both_held, checked ? 100.0 * both_held / checked : 0.0);
   if (!exploring) EXPECT_GE(share, c.min_share) << c.file;
+  if (!exploring) EXPECT_GE(ode_share, c.min_ode_share) << c.file << " (ODE)";
 }
 
 // The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
 #ifdef SETTLE_INTEGRATION_RACK
 INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration,
-                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.75, 24, 8}),
+                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.75, 24, 8, 0.75}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
-                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.95, 6, 5},
-                                           AreaCase{"busbin.stl", 'z', 0.95, 6, 5}),
+                         ::testing::Values(AreaCase{"countertop.stl", 'z', 0.95, 6, 5, 0.95},
+                                           AreaCase{"busbin.stl", 'z', 0.95, 6, 5, 0.85}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #endif
 
