@@ -38,6 +38,9 @@
 // the same placements hold 65 of 80 (81%), the counter top 80 of 80 and the bus bin 79 of 80, and poses the planner
 // rejects with the centre of mass 5 mm or more outside the support still fail (of 30 such poses of three objects,
 // 2 held at 0.5 mm, 1 at 0.1 mm). The floors follow.
+// Session 20: a second judge, ODE (physics/ode_check.h), beside Bullet, whose verdicts on thin wires are chaotic (a
+// faceted can across two 4 mm rods rolls off its own rest there; ODE keeps it): counter top 80 of 80 in ODE, bus bin
+// 73 of 80, rack 66 of 80, where only 6 of the rack's 80 fail in both engines. Its floors: 95%, 85%, 75%.
 #include <gtest/gtest.h>
 
 #include <algorithm>
