@@ -78,7 +78,7 @@ json runPlaceBench(const PlaceBenchOptions& o) {
     if (n.parent < 0) roots.push_back(&n);
   const int sample = std::min<int>(o.bullet_positions, static_cast<int>(roots.size()));
   double bullet_ms = 0, build_ms = 0;
-  const int processes = int(std::max(1u, std::thread::hardware_concurrency()));
+  const int processes = std::max(1, std::min(int(std::thread::hardware_concurrency()), sample));
   int rested = 0, held_by_planner = 0;
   const double settling_margin = 0.0005;
   if (sample > 0) {

@@ -2,7 +2,6 @@
 // so `settle demo` needs no downloaded data. Run it again after changing the shapes; the lead commits the output.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 
@@ -12,6 +11,7 @@
 #include "settle/asset_gripper.h"
 #include "settle/asset_shapes.h"
 #include "settle/error.h"
+#include "settle/io/atomic_write.h"
 #include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/io/scene.h"
@@ -25,27 +25,6 @@ void makeFolder(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) throw Error(dir.string() + ": cannot create the folder");
-}
-
-void writeText(const std::string& text, const fs::path& path) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw Error(path.string() + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw Error(path.string() + ": cannot write: " + ec.message());
-  }
 }
 
 void report(const Mesh& m, const fs::path& path) {
@@ -82,7 +61,7 @@ void runAssets(const std::string& out) {
                                         {"object", {{"mesh", "../objects/mug.obj"}}},
                                         {"area", {{"mesh", "../areas/bin.obj"}}},
                                         {"gravity", {0, 0, -1}}};
-  writeText(scene.dump(2) + "\n", scene_path);
+  writeFileAtomically(scene.dump(2) + "\n", scene_path.string());
   loadScene(scene_path.string());  // what we wrote must load
   report(mug, mug_path);
   report(bin, bin_path);

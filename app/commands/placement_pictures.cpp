@@ -47,16 +47,14 @@ struct Job {
   Eigen::AlignedBox3d frame;  // what the camera frames
 };
 
-// The object where it was placed with a little around it (15% of its size on each side): what a contact or an edge
-// looks like.
+}  // namespace
+
 Eigen::AlignedBox3d closeUp(const Mesh& object, const Pose& pose) {
   Eigen::AlignedBox3d box;
   for (const Vec3& v : object.vertices) box.extend(pose * v);
   const Vec3 margin = Vec3::Constant(box.diagonal().norm() * 0.15);
   return {box.min() - margin, box.max() + margin};
 }
-
-}  // namespace
 
 std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& area, const PlacementResult& result,
                                                 const Trace& trace, const std::string& dir, int top, int width,

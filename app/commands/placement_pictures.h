@@ -9,6 +9,10 @@
 
 namespace settle::app {
 
+/// The object where it was placed with a little around it (15% of its size on each side): what a close-up frames, to
+/// show what a contact or an edge looks like.
+Eigen::AlignedBox3d closeUp(const Mesh& object, const Pose& pose);
+
 /// Writes DIR/placement_K.png for the first `top` placements and DIR/best_step_D.png along the best one's path from
 /// its root; returns the files written. Renders everything before writing anything.
 std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& area, const PlacementResult& result,

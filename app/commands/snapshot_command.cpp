@@ -13,6 +13,7 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/placement_pictures.h"
 #include "settle/error.h"
 #include "settle/io/grasps_io.h"
 #include "settle/io/gripper_io.h"
@@ -94,10 +95,7 @@ void addPlacementJobs(const SnapshotOptions& o, const Scene& scene, std::vector<
   content.title += "  placement " + std::to_string(p.rank) + "  quality " + std::to_string(p.quality).substr(0, 5) +
                    (p.stable ? "" : "  (not stable)");
   const render::DrawList list = render::buildDrawList(content);
-  Eigen::AlignedBox3d close;
-  for (const Vec3& v : content.object->mesh->vertices) close.extend(content.object->pose * v);
-  const Vec3 margin = Vec3::Constant(close.diagonal().norm() * 0.15);
-  close = Eigen::AlignedBox3d(close.min() - margin, close.max() + margin);
+  const Eigen::AlignedBox3d close = closeUp(*content.object->mesh, content.object->pose);
   const std::string name = "placement_" + std::to_string(o.placement);
   jobs.push_back({(fs::path(o.out) / (name + ".png")).string(), list, std::nullopt});
   jobs.push_back({(fs::path(o.out) / (name + "_close.png")).string(), list, close});

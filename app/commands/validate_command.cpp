@@ -3,11 +3,10 @@
 // moved less than 1 cm and turned less than 5 degrees. A grasp's hand is held still at the planned joint angles and
 // the object shaken by gravity in six directions in turn (physics/bullet_grasp.h); it held when the object moved
 // less than 1 cm in all six. Prints a table and the share that held; exits 0 whenever it ran. With --out V.json the
-// placements checked are written again (settle.placements/1) where Bullet left them, each with a "validation" key
+// placements checked are written again (settle.placements/1) where the engine left them, each with a "validation" key
 // (planned pose, moved, turned, held), so settle snapshot --placements V.json draws what gave way.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <filesystem>
 #include <memory>
 #include <numbers>
@@ -54,6 +53,7 @@ struct ValidateOptions {
   int iterations = physics::BulletParams{}.solver_iterations;  // placements
   double margin = physics::ShakeParams{}.margin;  // grasps; placements: BulletParams{}.margin unless given
   bool margin_given = false;
+  bool bullet_only_given = false;  // --iterations or --shape, which ODE has no use for
   double squeeze = physics::ShakeParams{}.squeeze;
   double grip = physics::ShakeParams{}.grip;
   std::string shape = "tetrahedra";
@@ -72,7 +72,7 @@ int processes(int jobs, size_t n) {
   return int(std::min<size_t>(k, std::max<size_t>(n, 1)));
 }
 
-// The checked placements where Bullet left them: the pose and centre of mass moved, contacts and support hull
+// The checked placements where the engine left them: the pose and centre of mass moved, contacts and support hull
 // dropped (they were the planned pose's), stable = held, and what happened under "validation".
 void writeSettled(const std::string& path, PlacementResult result, const std::vector<physics::HoldResult>& holds,
                   const physics::BulletParams& params, double seconds, const std::string& engine) {
@@ -102,14 +102,7 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
                                         {"turned_deg", holds[i].turned * 180 / std::numbers::pi},
                                         {"held", holds[i].held}};
   }
-  const std::string tmp = temporaryPath(path);
-  bool ok = false;
-  {
-    std::ofstream f(tmp);
-    f << j.dump(1) << "\n";
-    ok = bool(f);
-  }
-  commitWrite(path, ok);
+  writeFileAtomically(j.dump(1) + "\n", path);
 }
 
 void runValidatePlacements(const ValidateOptions& o) {
@@ -136,6 +129,8 @@ void runValidatePlacements(const ValidateOptions& o) {
   if (o.margin_given) params.margin = o.margin;
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
   const bool ode = o.engine == "ode";
+  if (ode && (o.margin_given || o.bullet_only_given))
+    throw Error("--margin, --iterations, --shape: Bullet's settings; not with --engine ode");
   std::unique_ptr<physics::BulletScene> bullet;
   std::unique_ptr<physics::OdeScene> ode_scene;
   physics::OdeParams ode_params;
@@ -181,7 +176,7 @@ void runValidatePlacements(const ValidateOptions& o) {
     std::printf("held: %zu of %zu (%.0f%%)\n", held, n, 100.0 * double(held) / double(n));
   if (!o.out.empty()) {
     writeSettled(o.out, result, holds, params, o.seconds, o.engine);
-    std::printf("wrote %s (where Bullet left them)\n", o.out.c_str());
+    std::printf("wrote %s (where %s left them)\n", o.out.c_str(), ode ? "ODE" : "Bullet");
   }
 }
 
@@ -310,7 +305,7 @@ void addValidateCommand(CLI::App& root) {
   cmd->add_option("--gripper", o->gripper, "with --grasps: gripper URDF (default: the bundled settle_hand)");
   cmd->add_option("--hand", o->hand, "with --grasps: hand file (settle.hand/1; default: beside the URDF)");
   cmd->add_option("--out", o->out,
-                  "with --result: write the checked placements where Bullet left them (settle.placements/1, with a "
+                  "with --result: write the checked placements where the engine left them (settle.placements/1, with a "
                   "validation key each), for settle snapshot --placements");
   cmd->add_option("--top", o->top, "check the first K (0: all)")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "placements or grasps checked side by side in this many processes (0: one a core)")
@@ -327,7 +322,7 @@ void addValidateCommand(CLI::App& root) {
                   "with --result: the physics engine that judges: bullet, or ode (a second, independent judge)")
       ->check(CLI::IsMember({"bullet", "ode"}))
       ->capture_default_str();
-  cmd->add_option("--iterations", o->iterations, "with --result: Bullet's solver iterations a step")
+  auto* iterations = cmd->add_option("--iterations", o->iterations, "with --result: Bullet's solver iterations a step")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--squeeze", o->squeeze,
@@ -343,13 +338,14 @@ void addValidateCommand(CLI::App& root) {
                                  "Bullet's collision margin of each shape, metres (default 0.0001 for placements, "
                                  "released two margins up; 0.00015 for grasps, more than half the squeeze)")
                      ->check(CLI::Range(0.0, 0.005));
-  cmd->add_option("--shape", o->shape,
+  auto* shape = cmd->add_option("--shape", o->shape,
                   "the object's collision shape: tetrahedra (one per triangle, inside the surface; the default) or "
                   "gimpact (its triangles, which miss contacts)")
       ->check(CLI::IsMember({"tetrahedra", "gimpact"}));
-  cmd->callback([o, friction, margin] {
+  cmd->callback([o, friction, margin, iterations, shape] {
     o->friction_given = friction->count() > 0;
     o->margin_given = margin->count() > 0;
+    o->bullet_only_given = iterations->count() > 0 || shape->count() > 0;
     runValidate(*o);
   });
 }

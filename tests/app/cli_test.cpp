@@ -218,7 +218,7 @@ TEST(BenchPlace, ReportsThePlannerAndBulletOnAllCores) {
   EXPECT_GT(j["planner"]["trees_stable"].get<int>(), 0);
   const nlohmann::json& b = j["bullet"];
   EXPECT_EQ(b["positions_settled"].get<int>(), 3);
-  EXPECT_EQ(b["processes"].get<unsigned>(), std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(b["processes"].get<unsigned>(), std::clamp(std::thread::hardware_concurrency(), 1u, 3u));
   EXPECT_LE(b["rested"].get<int>(), 3);
   EXPECT_GT(b["ms_per_position"].get<double>(), 0);
   EXPECT_NEAR(j["speedup_vs_bullet"].get<double>(),

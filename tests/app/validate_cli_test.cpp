@@ -111,10 +111,18 @@ TEST_F(ValidateCliTest, OdeJudgesToo) {
   EXPECT_EQ(j["validation"]["engine"], "ode");
   EXPECT_EQ(j["placements"][1]["validation"]["held"], false);
   EXPECT_EQ(r.out.find("ODE Message"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("where ODE left them"), std::string::npos) << r.out;
   const CommandRun bad = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
                              " --engine physx");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.out.find("--engine"), std::string::npos) << bad.out;
+  // Bullet's own settings are an error with ODE, not silently dropped
+  for (const std::string extra : {" --margin 0.0002", " --iterations 20", " --shape gimpact"}) {
+    const CommandRun mixed = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
+                                 " --engine ode" + extra);
+    EXPECT_NE(mixed.code, 0) << extra;
+    EXPECT_NE(mixed.out.find("not with --engine ode"), std::string::npos) << mixed.out;
+  }
 }
 
 TEST_F(ValidateCliTest, TopLimitsTheRows) {

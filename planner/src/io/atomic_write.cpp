@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
 #include "settle/error.h"
@@ -23,6 +24,15 @@ void commitWrite(const std::string& path, bool ok) {
     fs::remove(tmp, ignored);
     throw Error(path + ": cannot write: " + ec.message());
   }
+}
+
+void writeFileAtomically(const std::string& text, const std::string& path) {
+  const std::string tmp = temporaryPath(path);
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error(path + ": cannot write (cannot create '" + tmp + "')");
+  out << text;
+  out.close();
+  commitWrite(path, static_cast<bool>(out));
 }
 
 namespace {

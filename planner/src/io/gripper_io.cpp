@@ -291,13 +291,6 @@ std::string fileStem(std::string name) {
   return name.empty() ? "mesh" : name;
 }
 
-void writeText(const std::string& text, const fs::path& path) {
-  const std::string tmp = temporaryPath(path.string());
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  commitWrite(path.string(), static_cast<bool>(out));
-}
 
 }  // namespace
 
@@ -421,7 +414,7 @@ void saveGripper(const Gripper& g, const fs::path& urdf) {
     x += "  </joint>\n";
   }
   x += "</robot>\n";
-  writeText(x, urdf);
+  writeFileAtomically(x, urdf.string());
   if (!g.hand.empty()) saveHand(g, defaultHandPath(urdf));
 }
 

@@ -60,14 +60,7 @@ inline json contacts(const Contacts& cs, const std::string& key) {
   return out;
 }
 
-inline void writeFile(const std::string& text, const std::string& path) {
-  const std::string tmp = temporaryPath(path);
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path + ": cannot write (cannot create '" + tmp + "')");
-  out << text;
-  out.close();
-  commitWrite(path, static_cast<bool>(out));
-}
+inline void writeFile(const std::string& text, const std::string& path) { writeFileAtomically(text, path); }
 
 // ---- reading ----
 

@@ -11,6 +11,9 @@ inline std::string temporaryPath(const std::string& path) { return path + ".tmp"
 /// throws settle::Error naming `path`.
 void commitWrite(const std::string& path, bool ok);
 
+/// Writes `text` to `path` through its temporary file; throws settle::Error naming `path` when it cannot.
+void writeFileAtomically(const std::string& text, const std::string& path);
+
 /// Throws settle::Error naming `path` unless a file can be written there: its folder exists, is a folder and is
 /// writable. Asked before a long run, so that a typo in an output path fails at once rather than after the planning.
 void requireWritable(const std::string& path);
