@@ -57,7 +57,7 @@ struct ValidateOptions {
   double squeeze = physics::ShakeParams{}.squeeze;
   double grip = physics::ShakeParams{}.grip;
   std::string shape = "tetrahedra";
-  std::string engine = "bullet";  // placements: bullet or ode
+  std::string engine = "bullet";  // placements: bullet, ode or both
 };
 
 void checkCommon(const ValidateOptions& o) {
@@ -73,9 +73,11 @@ int processes(int jobs, size_t n) {
 }
 
 // The checked placements where the engine left them: the pose and centre of mass moved, contacts and support hull
-// dropped (they were the planned pose's), stable = held, and what happened under "validation".
+// dropped (they were the planned pose's), stable = held, and what happened under "validation". With both engines,
+// where Bullet left them, and ODE's verdict under "validation"."ode".
 void writeSettled(const std::string& path, PlacementResult result, const std::vector<physics::HoldResult>& holds,
-                  const physics::BulletParams& params, double seconds, const std::string& engine) {
+                  const physics::BulletParams& params, double seconds, const std::string& engine,
+                  const std::vector<physics::HoldResult>& ode_holds) {
   result.placements.resize(holds.size());
   std::vector<Pose> planned;
   for (size_t i = 0; i < holds.size(); ++i) {
@@ -91,7 +93,7 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
   j["validation"] = {{"engine", engine}, {"seconds", seconds}, {"hz", params.hz}, {"friction", params.friction},
                      {"hold_distance_m", physics::kHoldDistance},
                      {"hold_angle_deg", physics::kHoldAngle * 180 / std::numbers::pi}};
-  if (engine == "bullet") {
+  if (engine != "ode") {
     j["validation"]["solver_iterations"] = params.solver_iterations;
     j["validation"]["margin_m"] = params.margin;
   }
@@ -101,6 +103,10 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
     j["placements"][i]["validation"] = {{"planned_pose", pose}, {"moved_m", holds[i].moved},
                                         {"turned_deg", holds[i].turned * 180 / std::numbers::pi},
                                         {"held", holds[i].held}};
+    if (i < ode_holds.size())
+      j["placements"][i]["validation"]["ode"] = {{"moved_m", ode_holds[i].moved},
+                                                 {"turned_deg", ode_holds[i].turned * 180 / std::numbers::pi},
+                                                 {"held", ode_holds[i].held}};
   }
   writeFileAtomically(j.dump(1) + "\n", path);
 }
@@ -128,55 +134,76 @@ void runValidatePlacements(const ValidateOptions& o) {
   params.solver_iterations = o.iterations;
   if (o.margin_given) params.margin = o.margin;
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
-  const bool ode = o.engine == "ode";
-  if (ode && (o.margin_given || o.bullet_only_given))
+  const bool use_bullet = o.engine != "ode", use_ode = o.engine != "bullet";
+  if (!use_bullet && (o.margin_given || o.bullet_only_given))
     throw Error("--margin, --iterations, --shape: Bullet's settings; not with --engine ode");
   std::unique_ptr<physics::BulletScene> bullet;
   std::unique_ptr<physics::OdeScene> ode_scene;
   physics::OdeParams ode_params;
   ode_params.friction = o.friction;
   ode_params.hz = o.hz;
-  if (ode)
-    ode_scene = std::make_unique<physics::OdeScene>(object, area, ode_params);
-  else
-    bullet = std::make_unique<physics::BulletScene>(object, area, params);
+  if (use_ode) ode_scene = std::make_unique<physics::OdeScene>(object, area, ode_params);
+  if (use_bullet) bullet = std::make_unique<physics::BulletScene>(object, area, params);
   const size_t n = o.top == 0 ? result.placements.size() : std::min<size_t>(o.top, result.placements.size());
   const int jobs = processes(o.jobs, n);
-  if (ode)
-    std::printf("validating %zu of %zu placements in ODE: %g s at %g Hz, exact LCP steps, friction %g, released %g mm "
-                "up, 1 kg, hold = moved < %g cm and turned < %g deg; %d process%s\n",
-                n, result.placements.size(), o.seconds, ode_params.hz, ode_params.friction, 1000 * ode_params.lift,
-                100 * physics::kHoldDistance, physics::kHoldAngle * 180 / std::numbers::pi, jobs, jobs == 1 ? "" : "es");
+  const double hold_cm = 100 * physics::kHoldDistance, hold_deg = physics::kHoldAngle * 180 / std::numbers::pi;
+  const char* judges = use_bullet && use_ode ? "Bullet and ODE" : use_bullet ? "Bullet" : "ODE";
+  std::printf("validating %zu of %zu placements in %s: released for %g s at %g Hz, friction %g, 1 kg; hold = moved < "
+              "%g cm and turned < %g deg; %d process%s\n",
+              n, result.placements.size(), judges, o.seconds, o.hz, o.friction, hold_cm, hold_deg, jobs,
+              jobs == 1 ? "" : "es");
+  if (use_bullet)
+    std::printf("  Bullet: %d solver iterations, margin %g mm\n", params.solver_iterations, 1000 * params.margin);
+  if (use_ode) std::printf("  ODE: exact LCP steps, released %g mm up\n", 1000 * ode_params.lift);
+  if (o.engine == "both")
+    std::printf("%5s %9s %7s %9s %11s %6s %9s %11s %6s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg",
+                "Bullet", "moved cm", "turned deg", "ODE", "both");
   else
-    std::printf("validating %zu of %zu placements in Bullet: %g s at %g Hz, %d solver iterations, friction %g, margin "
-                "%g mm, 1 kg, hold = moved < %g cm and turned < %g deg; %d process%s\n",
-                n, result.placements.size(), o.seconds, params.hz, params.solver_iterations, params.friction,
-                1000 * params.margin, 100 * physics::kHoldDistance, physics::kHoldAngle * 180 / std::numbers::pi, jobs,
-                jobs == 1 ? "" : "es");
-  std::printf("%5s %9s %7s %9s %11s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg", "held");
-  size_t held = 0;
-  std::vector<physics::HoldResult> holds;
+    std::printf("%5s %9s %7s %9s %11s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg", "held");
+  size_t held = 0, ode_held = 0, both_held = 0;
+  std::vector<physics::HoldResult> holds, ode_holds;
   auto work = [&](size_t i) {
     const Pose& pose = result.placements[i].pose;
-    return physics::toRecord(ode ? ode_scene->hold(pose, gravity, o.seconds) : bullet->hold(pose, gravity, o.seconds));
+    std::vector<double> record;
+    if (use_bullet) record = physics::toRecord(bullet->hold(pose, gravity, o.seconds));
+    if (use_ode) {
+      const std::vector<double> r = physics::toRecord(ode_scene->hold(pose, gravity, o.seconds));
+      record.insert(record.end(), r.begin(), r.end());
+    }
+    return record;
   };
   auto done = [&](size_t i, const std::vector<double>& record) {
-    const physics::HoldResult r = physics::holdFromRecord(record);
+    const size_t k = physics::kHoldRecord;
+    const physics::HoldResult first = physics::holdFromRecord({record.begin(), record.begin() + long(k)});
     const Placement& p = result.placements[i];
-    holds.push_back(r);
-    held += r.held;
-    std::printf("%5d %9.4f %7s %9.3f %11.3f %5s\n", p.rank, p.quality, p.stable ? "yes" : "no", 100 * r.moved,
-                r.turned * 180 / std::numbers::pi, r.held ? "yes" : "no");
+    holds.push_back(first);
+    held += first.held;
+    std::printf("%5d %9.4f %7s %9.3f %11.3f %*s", p.rank, p.quality, p.stable ? "yes" : "no", 100 * first.moved,
+                first.turned * 180 / std::numbers::pi, o.engine == "both" ? 6 : 5, first.held ? "yes" : "no");
+    if (o.engine == "both") {
+      const physics::HoldResult second = physics::holdFromRecord({record.begin() + long(k), record.end()});
+      ode_holds.push_back(second);
+      ode_held += second.held;
+      both_held += first.held && second.held;
+      std::printf(" %9.3f %11.3f %6s %5s", 100 * second.moved, second.turned * 180 / std::numbers::pi,
+                  second.held ? "yes" : "no", first.held && second.held ? "yes" : "no");
+    }
+    std::printf("\n");
     std::fflush(stdout);
   };
-  physics::runForked(n, jobs, physics::kHoldRecord, work, done);
+  const size_t width = physics::kHoldRecord * (o.engine == "both" ? 2 : 1);
+  physics::runForked(n, jobs, width, work, done);
+  auto share = [n](size_t k) { return 100.0 * double(k) / double(n); };
   if (n == 0)
     std::printf("held: no placements to check\n");
+  else if (o.engine == "both")
+    std::printf("held: Bullet %zu of %zu (%.0f%%), ODE %zu (%.0f%%), both %zu (%.0f%%)\n", held, n, share(held), ode_held,
+                share(ode_held), both_held, share(both_held));
   else
-    std::printf("held: %zu of %zu (%.0f%%)\n", held, n, 100.0 * double(held) / double(n));
+    std::printf("held: %zu of %zu (%.0f%%)\n", held, n, share(held));
   if (!o.out.empty()) {
-    writeSettled(o.out, result, holds, params, o.seconds, o.engine);
-    std::printf("wrote %s (where %s left them)\n", o.out.c_str(), ode ? "ODE" : "Bullet");
+    writeSettled(o.out, result, holds, params, o.seconds, o.engine, ode_holds);
+    std::printf("wrote %s (where %s left them)\n", o.out.c_str(), use_bullet ? "Bullet" : "ODE");
   }
 }
 
@@ -319,8 +346,9 @@ void addValidateCommand(CLI::App& root) {
       "rubber-padded fingers: the planner rates grasps with a cautious 0.2)");
   cmd->add_option("--hz", o->hz, "simulation steps a second")->check(CLI::Range(60.0, 10000.0))->capture_default_str();
   cmd->add_option("--engine", o->engine,
-                  "with --result: the physics engine that judges: bullet, or ode (a second, independent judge)")
-      ->check(CLI::IsMember({"bullet", "ode"}))
+                  "with --result: the physics engine that judges: bullet, ode (a second, independent judge), or both "
+                  "(each placement in each, and the share both hold)")
+      ->check(CLI::IsMember({"bullet", "ode", "both"}))
       ->capture_default_str();
   auto* iterations = cmd->add_option("--iterations", o->iterations, "with --result: Bullet's solver iterations a step")
       ->check(CLI::Range(1, 1000))

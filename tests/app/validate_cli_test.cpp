@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -123,6 +125,34 @@ TEST_F(ValidateCliTest, OdeJudgesToo) {
     EXPECT_NE(mixed.code, 0) << extra;
     EXPECT_NE(mixed.out.find("not with --engine ode"), std::string::npos) << mixed.out;
   }
+}
+
+// Both judges side by side: each placement's verdict in each, the share both hold, ODE's verdict in --out beside
+// Bullet's, and Bullet's settings taken.
+TEST_F(ValidateCliTest, BothJudgesSideBySide) {
+  const CommandRun r = run("validate --scene " + path("scene.json") + " --result " + path("result.json") +
+                           " --engine both --iterations 20 --out " + path("both.json"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("placements in Bullet and ODE"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("20 solver iterations"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("held: Bullet 2 of 3 (67%), ODE 2 (67%), both 2 (67%)"), std::string::npos) << r.out;
+  const size_t row = r.out.find("\n    1 ");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row + 1, r.out.find('\n', row + 1) - row - 1);
+  std::istringstream words(line);
+  std::vector<std::string> cells{std::istream_iterator<std::string>(words), {}};
+  ASSERT_EQ(cells.size(), 10u) << line;
+  EXPECT_EQ(cells[5], "no") << line;  // Bullet
+  EXPECT_EQ(cells[8], "no") << line;  // ODE
+  EXPECT_EQ(cells[9], "no") << line;  // both
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(path("both.json")));
+  EXPECT_EQ(j["validation"]["engine"], "both");
+  EXPECT_EQ(j["validation"]["solver_iterations"], 20);
+  for (int i : {0, 1, 2}) {
+    EXPECT_EQ(j["placements"][i]["validation"]["held"], i != 1) << i;
+    EXPECT_EQ(j["placements"][i]["validation"]["ode"]["held"], i != 1) << i;
+  }
+  EXPECT_NE(r.out.find("where Bullet left them"), std::string::npos) << r.out;
 }
 
 TEST_F(ValidateCliTest, TopLimitsTheRows) {
