@@ -106,7 +106,8 @@ TEST(BulletCheck, DroppedBoxSettlesFlat) {
   EXPECT_GT(r.simulated_s, 0.1);  // a fall of 5 cm takes 0.1 s, then 0.25 s still
   EXPECT_LT(r.simulated_s, 2.0);
   EXPECT_GT(r.wall_ms, 0);
-  EXPECT_NEAR(r.final_pose.translation().z(), 0, 0.0003);  // on the floor, lifted by the margins only 0.2 mm
+  // on the floor: 0.2 mm up by the margins, and 0.15 mm more since the pieces find contacts 5 mm out (bullet_shapes)
+  EXPECT_NEAR(r.final_pose.translation().z(), 0, 0.0004);
   EXPECT_GT((r.final_pose.linear() * Vec3::UnitZ()).z(), std::cos(2 * kDeg));
   test::expectNear(r.final_pose.translation().head<2>(), drop.translation().head<2>(), 0.01);
 }

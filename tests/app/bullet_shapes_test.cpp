@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btTetrahedronShape.h>
 #include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
 #include <BulletCollision/Gimpact/btCompoundFromGimpact.h>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "settle/io/mesh_io.h"
+#include "settle/shapes.h"
 #include "settle/simplify.h"
 #include "test_support.h"
 
@@ -103,6 +105,30 @@ TEST_P(TetrahedraOfAScan, StayInsideWhereBulletsStickOut) {
   double bullet_worst = 0;
   EXPECT_GT(stickingOut(mesh, bullets(mesh, 0.004), tol, &bullet_worst), 0)
       << "the check no longer tells Bullet's decomposition apart; deepest outside " << 1000 * bullet_worst << " mm";
+}
+
+// Bullet caches a polyhedron's box with the margin it had when its points were added (4 cm by default): the
+// object's pieces are cached 5 mm wide instead, so that each is tested against the triangles near it only (with 4 cm
+// a dish-rack placement took 25 s, 1.2 s now).
+TEST(Tetrahedra, EveryPieceLooksForContactsWithin5mm) {
+  const Mesh box = makeBox(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.1));
+  const ObjectShapes object(box, box, ObjectShape::Tetrahedra, 1e-4, 0.004);
+  const auto* compound = static_cast<const btCompoundShape*>(object.shape());
+  ASSERT_EQ(compound->getNumChildShapes(), int(box.triangles.size()));
+  for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+    const auto* tet = static_cast<const btBU_Simplex1to4*>(compound->getChildShape(i));
+    btVector3 lo, hi, v, tight_lo(1e9, 1e9, 1e9), tight_hi(-1e9, -1e9, -1e9);
+    tet->getAabb(btTransform::getIdentity(), lo, hi);
+    for (int k = 0; k < 4; ++k) {
+      tet->getVertex(k, v);
+      tight_lo.setMin(v);
+      tight_hi.setMax(v);
+    }
+    for (int a = 0; a < 3; ++a) {  // the search width and the margin, each side
+      EXPECT_NEAR(tight_lo[a] - lo[a], 0.0051, 1e-5) << i;
+      EXPECT_NEAR(hi[a] - tight_hi[a], 0.0051, 1e-5) << i;
+    }
+  }
 }
 
 // the two objects on which Bullet's tetrahedra made planned grasps look penetrating (session 5)

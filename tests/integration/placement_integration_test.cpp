@@ -41,6 +41,8 @@
 // Session 20: a second judge, ODE (physics/ode_check.h), beside Bullet, whose verdicts on thin wires are chaotic (a
 // faceted can across two 4 mm rods rolls off its own rest there; ODE keeps it): counter top 80 of 80 in ODE, bus bin
 // 73 of 80, rack 66 of 80, where only 6 of the rack's 80 fail in both engines. Its floors: 95%, 85%, 75%.
+// Session 21: the object's pieces look for contacts 5 mm out instead of Bullet's default 4 cm (bullet_shapes.cpp):
+// the rack's 80 holds take a minute instead of 40, and hold 67 (84%); counter top 80, bus bin 80 of 80.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -138,7 +140,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
     if (margin) judge.margin = std::atof(margin) / 1000;
     if (iterations) judge.solver_iterations = std::max(1, std::atoi(iterations));
     physics::BulletScene bullet(loadMesh(file.string()), area, judge);
-    // the holds side by side, one process a core (Bullet is not thread-safe): the rack's take minutes an object
+    // the holds side by side, one process a core (Bullet is not thread-safe)
     std::vector<physics::HoldResult> holds;
     physics::runForked(
         r.placements.size(), int(std::max(1u, std::thread::hardware_concurrency())), physics::kHoldRecord,
@@ -202,7 +204,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
   if (!exploring) EXPECT_GE(ode_share, c.min_ode_share) << c.file << " (ODE)";
 }
 
-// The dish rack (19,568 triangles of wire) makes Bullet slow, minutes an object: its own executable, label slow.
+// The dish rack (19,568 triangles of wire, 24 orientations, trees 8 deep): its own executable, a minute on 2 cores.
 #ifdef SETTLE_INTEGRATION_RACK
 INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration,
                          ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.75, 24, 8, 0.75}),
