@@ -134,7 +134,7 @@ void runValidatePlacements(const ValidateOptions& o) {
   params.solver_iterations = o.iterations;
   if (o.margin_given) params.margin = o.margin;
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
-  const bool use_bullet = o.engine != "ode", use_ode = o.engine != "bullet";
+  const bool use_bullet = o.engine != "ode", use_ode = o.engine != "bullet", both = use_bullet && use_ode;
   if (!use_bullet && (o.margin_given || o.bullet_only_given))
     throw Error("--margin, --iterations, --shape: Bullet's settings; not with --engine ode");
   std::unique_ptr<physics::BulletScene> bullet;
@@ -147,7 +147,7 @@ void runValidatePlacements(const ValidateOptions& o) {
   const size_t n = o.top == 0 ? result.placements.size() : std::min<size_t>(o.top, result.placements.size());
   const int jobs = processes(o.jobs, n);
   const double hold_cm = 100 * physics::kHoldDistance, hold_deg = physics::kHoldAngle * 180 / std::numbers::pi;
-  const char* judges = use_bullet && use_ode ? "Bullet and ODE" : use_bullet ? "Bullet" : "ODE";
+  const char* judges = both ? "Bullet and ODE" : use_bullet ? "Bullet" : "ODE";
   std::printf("validating %zu of %zu placements in %s: released for %g s at %g Hz, friction %g, 1 kg; hold = moved < "
               "%g cm and turned < %g deg; %d process%s\n",
               n, result.placements.size(), judges, o.seconds, o.hz, o.friction, hold_cm, hold_deg, jobs,
@@ -155,7 +155,7 @@ void runValidatePlacements(const ValidateOptions& o) {
   if (use_bullet)
     std::printf("  Bullet: %d solver iterations, margin %g mm\n", params.solver_iterations, 1000 * params.margin);
   if (use_ode) std::printf("  ODE: exact LCP steps, released %g mm up\n", 1000 * ode_params.lift);
-  if (o.engine == "both")
+  if (both)
     std::printf("%5s %9s %7s %9s %11s %6s %9s %11s %6s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg",
                 "Bullet", "moved cm", "turned deg", "ODE", "both");
   else
@@ -179,8 +179,8 @@ void runValidatePlacements(const ValidateOptions& o) {
     holds.push_back(first);
     held += first.held;
     std::printf("%5d %9.4f %7s %9.3f %11.3f %*s", p.rank, p.quality, p.stable ? "yes" : "no", 100 * first.moved,
-                first.turned * 180 / std::numbers::pi, o.engine == "both" ? 6 : 5, first.held ? "yes" : "no");
-    if (o.engine == "both") {
+                first.turned * 180 / std::numbers::pi, both ? 6 : 5, first.held ? "yes" : "no");
+    if (both) {
       const physics::HoldResult second = physics::holdFromRecord({record.begin() + long(k), record.end()});
       ode_holds.push_back(second);
       ode_held += second.held;
@@ -191,12 +191,12 @@ void runValidatePlacements(const ValidateOptions& o) {
     std::printf("\n");
     std::fflush(stdout);
   };
-  const size_t width = physics::kHoldRecord * (o.engine == "both" ? 2 : 1);
+  const size_t width = physics::kHoldRecord * (both ? 2 : 1);
   physics::runForked(n, jobs, width, work, done);
   auto share = [n](size_t k) { return 100.0 * double(k) / double(n); };
   if (n == 0)
     std::printf("held: no placements to check\n");
-  else if (o.engine == "both")
+  else if (both)
     std::printf("held: Bullet %zu of %zu (%.0f%%), ODE %zu (%.0f%%), both %zu (%.0f%%)\n", held, n, share(held), ode_held,
                 share(ode_held), both_held, share(both_held));
   else
