@@ -19,7 +19,17 @@
 namespace settle::physics {
 namespace {
 
-constexpr double kContactSearch = 0.005;  // metres: how far from a piece of the object Bullet looks for contacts
+constexpr double kContactSearch = 0.005;  // metres: how far around a convex piece Bullet looks for contacts
+
+// Bullet finds a piece's contacts by its cached box, made with the margin of the time: kContactSearch wide, not
+// Bullet's default 4 cm, which had every piece of the object tested against every triangle within 4 cm, every step
+// (a dish-rack placement took 25 s, 1.2 s now); wider than a step's fall at 1 m/s (4.2 mm at 240 Hz), so that
+// contacts are found before the surfaces pass each other and kept while a body jitters by its margin.
+void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double margin) {
+  piece.setMargin(btScalar(std::max(margin, kContactSearch)));
+  piece.recalcLocalAabb();
+  piece.setMargin(btScalar(margin));
+}
 
 bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int part_a, int index_a,
                          const btCollisionObjectWrapper* b, int part_b, int index_b) {
@@ -161,8 +171,7 @@ StaticMeshShape::StaticMeshShape(const Mesh& original, double margin, bool hull_
     hull_ = std::make_unique<btConvexHullShape>();
     for (const Vec3& v : mesh.vertices)
       hull_->addPoint(btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())), false);
-    hull_->recalcLocalAabb();
-    hull_->setMargin(btScalar(margin));
+    setMarginAndSearchBox(*hull_, margin);
     return;
   }
   arrays_ = std::make_unique<MeshArrays>(mesh, Pose::Identity());
@@ -271,13 +280,7 @@ ObjectShapes::ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, Ob
     const int* idx = &arrays_->indices[3 * t];
     pieces_.push_back(std::make_unique<btBU_Simplex1to4>(arrays_->vertex(idx[0]), arrays_->vertex(idx[1]),
                                                            arrays_->vertex(idx[2]), apexes[t]));
-    // Bullet finds a piece's contacts by its cached box, made with the margin of the time: kContactSearch wide,
-    // not Bullet's default 4 cm, which had every piece tested against every triangle within 4 cm, every step (a
-    // dish-rack placement took 25 s, 1.2 s now); wider than a step's fall at 1 m/s (4.2 mm at 240 Hz), so that
-    // contacts are found before the surfaces pass each other and kept while a body jitters by its margin
-    pieces_.back()->setMargin(btScalar(std::max(margin, kContactSearch)));
-    pieces_.back()->recalcLocalAabb();
-    pieces_.back()->setMargin(btScalar(margin));
+    setMarginAndSearchBox(*pieces_.back(), margin);
     tetrahedra_->addChildShape(btTransform::getIdentity(), pieces_.back().get());
   }
   tetrahedra_->setMargin(btScalar(margin));
