@@ -5,7 +5,7 @@ find_package(Bullet REQUIRED)
 # ODE (Debian's libode-dev, through pkg-config): a second judge of placements (physics/ode_check.h).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
-add_library(settle_physics STATIC physics/bullet_shapes.cpp physics/bullet_check.cpp physics/bullet_grasp.cpp
+add_library(settle_physics STATIC physics/bullet_shapes.cpp physics/bullet_area.cpp physics/coulomb_solver.cpp physics/bullet_check.cpp physics/bullet_grasp.cpp
             physics/forked_runs.cpp physics/ode_check.cpp)
 target_include_directories(settle_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(settle_physics SYSTEM PUBLIC ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})

@@ -49,7 +49,7 @@ settle_add_test(self_collision_test SOURCES planner/self_collision_test.cpp LIBS
 target_include_directories(self_collision_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 settle_add_test(grasp_quality_test SOURCES planner/grasp_quality_test.cpp LIBS settle_core LABELS unit)
 settle_add_test(bullet_check_test SOURCES app/bullet_check_test.cpp app/validate_cli_test.cpp app/forked_runs_test.cpp app/ode_check_test.cpp LIBS settle_physics settle_core settle_io LABELS physics)
-settle_add_test(bullet_shapes_test SOURCES app/bullet_shapes_test.cpp LIBS settle_physics settle_core settle_io LABELS physics)
+settle_add_test(bullet_shapes_test SOURCES app/bullet_shapes_test.cpp app/bullet_area_test.cpp LIBS settle_physics settle_core settle_io LABELS physics)
 settle_add_test(bullet_grasp_test SOURCES app/bullet_grasp_test.cpp app/validate_grasp_cli_test.cpp LIBS settle_physics settle_core settle_io LABELS physics)
 settle_add_test(gripper_test SOURCES planner/gripper_test.cpp LIBS settle_core LABELS unit)
 settle_add_test(gripper_io_test SOURCES io/gripper_io_test.cpp LIBS settle_core settle_io LABELS unit)

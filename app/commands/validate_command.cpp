@@ -53,10 +53,12 @@ struct ValidateOptions {
   int iterations = physics::BulletParams{}.solver_iterations;  // placements
   double margin = physics::ShakeParams{}.margin;  // grasps; placements: BulletParams{}.margin unless given
   bool margin_given = false;
-  bool bullet_only_given = false;  // --iterations or --shape, which ODE has no use for
+  bool bullet_only_given = false;  // --iterations, --shape or --area-shape, which ODE has no use for
   double squeeze = physics::ShakeParams{}.squeeze;
   double grip = physics::ShakeParams{}.grip;
   std::string shape = "tetrahedra";
+  std::string area_shape = "pieces";  // placements, Bullet
+  bool area_shape_given = false;
   std::string engine = "bullet";  // placements: bullet, ode or both
 };
 
@@ -96,6 +98,7 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
   if (engine != "ode") {
     j["validation"]["solver_iterations"] = params.solver_iterations;
     j["validation"]["margin_m"] = params.margin;
+    j["validation"]["area_shape"] = params.area_pieces ? "pieces" : "mesh";
   }
   for (size_t i = 0; i < holds.size(); ++i) {
     nlohmann::json pose = nlohmann::json::array();
@@ -134,9 +137,10 @@ void runValidatePlacements(const ValidateOptions& o) {
   params.solver_iterations = o.iterations;
   if (o.margin_given) params.margin = o.margin;
   params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
+  params.area_pieces = o.area_shape == "pieces";
   const bool use_bullet = o.engine != "ode", use_ode = o.engine != "bullet", both = use_bullet && use_ode;
   if (!use_bullet && (o.margin_given || o.bullet_only_given))
-    throw Error("--margin, --iterations, --shape: Bullet's settings; not with --engine ode");
+    throw Error("--margin, --iterations, --shape, --area-shape: Bullet's settings; not with --engine ode");
   std::unique_ptr<physics::BulletScene> bullet;
   std::unique_ptr<physics::OdeScene> ode_scene;
   physics::OdeParams ode_params;
@@ -153,7 +157,8 @@ void runValidatePlacements(const ValidateOptions& o) {
               n, result.placements.size(), judges, o.seconds, o.hz, o.friction, hold_cm, hold_deg, jobs,
               jobs == 1 ? "" : "es");
   if (use_bullet)
-    std::printf("  Bullet: %d solver iterations, margin %g mm\n", params.solver_iterations, 1000 * params.margin);
+    std::printf("  Bullet: %d solver iterations, margin %g mm, the area as %s\n", params.solver_iterations,
+                1000 * params.margin, params.area_pieces ? "tetrahedra where solid" : "a triangle mesh");
   if (use_ode) std::printf("  ODE: exact LCP steps, released %g mm up\n", 1000 * ode_params.lift);
   if (both)
     std::printf("%5s %9s %7s %9s %11s %6s %9s %11s %6s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg",
@@ -211,6 +216,7 @@ void runValidatePlacements(const ValidateOptions& o) {
 void runValidateGrasps(ValidateOptions o) {
   if (!o.out.empty()) throw Error("validate --out: only with --result (placements)");
   if (o.engine != "bullet") throw Error("validate --engine " + o.engine + ": only with --result (grasps are shaken in Bullet)");
+  if (o.area_shape_given) throw Error("validate --area-shape: only with --result (grasps are shaken without the area)");
   const GraspResult result = readGrasps(o.grasps);
   Mesh object;
   std::string object_file;
@@ -370,10 +376,15 @@ void addValidateCommand(CLI::App& root) {
                   "the object's collision shape: tetrahedra (one per triangle, inside the surface; the default) or "
                   "gimpact (its triangles, which miss contacts)")
       ->check(CLI::IsMember({"tetrahedra", "gimpact"}));
-  cmd->callback([o, friction, margin, iterations, shape] {
+  auto* area_shape = cmd->add_option("--area-shape", o->area_shape,
+                  "with --result: the area's collision shape in Bullet: pieces (a tetrahedron a triangle, inside "
+                  "the surface, where there is solid behind it; the default) or mesh (its triangles)")
+      ->check(CLI::IsMember({"pieces", "mesh"}));
+  cmd->callback([o, friction, margin, iterations, shape, area_shape] {
     o->friction_given = friction->count() > 0;
     o->margin_given = margin->count() > 0;
-    o->bullet_only_given = iterations->count() > 0 || shape->count() > 0;
+    o->area_shape_given = area_shape->count() > 0;
+    o->bullet_only_given = iterations->count() > 0 || shape->count() > 0 || o->area_shape_given;
     runValidate(*o);
   });
 }

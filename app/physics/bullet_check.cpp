@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "physics/bullet_area.h"
+#include "physics/coulomb_solver.h"
 #include "settle/error.h"
 #include "settle/simplify.h"
 
@@ -23,11 +25,10 @@ struct BulletScene::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  CoulombSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
 
-  std::unique_ptr<StaticMeshShape> area_shape;
-  std::unique_ptr<btRigidBody> area_body;
+  std::unique_ptr<AreaShape> area_shape;
   std::unique_ptr<ObjectShapes> object_shapes;
 
   static Mesh collisionMesh(const Mesh& object, size_t triangles) {
@@ -45,20 +46,15 @@ struct BulletScene::Impl {
     area_bounds = area.bounds;
     object_size = object.diagonal();
 
-    area_shape = std::make_unique<StaticMeshShape>(area, p.margin);
-    btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, area_shape->shape());
-    info.m_friction = btScalar(std::sqrt(p.friction));  // Bullet multiplies the two bodies' frictions
-    info.m_restitution = btScalar(p.restitution);
-    area_body = std::make_unique<btRigidBody>(info);
-    useInternalEdges(*area_body);
-    world.addRigidBody(area_body.get());
+    area_shape = std::make_unique<AreaShape>(area, p.margin, p.depth, p.area_pieces);
+    // Bullet multiplies the two bodies' frictions
+    area_shape->addTo(world, std::sqrt(p.friction), p.restitution);
 
     // mass from the full mesh; collision from the simplified one
     object_shapes = std::make_unique<ObjectShapes>(object, collisionMesh(object, p.triangles), p.shape, p.margin,
                                                    p.depth);
   }
 
-  ~Impl() { world.removeRigidBody(area_body.get()); }
 
   /// A fresh body at the object pose, at rest (no contact caches left from an earlier run).
   std::unique_ptr<btRigidBody> release(const Pose& pose, const Vec3& gravity) {

@@ -1,11 +1,12 @@
 #pragma once
-// An independent physics check of planned poses with Bullet: the area is a static triangle mesh
-// (btBvhTriangleMeshShape), the object a dynamic rigid body of 1 kg whose inertia comes from its mesh. The object's
-// collision shape is not its convex hull (a cup would rest on its rim as if solid): by default it is a
-// decomposition of the surface into tetrahedra that stay inside it (one per triangle, its apex sunk up to `depth`
-// into the solid, tetrahedronApexes()), which keeps the cavities; GImpact's triangle-against-triangle shape is the
-// other choice. Poses map the object's mesh frame into the area's (world) frame; metres, seconds, Z up by convention
-// only (gravity is given).
+// An independent physics check of planned poses with Bullet: the area is static, where there is solid behind its
+// surface a compound of tetrahedra whose contacts keep the surface's normals (AreaShape, bullet_area.h), elsewhere a
+// triangle mesh; the object a dynamic rigid body of 1 kg whose inertia comes from its mesh. The object's collision
+// shape is not its convex hull (a cup would rest on its rim as if solid): by default it is a decomposition of the
+// surface into tetrahedra that stay inside it (one per triangle, its apex sunk up to `depth` into the solid,
+// tetrahedronApexes()), which keeps the cavities; GImpact's triangle-against-triangle shape is the other choice.
+// Bullet's solver is made to keep Coulomb's bound on every contact (CoulombSolver, coulomb_solver.h). Poses map the
+// object's mesh frame into the area's (world) frame; metres, seconds, Z up by convention only (gravity is given).
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,8 @@ struct BulletParams {
   int solver_iterations = 10; // sequential-impulse iterations a step (Bullet's default)
   double gravity = 9.81;      // m/s^2 along the given direction
   ObjectShape shape = ObjectShape::Tetrahedra;
+  // the area as tetrahedra where there is solid behind it (AreaShape, bullet_area.h), not all a triangle mesh
+  bool area_pieces = true;
   // the object's collision shape is simplified to this many triangles first (0: as it is): the cost of a step grows
   // with the tetrahedra, and 1000 is what the planner plans with by default (the paper's simplification)
   size_t triangles = 1000;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "physics/coulomb_solver.h"
 #include "settle/error.h"
 
 namespace settle::physics {
@@ -57,7 +58,7 @@ struct GraspShake::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  CoulombSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
 
   ObjectShapes object;  // in the scaled world

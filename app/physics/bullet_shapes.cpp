@@ -1,6 +1,8 @@
 // Shared Bullet pieces: mass properties, pose conversion, static triangle meshes, the object's dynamic shape.
 #include "physics/bullet_shapes.h"
 
+#include "physics/bullet_area.h"
+
 #include <btBulletDynamicsCommon.h>
 
 #include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
@@ -21,18 +23,9 @@ namespace {
 
 constexpr double kContactSearch = 0.005;  // metres: how far around a convex piece Bullet looks for contacts
 
-// Bullet finds a piece's contacts by its cached box, made with the margin of the time: kContactSearch wide, not
-// Bullet's default 4 cm, which had every piece of the object tested against every triangle within 4 cm, every step
-// (a dish-rack placement took 25 s, 1.2 s now); wider than a step's fall at 1 m/s (4.2 mm at 240 Hz), so that
-// contacts are found before the surfaces pass each other and kept while a body jitters by its margin.
-void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double margin) {
-  piece.setMargin(btScalar(std::max(margin, kContactSearch)));
-  piece.recalcLocalAabb();
-  piece.setMargin(btScalar(margin));
-}
-
 bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int part_a, int index_a,
                          const btCollisionObjectWrapper* b, int part_b, int index_b) {
+  if (correctAreaContact(cp, a, b)) return true;
   btAdjustInternalEdgeContacts(cp, b, a, part_b, index_b);
   btAdjustInternalEdgeContacts(cp, a, b, part_a, index_a);
   return true;
@@ -55,6 +48,16 @@ double crossing(btBvhTriangleMeshShape& bvh, const btVector3& from, const btVect
 }
 
 }  // namespace
+
+// Bullet finds a piece's contacts by its cached box, made with the margin of the time: kContactSearch wide, not
+// Bullet's default 4 cm, which had every piece of the object tested against every triangle within 4 cm, every step
+// (a dish-rack placement took 25 s, 1.2 s now); wider than a step's fall at 1 m/s (4.2 mm at 240 Hz), so that
+// contacts are found before the surfaces pass each other and kept while a body jitters by its margin.
+void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double margin) {
+  piece.setMargin(btScalar(std::max(margin, kContactSearch)));
+  piece.recalcLocalAabb();
+  piece.setMargin(btScalar(margin));
+}
 
 std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth) {
   btBvhTriangleMeshShape bvh(mesh.array.get(), true, true);

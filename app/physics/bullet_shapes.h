@@ -21,6 +21,7 @@ class btCollisionShape;
 class btCompoundShape;
 class btConvexHullShape;
 class btGImpactMeshShape;
+class btPolyhedralConvexAabbCachingShape;
 class btTriangleIndexVertexArray;
 struct btTriangleInfoMap;
 
@@ -71,6 +72,10 @@ struct MeshArrays {
 /// penetrating the object).
 std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth);
 
+/// Sets a convex piece's collision margin, and the box Bullet looks for its contacts in to 5 mm around it (at least
+/// the margin).
+void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double margin);
+
 /// Whether a closed mesh is convex: every vertex on the inner side of every face's plane, within `tolerance`.
 bool isConvex(const Mesh& mesh, double tolerance);
 
@@ -98,7 +103,8 @@ class StaticMeshShape {
   std::unique_ptr<btTriangleInfoMap> edges_;  // the shape points to it
 };
 
-/// Turns on the internal-edge correction for contacts with `body` (a body of a StaticMeshShape).
+/// Turns on the contact callback for `body`: Bullet's internal-edge correction for the triangles of a StaticMeshShape,
+/// AreaShape's surface normals for an AreaShape's bodies (bullet_area.h).
 void useInternalEdges(btCollisionObject& body);
 /// GImpact shapes need their collision algorithm registered with the dispatcher.
 void registerGImpact(btCollisionDispatcher& dispatcher);

@@ -23,6 +23,33 @@ Mesh floorSlab() { return makeBox(Vec3(-0.5, -0.5, -0.05), Vec3(0.5, 0.5, 0)); }
 /// A 10 cm cube standing on z = 0 in its own frame.
 Mesh cube() { return makeBox(Vec3(-0.05, -0.05, 0), Vec3(0.05, 0.05, 0.1)); }
 
+/// A box whose every face is a grid of n x n squares (two triangles each): many contacts at once, as a scan has.
+Mesh gridBox(const Vec3& lo, const Vec3& hi, int n) {
+  Mesh m;
+  m.name = "grid box";
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const uint32_t base = uint32_t(m.vertices.size());
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+          Vec3 p;
+          p[axis] = side ? hi[axis] : lo[axis];
+          p[u] = lo[u] + (hi[u] - lo[u]) * i / n;
+          p[v] = lo[v] + (hi[v] - lo[v]) * j / n;
+          m.vertices.push_back(p);
+        }
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const uint32_t a = base + uint32_t(i * (n + 1) + j), b = a + uint32_t(n + 1), c = b + 1, d = a + 1;
+          if (side) m.triangles.insert(m.triangles.end(), {{a, b, c}, {a, c, d}});
+          else m.triangles.insert(m.triangles.end(), {{a, c, b}, {a, d, c}});
+        }
+    }
+  finalizeMesh(m, 1e-6);
+  return m;
+}
+
 Mesh merged(const Mesh& a, const Mesh& b) {
   Mesh m = a;
   const uint32_t base = uint32_t(m.vertices.size());
@@ -80,6 +107,25 @@ TEST(BulletCheck, StaticFrictionHoldsInEveryDirectionOfTheContactPlane) {
   // Steeper than friction, it slides.
   const Vec3 steep = std::cos(40 * kDeg) * kDown + std::sin(40 * kDeg) * Vec3(std::cos(0.5), std::sin(0.5), 0);
   EXPECT_GT(holdsInBullet(cube(), floorSlab(), Pose::Identity(), steep, 1.0).moved, 0.05);
+}
+
+TEST(BulletCheck, ManyContactsSlideAsCoulombSays) {
+  // A 972-triangle cube (as the judge's simplified objects: hundreds of pieces in contact) on a slab tessellated to
+  // 2 cm squares. Bullet's own solver left friction on contacts whose load had moved to others, and the cube stayed
+  // on a 50-degree slope; the normals of contacts with the pieces' inner faces pushed it back uphill (bullet_area.h,
+  // coulomb_solver.h). With mu = 0.6, on 35 degrees it slides g (sin - mu cos) t^2 / 2 = 0.405 m in 1 s.
+  const Mesh cube = gridBox(Vec3(-0.05, -0.05, 0), Vec3(0.05, 0.05, 0.1), 9);
+  const Mesh slab = gridBox(Vec3(-0.5, -0.5, -0.05), Vec3(0.5, 0.5, 0), 50);
+  ASSERT_EQ(cube.triangles.size(), 972u);
+  BulletParams params;
+  params.triangles = 0;
+  BulletScene scene(cube, slab, params);
+  auto slope = [](double degrees) { return std::cos(degrees * kDeg) * kDown + std::sin(degrees * kDeg) * Vec3::UnitX(); };
+  const double expected = 0.5 * 9.81 * (std::sin(35 * kDeg) - 0.6 * std::cos(35 * kDeg));
+  EXPECT_NEAR(scene.hold(Pose::Identity(), slope(35), 1.0).moved, expected, 0.1 * expected);
+  const HoldResult gentle = scene.hold(Pose::Identity(), slope(25), 1.0);
+  EXPECT_LT(gentle.moved, 0.002);
+  EXPECT_LT(gentle.turned, 1 * kDeg);
 }
 
 TEST(BulletCheck, BoxOnItsEdgeFalls) {

@@ -88,6 +88,27 @@ TEST_F(ValidateCliTest, SolverIterationsAreAnOption) {
   EXPECT_NE(bad.out.find("--iterations"), std::string::npos) << bad.out;
 }
 
+// The area's shape in Bullet: tetrahedra where there is solid behind it by default, all a triangle mesh on request;
+// the same verdicts on these (a flat floor), and the choice named in the header and in --out.
+TEST_F(ValidateCliTest, TheAreasShapeIsAnOption) {
+  const std::string args = "validate --scene " + path("scene.json") + " --result " + path("result.json") +
+                           " --top 2 --seconds 0.5";
+  const CommandRun pieces = run(args);
+  const CommandRun mesh = run(args + " --area-shape mesh --out " + path("mesh.json"));
+  ASSERT_EQ(pieces.code, 0) << pieces.out;
+  ASSERT_EQ(mesh.code, 0) << mesh.out;
+  EXPECT_NE(pieces.out.find("the area as tetrahedra where solid"), std::string::npos) << pieces.out;
+  EXPECT_NE(mesh.out.find("the area as a triangle mesh"), std::string::npos) << mesh.out;
+  EXPECT_NE(mesh.out.find("held: 1 of 2 (50%)"), std::string::npos) << mesh.out;
+  EXPECT_NE(pieces.out.find("held: 1 of 2 (50%)"), std::string::npos) << pieces.out;
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("mesh.json")))["validation"]["area_shape"], "mesh");
+  for (const std::string bad : {" --area-shape cubes", " --area-shape mesh --engine ode"}) {
+    const CommandRun r = run(args + bad);
+    EXPECT_NE(r.code, 0) << bad << ": " << r.out;
+    EXPECT_NE(r.out.find("--area-shape"), std::string::npos) << bad << ": " << r.out;
+  }
+}
+
 // Side by side in processes, the table is the same, row for row, as in one.
 TEST_F(ValidateCliTest, JobsGiveTheSameTable) {
   auto rows = [](const std::string& out) { return out.substr(out.find("\n rank") + 1); };
