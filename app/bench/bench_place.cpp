@@ -83,10 +83,12 @@ json runPlaceBench(const PlaceBenchOptions& o) {
   const double settling_margin = 0.0005;
   if (sample > 0) {
     const auto tb = Clock::now();
-    // Bullet as a user settling objects would run it: margins of 0.5 mm, where it comes to rest in most drops (the
-    // judge's 0.1 mm places surfaces truer but jitters, and runs to the time limit twice as often)
+    // Bullet as a user settling objects would run it: the area a triangle mesh (the judge's tetrahedra are truer on
+    // wires and 5x slower here), margins of 0.5 mm, where it comes to rest in most drops (the judge's 0.1 mm places
+    // surfaces truer but jitters, and runs to the time limit twice as often)
     physics::BulletParams settling;
     settling.margin = settling_margin;
+    settling.area_pieces = false;
     physics::BulletScene scene(object, area, settling);
     build_ms = msSince(tb);
     // on all cores, as the planner runs: one process a core (Bullet is not thread-safe); the wall time of them all
@@ -160,7 +162,7 @@ void printPlaceBench(const json& r) {
               p["nodes"].get<size_t>(), p["translations"].get<size_t>(), p["translations_ms"].get<double>(),
               p["rotations"].get<size_t>(), p["rotations_ms"].get<double>(), p["contact_queries"].get<size_t>(),
               p["contacts_ms"].get<double>(), p["trees_stable"].get<int>());
-  std::printf("  Bullet:  %d positions settled (margins %.1f mm) in %d processes, %.1f ms each of wall time (scene built "
+  std::printf("  Bullet:  %d positions settled (area a triangle mesh, margins %.1f mm) in %d processes, %.1f ms each of wall time (scene built "
               "in %.0f ms), %d rested (%.0f%%); all positions: about %.0f ms\n",
               b["positions_settled"].get<int>(), 1000 * b["margin_m"].get<double>(), b["processes"].get<int>(),
               b["ms_per_position"].get<double>(),
