@@ -27,6 +27,7 @@ struct PlaceOptions {
   std::string out, trace, snapshot;
   std::string backend = "auto", com = "vertex";
   double spacing = 0.09, friction = 0.5, tipping = 3.0, support = 0.001;
+  bool balance = PlacementParams{}.balance;
   int depth = 5, orientations = 0, top = 10;
   int triangles = 1000, area_triangles = 0;
   double scale = 1.0;
@@ -123,6 +124,7 @@ void runPlace(PlaceOptions o) {
   p.friction = o.friction;
   p.tipping_angle = o.tipping;
   p.support = o.support;
+  p.balance = o.balance;
   p.com = parseCentreOfMass(o.com);
   requireOutputs(o.out, o.trace, o.snapshot);
   auto backend = makeBackend(o.backend, object, area);
@@ -156,6 +158,10 @@ void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
   cmd->add_option("--top", o.top, "placements to keep")->check(positiveNumber());
   cmd->add_option("--com", o.com, "centre of mass: vertex (mean of vertices, the paper's), surface or volume");
   cmd->add_option("--friction", o.friction, "support planes steeper than atan(friction) do not hold");
+  cmd->add_flag("--balance,!--no-balance", o.balance,
+                "every stable pose must also be in static equilibrium with friction (--friction) under the tipping "
+                "angle's tilts (the default; --no-balance: only poses on wires, posts or rims that the plane "
+                "heuristic rejects)");
   cmd->add_option("--support", o.support, "surfaces this share of the object's size apart count as supporting");
   cmd->add_option("--tipping-angle", o.tipping, "degrees it must tilt before it tips over its support to count as stable");
   cmd->add_option("--backend", o.backend, "auto (the CPU: faster than the CUDA backend so far), cpu or cuda");

@@ -61,6 +61,22 @@ TEST_F(PlaceCli, ResultCarriesTheMargins) {
   EXPECT_TRUE(fs::exists(path("t.json")));
 }
 
+TEST_F(PlaceCli, BalanceAsksForEquilibriumUnderTheTippingAngle) {
+  // 25 degrees: within friction 0.5 (26.6 degrees), so the plane heuristic holds the cube, but tilted 3 degrees more
+  // no friction force inside the cones balances it; --no-balance leaves the heuristic's verdict
+  Pose tilt = Pose::Identity();
+  tilt.linear() = Eigen::AngleAxisd(25 * M_PI / 180, Vec3::UnitX()).toRotationMatrix();
+  saveMesh(transformed(makePlane(0.3), tilt), path("slope25.obj"));
+  const CliOutcome balanced = place(path("slope25.obj"), "--friction 0.5 --out " + path("balanced.json"));
+  EXPECT_NE(balanced.code, 0);  // nothing stable: no result
+  EXPECT_NE(balanced.err.find("no stable placement"), std::string::npos) << balanced.err;
+  EXPECT_FALSE(fs::exists(path("balanced.json")));
+  const CliOutcome heuristic = place(path("slope25.obj"), "--friction 0.5 --no-balance --out " + path("heuristic.json"));
+  ASSERT_EQ(heuristic.code, 0) << heuristic.err;
+  EXPECT_GE(readPlacements(path("heuristic.json")).placements.size(), 1u);
+  EXPECT_TRUE(readPlacements(path("heuristic.json")).placements[0].stable);
+}
+
 TEST_F(PlaceCli, NoStablePlacementWritesTheTraceAndNoResult) {
   const std::string trace = path("t.json"), out = path("r.json");
   const fs::path pictures = dir_ / "pictures";

@@ -28,9 +28,10 @@ struct PlacementParams {
                                 // inside (a 4 mm wire is round, of radius 2 mm; a sheet's edge rounded or bent)
   bool smooth_support = true;  // a curved part of the object on a wire supports it at a point, not along a facet
                                // (ObjectNormals::smoothSupport)
-  bool balance = false;         // ask every stable pose for static equilibrium with friction under the tipping
+  bool balance = true;          // ask every stable pose for static equilibrium with friction under the tipping
                                 // angle's tilts (a pose on wires, posts or rims that the heuristic rejects gets
-                                // it either way: acceptBalanced)
+                                // it either way: acceptBalanced); the dish rack's top 10 held 69 of 80 in Bullet
+                                // with it, 65 without (RESULTS.md, session 22)
   int top = 10;                 // placements kept in the result
 };
 
