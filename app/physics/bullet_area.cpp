@@ -5,7 +5,6 @@
 
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionShapes/btTetrahedronShape.h>
-#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
 #include <algorithm>
 #include <cmath>
@@ -67,18 +66,6 @@ btScalar distanceToSegment(const btVector3& p, const btVector3& a, const btVecto
   return (p - (a + ab * s)).length();
 }
 
-// The nearest crossing of a ray with the mesh's triangles but one, and the triangle it crosses.
-struct NearestTriangle : btTriangleRaycastCallback {
-  int skip, triangle = -1;
-  NearestTriangle(const btVector3& from, const btVector3& to, int skip_triangle)
-      : btTriangleRaycastCallback(from, to), skip(skip_triangle) {}
-  btScalar reportHit(const btVector3&, btScalar fraction, int, int t) override {
-    if (t == skip || fraction >= m_hitFraction) return m_hitFraction;
-    triangle = t;
-    return fraction;
-  }
-};
-
 /// Whether each triangle has solid behind it: a ray from its centroid into the area first crosses a triangle that
 /// faces the other way (the far wall of the solid), within `reach`.
 std::vector<bool> solidBehind(const Mesh& area, double reach) {
@@ -91,9 +78,9 @@ std::vector<bool> solidBehind(const Mesh& area, double reach) {
     if (!(n.squaredNorm() > 0.5)) continue;
     const Vec3 c = (area.vertices[t[0]] + area.vertices[t[1]] + area.vertices[t[2]]) / 3;
     const btVector3 from = toBt(c), to = toBt(c - reach * n);
-    NearestTriangle ray(from, to, int(f));
-    bvh.performRaycast(&ray, from, to);
-    solid[f] = ray.triangle >= 0 && area.face_normals[size_t(ray.triangle)].dot(n) < 0;
+    int far_wall = -1;
+    crossing(bvh, from, to, int(f), &far_wall);
+    solid[f] = far_wall >= 0 && area.face_normals[size_t(far_wall)].dot(n) < 0;
   }
   return solid;
 }

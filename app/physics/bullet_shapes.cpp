@@ -31,22 +31,6 @@ bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a,
   return true;
 }
 
-// The nearest crossing of a segment with the mesh's triangles but one (the segment starts on it).
-struct NearestCrossing : btTriangleRaycastCallback {
-  int skip;
-  NearestCrossing(const btVector3& from, const btVector3& to, int triangle)
-      : btTriangleRaycastCallback(from, to), skip(triangle) {}
-  btScalar reportHit(const btVector3&, btScalar fraction, int, int triangle) override {
-    return triangle == skip ? m_hitFraction : std::min(fraction, m_hitFraction);
-  }
-};
-
-double crossing(btBvhTriangleMeshShape& bvh, const btVector3& from, const btVector3& to, int skip_triangle) {
-  NearestCrossing cb(from, to, skip_triangle);
-  bvh.performRaycast(&cb, from, to);
-  return double(cb.m_hitFraction);
-}
-
 }  // namespace
 
 // Bullet finds a piece's contacts by its cached box, made with the margin of the time: kContactSearch wide, not
@@ -57,6 +41,30 @@ void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double mar
   piece.setMargin(btScalar(std::max(margin, kContactSearch)));
   piece.recalcLocalAabb();
   piece.setMargin(btScalar(margin));
+}
+
+namespace {
+
+// The nearest crossing of a segment with the mesh's triangles but one, and the triangle it crosses.
+struct NearestCrossing : btTriangleRaycastCallback {
+  int skip, triangle = -1;
+  NearestCrossing(const btVector3& from, const btVector3& to, int skip_triangle)
+      : btTriangleRaycastCallback(from, to), skip(skip_triangle) {}
+  btScalar reportHit(const btVector3&, btScalar fraction, int, int t) override {
+    if (t == skip || fraction >= m_hitFraction) return m_hitFraction;
+    triangle = t;
+    return fraction;
+  }
+};
+
+}  // namespace
+
+double crossing(btBvhTriangleMeshShape& bvh, const btVector3& from, const btVector3& to, int skip_triangle,
+                int* triangle) {
+  NearestCrossing cb(from, to, skip_triangle);
+  bvh.performRaycast(&cb, from, to);
+  if (triangle) *triangle = cb.triangle;
+  return double(cb.m_hitFraction);
 }
 
 std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth) {

@@ -64,6 +64,11 @@ struct MeshArrays {
   }
 };
 
+/// How far along the segment from `from` to `to` (0 to 1; 1: nowhere) it first crosses a triangle of `bvh` other
+/// than `skip_triangle`, and which (`triangle`, -1 for none).
+double crossing(btBvhTriangleMeshShape& bvh, const btVector3& from, const btVector3& to, int skip_triangle,
+                int* triangle = nullptr);
+
 /// The apex of each triangle's tetrahedron in a decomposition of a closed surface into tetrahedra, below the
 /// triangle's centroid: `depth` deep, or half way to the opposite surface where that is nearer, then halved until
 /// the edges from (just inside) the triangle's corners to the apex cross no other triangle. Bullet's own decomposition
