@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -93,6 +94,19 @@ void expectNear(const A& a, const B& b, double tol) {
   ASSERT_EQ(a.cols(), b.cols());
   for (int i = 0; i < a.rows(); ++i)
     for (int j = 0; j < a.cols(); ++j) EXPECT_NEAR(a(i, j), b(i, j), tol) << "at (" << i << "," << j << ")";
+}
+
+/// The meshes as one (finalized).
+inline Mesh merged(const std::vector<Mesh>& parts) {
+  Mesh m;
+  m.name = "parts";
+  for (const Mesh& p : parts) {
+    const uint32_t base = uint32_t(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), p.vertices.begin(), p.vertices.end());
+    for (const auto& t : p.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  finalizeMesh(m);
+  return m;
 }
 
 }  // namespace settle::test

@@ -163,19 +163,8 @@ AreaShape::AreaShape(const Mesh& area, double margin, double depth, bool pieces)
   if (rest.triangles.size() == area.triangles.size()) return;
   const Mesh split = splitLong(area, as_piece, kPieceEdge, piece_triangle_);
   arrays_ = std::make_unique<MeshArrays>(split, Pose::Identity());
-  const std::vector<btVector3> apexes = tetrahedronApexes(*arrays_, depth);
-  compound_ = std::make_unique<btCompoundShape>(true, int(apexes.size()));
-  for (size_t t = 0; t < apexes.size(); ++t) {
-    const int* idx = &arrays_->indices[3 * t];
-    pieces_.push_back(std::make_unique<btBU_Simplex1to4>(arrays_->vertex(idx[0]), arrays_->vertex(idx[1]),
-                                                           arrays_->vertex(idx[2]), apexes[t]));
-    // static: the object's pieces look 5 mm around them (setMarginAndSearchBox), the area's need not too
-    pieces_.back()->setMargin(btScalar(margin));
-    pieces_.back()->recalcLocalAabb();
-    compound_->addChildShape(btTransform::getIdentity(), pieces_.back().get());
-  }
-  compound_->setMargin(btScalar(margin));
-  compound_->recalculateLocalAabb();
+  // static: the object's pieces look 5 mm around them, the area's need not too
+  compound_ = tetrahedraCompound(*arrays_, depth, margin, margin, pieces_);
 }
 
 AreaShape::~AreaShape() {

@@ -37,8 +37,8 @@ bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a,
 // Bullet's default 4 cm, which had every piece of the object tested against every triangle within 4 cm, every step
 // (a dish-rack placement took 25 s, 1.2 s now); wider than a step's fall at 1 m/s (4.2 mm at 240 Hz), so that
 // contacts are found before the surfaces pass each other and kept while a body jitters by its margin.
-void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double margin) {
-  piece.setMargin(btScalar(std::max(margin, kContactSearch)));
+void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double margin, double search) {
+  piece.setMargin(btScalar(std::max(margin, search)));
   piece.recalcLocalAabb();
   piece.setMargin(btScalar(margin));
 }
@@ -65,6 +65,22 @@ double crossing(btBvhTriangleMeshShape& bvh, const btVector3& from, const btVect
   bvh.performRaycast(&cb, from, to);
   if (triangle) *triangle = cb.triangle;
   return double(cb.m_hitFraction);
+}
+
+std::unique_ptr<btCompoundShape> tetrahedraCompound(const MeshArrays& mesh, double depth, double margin, double search,
+                                                    std::vector<std::unique_ptr<btBU_Simplex1to4>>& pieces) {
+  const std::vector<btVector3> apexes = tetrahedronApexes(mesh, depth);
+  auto compound = std::make_unique<btCompoundShape>(true, int(apexes.size()));
+  for (size_t t = 0; t < apexes.size(); ++t) {
+    const int* idx = &mesh.indices[3 * t];
+    pieces.push_back(std::make_unique<btBU_Simplex1to4>(mesh.vertex(idx[0]), mesh.vertex(idx[1]), mesh.vertex(idx[2]),
+                                                          apexes[t]));
+    setMarginAndSearchBox(*pieces.back(), margin, search);
+    compound->addChildShape(btTransform::getIdentity(), pieces.back().get());
+  }
+  compound->setMargin(btScalar(margin));
+  compound->recalculateLocalAabb();
+  return compound;
 }
 
 std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth) {
@@ -182,7 +198,7 @@ StaticMeshShape::StaticMeshShape(const Mesh& original, double margin, bool hull_
     hull_ = std::make_unique<btConvexHullShape>();
     for (const Vec3& v : mesh.vertices)
       hull_->addPoint(btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())), false);
-    setMarginAndSearchBox(*hull_, margin);
+    setMarginAndSearchBox(*hull_, margin, kContactSearch);
     return;
   }
   arrays_ = std::make_unique<MeshArrays>(mesh, Pose::Identity());
@@ -285,17 +301,7 @@ ObjectShapes::ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, Ob
     gimpact_->updateBound();
     return;
   }
-  const std::vector<btVector3> apexes = tetrahedronApexes(*arrays_, depth);
-  tetrahedra_ = std::make_unique<btCompoundShape>(true, int(apexes.size()));
-  for (size_t t = 0; t < apexes.size(); ++t) {
-    const int* idx = &arrays_->indices[3 * t];
-    pieces_.push_back(std::make_unique<btBU_Simplex1to4>(arrays_->vertex(idx[0]), arrays_->vertex(idx[1]),
-                                                           arrays_->vertex(idx[2]), apexes[t]));
-    setMarginAndSearchBox(*pieces_.back(), margin);
-    tetrahedra_->addChildShape(btTransform::getIdentity(), pieces_.back().get());
-  }
-  tetrahedra_->setMargin(btScalar(margin));
-  tetrahedra_->recalculateLocalAabb();
+  tetrahedra_ = tetrahedraCompound(*arrays_, depth, margin, kContactSearch, pieces_);
 }
 
 ObjectShapes::~ObjectShapes() = default;

@@ -77,9 +77,14 @@ double crossing(btBvhTriangleMeshShape& bvh, const btVector3& from, const btVect
 /// penetrating the object).
 std::vector<btVector3> tetrahedronApexes(const MeshArrays& mesh, double depth);
 
-/// Sets a convex piece's collision margin, and the box Bullet looks for its contacts in to 5 mm around it (at least
-/// the margin).
-void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double margin);
+/// Sets a convex piece's collision margin, and the box Bullet looks for its contacts in to `search` around it (at
+/// least the margin).
+void setMarginAndSearchBox(btPolyhedralConvexAabbCachingShape& piece, double margin, double search);
+
+/// A compound of the mesh's tetrahedra (one a triangle, its apex from tetrahedronApexes()); `pieces` gets them (the
+/// compound points to them). Each looks for contacts `search` around it (setMarginAndSearchBox()).
+std::unique_ptr<btCompoundShape> tetrahedraCompound(const MeshArrays& mesh, double depth, double margin, double search,
+                                                    std::vector<std::unique_ptr<btBU_Simplex1to4>>& pieces);
 
 /// Whether a closed mesh is convex: every vertex on the inner side of every face's plane, within `tolerance`.
 bool isConvex(const Mesh& mesh, double tolerance);

@@ -10,6 +10,7 @@
 
 #include "physics/bullet_check.h"
 #include "settle/shapes.h"
+#include "test_support.h"
 
 namespace settle::physics {
 namespace {
@@ -17,18 +18,6 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 btVector3 bt(const Vec3& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
-
-Mesh merged(const std::vector<Mesh>& parts) {
-  Mesh m;
-  m.name = "merged";
-  for (const Mesh& part : parts) {
-    const uint32_t base = uint32_t(m.vertices.size());
-    m.vertices.insert(m.vertices.end(), part.vertices.begin(), part.vertices.end());
-    for (const auto& t : part.triangles) m.triangles.push_back({base + t[0], base + t[1], base + t[2]});
-  }
-  finalizeMesh(m);
-  return m;
-}
 
 /// The index of a triangle of `mesh` whose normal is `normal` and whose centroid is nearest `near`.
 int faceTowards(const Mesh& mesh, const Vec3& normal, const Vec3& near) {
@@ -59,7 +48,7 @@ TEST(AreaShape, ClosedSolidsBecomePiecesOpenSheetsStayAMesh) {
   EXPECT_EQ(as_mesh.meshTriangles(), box.triangles.size());
 
   // a box and a sheet together: each part as it should be
-  const AreaShape both(merged({box, makePlane(0.1, 0.05)}), 0.0001, 0.004);
+  const AreaShape both(test::merged({box, makePlane(0.1, 0.05)}), 0.0001, 0.004);
   EXPECT_GT(both.pieceCount(), 100u);
   EXPECT_EQ(both.meshTriangles(), makePlane(0.1).triangles.size());
 }
@@ -117,7 +106,7 @@ TEST(AreaShape, CanOnAFacetAcrossTwoThinRodsStays) {
     for (int facets : {32, 48}) {
       BulletParams params;
       params.triangles = 0;
-      BulletScene scene(makeCylinder(radius, 0.1, facets), merged(rods), params);
+      BulletScene scene(makeCylinder(radius, 0.1, facets), test::merged(rods), params);
       // the can's axis along x across the rods, a facet down: its distance from the axis is r cos(pi / facets)
       Pose pose = Pose::Identity();
       pose.translate(Vec3(-0.05, 0, radius * std::cos(std::numbers::pi / facets)));

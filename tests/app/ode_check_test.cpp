@@ -10,23 +10,12 @@
 #include "settle/error.h"
 #include "settle/mesh.h"
 #include "settle/shapes.h"
+#include "test_support.h"
 
 namespace settle::physics {
 namespace {
 
 const Vec3 kDown(0, 0, -1);
-
-Mesh merged(const std::vector<Mesh>& parts) {
-  Mesh m;
-  m.name = "parts";
-  for (const Mesh& p : parts) {
-    const uint32_t base = uint32_t(m.vertices.size());
-    m.vertices.insert(m.vertices.end(), p.vertices.begin(), p.vertices.end());
-    for (const auto& t : p.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-  }
-  finalizeMesh(m);
-  return m;
-}
 
 TEST(OdeCheck, BoxRestingFlatHolds) {
   OdeScene scene(makeBox(Vec3(-0.05, -0.05, 0), Vec3(0.05, 0.05, 0.1)), makeBox(Vec3(-0.5, -0.5, -0.05), Vec3(0.5, 0.5, 0)));
@@ -59,7 +48,7 @@ TEST(OdeCheck, FacetedCanStaysOnItsFacetAcrossTwoThinRods) {
     rods.push_back(transformed(makeCylinder(r, 0.3, 16), p));
   }
   for (int facets : {32, 48}) {
-    OdeScene scene(makeCylinder(radius, 0.1, facets), merged(rods));
+    OdeScene scene(makeCylinder(radius, 0.1, facets), test::merged(rods));
     // the can's axis along x across the rods, a facet down: its distance from the axis is r cos(pi / facets)
     Pose pose = Pose::Identity();
     pose.translate(Vec3(-0.05, 0, radius * std::cos(std::numbers::pi / facets)));
