@@ -152,10 +152,12 @@ AreaShape::AreaShape(const Mesh& area, double margin, double depth, bool pieces)
         if (w != u && w != v) opposite = w;
       if (n.dot(area.vertices[opposite] - area.vertices[u]) >= 0) continue;  // flat or concave
       const Vec3 m = area.face_normals[size_t(g)];
-      const Vec3 towards = m - m.dot(n) * n;
-      const double angle = std::atan2(m.dot(towards.normalized()), m.dot(n));
-      if (!(towards.norm() > 1e-9) || !(angle > kFlatBend)) continue;
-      bends_.push_back({toBt(area.vertices[u]), toBt(area.vertices[v]), toBt(towards.normalized()), btScalar(angle)});
+      const Vec3 in_plane = m - m.dot(n) * n;
+      if (!(in_plane.norm() > 1e-9)) continue;
+      const Vec3 towards = in_plane.normalized();
+      const double angle = std::atan2(m.dot(towards), m.dot(n));
+      if (!(angle > kFlatBend)) continue;
+      bends_.push_back({toBt(area.vertices[u]), toBt(area.vertices[v]), toBt(towards), btScalar(angle)});
       ++s.bends;
     }
   }
