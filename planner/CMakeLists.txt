@@ -8,6 +8,7 @@ add_library(settle_core
   src/backend_common.cpp
   src/shapes.cpp
   src/stability.cpp
+  src/area_faces.cpp
   src/contact_normals.cpp
   src/static_equilibrium.cpp
   src/initial_poses.cpp

@@ -1,5 +1,7 @@
 #include "settle/contact_normals.h"
 
+#include "settle/area_faces.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -38,13 +40,15 @@ ObjectNormals::ObjectNormals(const Mesh& object, double crease)
     if (normals_[v].norm() < 0.5) smooth_[v] = false;  // no face, or faces that cancel
 }
 
-void ObjectNormals::useObjectSide(Contacts& contacts, const std::vector<bool>& level, const Pose& pose) const {
+void ObjectNormals::useObjectSide(Contacts& contacts, const std::vector<bool>& level, const Pose& pose,
+                                  const AreaFaces* area) const {
   for (size_t i = 0; i < contacts.size() && i < level.size(); ++i) {
     Contact& c = contacts[i];
     if (level[i] || c.kind != ContactKind::VertexFace || c.moving_feature < 0) continue;
     const size_t v = static_cast<size_t>(c.moving_feature);
     if (v >= normals_.size() || !smooth_[v]) continue;
     c.normal = -(pose.linear() * normals_[v]);
+    if (area) c.normal = area->nearestNormal(c.point, c.normal);
   }
 }
 

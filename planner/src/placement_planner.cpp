@@ -198,7 +198,7 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
       // static equilibrium for what the plane heuristic rejects (a cradle between tines).
       const std::vector<bool> level = levelOf(n.contacts);
       const bool sharp = std::find(level.begin(), level.end(), false) != level.end();
-      if (sharp) object_normals.useObjectSide(n.contacts, level, n.pose);
+      if (sharp) object_normals.useObjectSide(n.contacts, level, n.pose, &area_faces);
       n.stability = analyseStability(n.contacts, n.pose * com_local, g, sp);
       if (sharp) acceptBalanced(*n.stability, n.contacts, g, sp);
       if (!n.stability->stable) return;

@@ -171,5 +171,40 @@ TEST(ObjectNormals, ACanLyingAcrossTwoRodsRollsOffThemAndStandsOnItsEnd) {
   EXPECT_TRUE(upright.stable);
 }
 
+
+// A square wire turned 45 degrees about its length (its crest an edge, as the dish rack's) and inclined 40 degrees:
+// a smooth object touching the crest pushes across the wire, never along it.
+TEST(AreaFaces, NormalsOnAnInclinedWiresCrestTurnAcrossTheWireNotAlongIt) {
+  const Mat3 turn = (Eigen::AngleAxisd(-40 * M_PI / 180, Vec3::UnitY()) *
+                     Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX())).toRotationMatrix();
+  Pose pose = Pose::Identity();
+  pose.linear() = turn;
+  const Mesh wire = transformed(makeBox({-0.05, -0.002, -0.002}, {0.05, 0.002, 0.002}), pose);
+  const AreaFaces faces(wire, 0.001);
+  const Vec3 along = turn * Vec3::UnitX(), crest = turn * Vec3(0, 0.002, 0.002);
+  const Vec3 n1 = turn * Vec3::UnitY(), n2 = turn * Vec3::UnitZ();  // the two faces that meet at the crest
+  ASSERT_GT(std::abs(along.z()), 0.6);  // inclined
+
+  const Vec3 up(0, 0, 1);
+  const Vec3 n = faces.nearestNormal(crest, up);
+  EXPECT_NEAR(n.dot(along), 0, 1e-12) << "no push along the wire";
+  EXPECT_LT((n - (up - up.dot(along) * along).normalized()).norm(), 1e-9) << "the nearest across it";
+  EXPECT_GT(n.dot(n1), 0);  // between the two faces' normals
+  EXPECT_GT(n.dot(n2), 0);
+
+  // past the arc between the two faces (n1 turned away from n2): n1
+  const double toward_n2 = (Eigen::AngleAxisd(M_PI / 2, along) * n1 - n2).norm() < 1e-9 ? 1 : -1;
+  const Vec3 beyond = Eigen::AngleAxisd(-0.5 * toward_n2, along) * n1;
+  EXPECT_LT((faces.nearestNormal(crest, beyond) - n1).norm(), 1e-9);
+
+  // in the middle of a face, 2 mm from both its edges: that face's normal, whatever the object's says
+  Vec3 down_face = n1.cross(along);
+  if (down_face.dot(crest) > 0) down_face = -down_face;
+  const Vec3 middle = crest + 0.002 * down_face;
+  EXPECT_LT((faces.nearestNormal(middle, up) - n1).norm(), 1e-12);
+  // off the wire: nothing to keep it to
+  EXPECT_LT((faces.nearestNormal(crest + 0.01 * up, up) - up).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace settle

@@ -15,6 +15,8 @@
 
 namespace settle {
 
+class AreaFaces;
+
 class ObjectNormals {
  public:
   /// Vertex normals (angle-weighted means of the faces around each vertex) of `object`; a vertex is smooth when every
@@ -22,8 +24,11 @@ class ObjectNormals {
   explicit ObjectNormals(const Mesh& object, double crease = 30.0 * 3.14159265358979323846 / 180.0);
 
   /// For every vertex-face contact with level[i] false (not on a face of the area: AreaFaces) whose object vertex is
-  /// smooth, sets the normal (world frame, from the area toward the object) to the object's, the object at `pose`.
-  void useObjectSide(Contacts& contacts, const std::vector<bool>& level, const Pose& pose) const;
+  /// smooth, sets the normal (world frame, from the area toward the object) to the object's, the object at `pose`;
+  /// with `area`, the nearest the area's surface allows there (AreaFaces::nearestNormal: on a wire's crest, one
+  /// across the wire, not along it).
+  void useObjectSide(Contacts& contacts, const std::vector<bool>& level, const Pose& pose,
+                     const AreaFaces* area = nullptr) const;
 
   /// The contacts as support for the stability analysis: where a curved part of the object (a can's side) lies on a
   /// wire, a post's end or a rim, its facets touch along a facet's width where the smooth object touches at one point

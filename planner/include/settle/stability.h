@@ -11,8 +11,8 @@
 #include <array>
 #include <vector>
 
+#include "settle/area_faces.h"
 #include "settle/contact.h"
-#include "settle/kdtree.h"
 #include "settle/mesh.h"
 #include "settle/trace.h"
 
@@ -88,23 +88,6 @@ double levelMargin(const Stability& s, const Contacts& contacts, const std::vect
 /// there rates zero and the ranking cannot tell a can cradled deep between tines from one that a nudge rolls off.
 double steadyMargin(const Stability& s, const Contacts& contacts, const std::vector<bool>& level,
                     const StabilityParams& params);
-
-/// Tells the points of an area (world frame) that lie on one of its faces from those on a sharp edge or corner of it
-/// (a rim, the edge of a counter or shelf an object would hang over, a wire): a point is on a face when the area's
-/// triangles within `radius` of it all face within `crease` of one another and no open (boundary) edge of the area
-/// comes within `radius`. Every contact of every node asks (kd-trees over the triangles and the open edges). Keeps a
-/// reference to `area`, which must outlive it.
-class AreaFaces {
- public:
-  AreaFaces(const Mesh& area, double radius, double crease = 20.0 * 3.14159265358979323846 / 180.0);
-  bool onFace(const Vec3& p) const;
-
- private:
-  const Mesh& area_;
-  KdTree triangles_, open_edges_;  // boxes grown by radius
-  std::vector<std::array<Vec3, 2>> open_edge_ends_;
-  double radius_, cos_crease_;
-};
 
 /// Convex hull of points in the plane (Andrew's monotone chain), counter-clockwise, collinear points dropped.
 /// Hand-written because the inputs are tiny and often degenerate (one, two or collinear contacts), where qhull errors.
