@@ -16,9 +16,9 @@
 namespace settle::physics {
 namespace {
 
-// metres: longer triangles are split, so that a piece is not a sliver as long as the area (a rack's wire is 40 cm
-// of triangles 1.6 mm wide). 1 cm held as many of the rack's placements, within the verdicts' noise, at twice the time
-constexpr double kPieceEdge = 0.02;
+// 2 cm: longer triangles are split, so that a piece is not a sliver as long as the area (a rack's wire is 40 cm of
+// triangles 1.6 mm wide). 1 cm held as many of the rack's placements, within the verdicts' noise, at twice the time
+constexpr double kPieceEdge = 0.02 * kWorldScale;
 constexpr double kFlatBend = 0.5 * std::numbers::pi / 180;  // edges bent less than this are flat: their contacts take the face's normal
 // btCollisionObject user indices of an AreaShape's bodies (the user pointer is the AreaShape)
 constexpr int kPiecesTag = 0x5e7710;
@@ -118,7 +118,7 @@ const AreaShape* areaOf(const btCollisionObjectWrapper* w) {
 
 AreaShape::AreaShape(const Mesh& area, double margin, double depth, bool pieces) {
   if (area.triangles.empty()) throw Error(area.name + ": the area has no triangles");
-  near_edge_ = 0.001 + 2 * margin;
+  near_edge_ = 0.001 * kWorldScale + 2 * margin;
   const bool oriented = area.face_normals.size() == area.triangles.size();
   const std::vector<bool> solid = oriented ? solidBehind(area, std::max(area.diagonal(), 1e-3))
                                            : std::vector<bool>(area.triangles.size(), false);

@@ -32,8 +32,9 @@ namespace settle::physics {
 
 class AreaShape {
  public:
-  /// `pieces`: false keeps the whole area a triangle mesh. `depth`: how far a piece sinks (at most half way to the
-  /// other side, tetrahedronApexes()).
+  /// The area, margin and depth in Bullet's world units (scaledMesh(), bullet_shapes.h). `pieces`: false keeps the
+  /// whole area a triangle mesh. `depth`: how far a piece sinks (at most half way to the other side,
+  /// tetrahedronApexes()).
   AreaShape(const Mesh& area, double margin, double depth, bool pieces = true);
   /// Removes the bodies from the world they were added to (which must outlive this).
   ~AreaShape();
@@ -64,7 +65,7 @@ class AreaShape {
     int first_bend = 0, bends = 0;  // into bends_
   };
 
-  double near_edge_ = 0.001;
+  double near_edge_ = 0;  // a millimetre and the margins: within it of a convex edge, the edge's normals
   std::unique_ptr<StaticMeshShape> mesh_;
   std::unique_ptr<MeshArrays> arrays_;
   std::vector<Surface> surfaces_;    // one a triangle of the area

@@ -17,10 +17,14 @@
 
 namespace settle::physics {
 
+// Bullet's world is kWorldScale times the scene (bullet_shapes.h); the scene's metres come and go through here.
 struct BulletScene::Impl {
+  static constexpr double kScale = kWorldScale;
   BulletParams params;
   Eigen::AlignedBox3d area_bounds;
   double object_size = 0;
+  MassProperties mass;              // of the object as given (metres)
+  Pose principal = Pose::Identity();  // the body frame in the object's mesh frame (metres)
 
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
@@ -46,20 +50,24 @@ struct BulletScene::Impl {
     area_bounds = area.bounds;
     object_size = object.diagonal();
 
-    area_shape = std::make_unique<AreaShape>(area, p.margin, p.depth, p.area_pieces);
+    area_shape = std::make_unique<AreaShape>(scaledMesh(area, kScale), kScale * p.margin, kScale * p.depth,
+                                             p.area_pieces);
     // Bullet multiplies the two bodies' frictions
     area_shape->addTo(world, std::sqrt(p.friction), p.restitution);
 
     // mass from the full mesh; collision from the simplified one
-    object_shapes = std::make_unique<ObjectShapes>(object, collisionMesh(object, p.triangles), p.shape, p.margin,
-                                                   p.depth);
+    object_shapes = std::make_unique<ObjectShapes>(scaledMesh(object, kScale),
+                                                   scaledMesh(collisionMesh(object, p.triangles), kScale), p.shape,
+                                                   kScale * p.margin, kScale * p.depth);
+    mass = massProperties(object);
+    principal = scaledPose(object_shapes->principal(), 1 / kScale);
   }
 
 
   /// A fresh body at the object pose, at rest (no contact caches left from an earlier run).
   std::unique_ptr<btRigidBody> release(const Pose& pose, const Vec3& gravity) {
     if (!(gravity.norm() > 0) || !gravity.allFinite()) throw Error("bullet: gravity must be a non-zero vector");
-    const Vec3 g = gravity.normalized() * params.gravity;
+    const Vec3 g = gravity.normalized() * params.gravity * kScale;
     world.setGravity(btVector3(btScalar(g.x()), btScalar(g.y()), btScalar(g.z())));
     btRigidBody::btRigidBodyConstructionInfo info(1.0, nullptr, object_shapes->shape(), object_shapes->inertia());
     info.m_friction = btScalar(std::sqrt(params.friction));
@@ -67,7 +75,7 @@ struct BulletScene::Impl {
     // Bullet's surfaces stand off by both margins: start there, not pressed into them
     const double lift = 2 * params.margin;
     info.m_startWorldTransform =
-        toBullet(Eigen::Translation3d(-lift * gravity.normalized()) * pose * object_shapes->principal());
+        toBullet(scaledPose(Eigen::Translation3d(-lift * gravity.normalized()) * pose * principal, kScale));
     auto body = std::make_unique<btRigidBody>(info);
     body->setActivationState(DISABLE_DEACTIVATION);  // a slow topple must not fall asleep
     world.addRigidBody(body.get());
@@ -76,7 +84,7 @@ struct BulletScene::Impl {
 
   void finish(std::unique_ptr<btRigidBody>& body) { world.removeRigidBody(body.get()); }
   Pose objectPose(const btRigidBody& body) const {
-    return fromBullet(body.getWorldTransform()) * object_shapes->principal().inverse();
+    return scaledPose(fromBullet(body.getWorldTransform()), 1 / kScale) * principal.inverse();
   }
   void step() {
     const btScalar h = btScalar(1.0 / params.hz);
@@ -88,7 +96,7 @@ BulletScene::BulletScene(const Mesh& object, const Mesh& area, const BulletParam
     : impl_(std::make_unique<Impl>(object, area, params)) {}
 BulletScene::~BulletScene() = default;
 
-const MassProperties& BulletScene::mass() const { return impl_->object_shapes->mass(); }
+const MassProperties& BulletScene::mass() const { return impl_->mass; }
 
 HoldResult BulletScene::hold(const Pose& pose, const Vec3& gravity, double seconds) {
   if (!(seconds > 0) || !(seconds < 1e4)) throw Error("bullet: seconds must be positive");
@@ -98,7 +106,7 @@ HoldResult BulletScene::hold(const Pose& pose, const Vec3& gravity, double secon
   HoldResult r;
   r.final_pose = impl_->objectPose(*body);
   impl_->finish(body);
-  const Pose& principal = impl_->object_shapes->principal();
+  const Pose& principal = impl_->principal;
   const Pose start = pose * principal, end = r.final_pose * principal;
   r.moved = (end.translation() - start.translation()).norm();
   r.turned = angleBetween(start.linear(), end.linear());
@@ -124,13 +132,13 @@ SettleResult BulletScene::settle(const Pose& pose, const Vec3& gravity, double m
     impl_->step();
     r.simulated_s += h;
     const btVector3 v = body->getLinearVelocity(), w = body->getAngularVelocity();
-    still = (v.length() < 0.01 && w.length() < 0.1) ? still + h : 0.0;
+    still = (v.length() < 0.01 * Impl::kScale && w.length() < 0.1) ? still + h : 0.0;
     if (still >= 0.25) {
       r.rested = true;
       break;
     }
     const btVector3& o = body->getWorldTransform().getOrigin();
-    if (Vec3(o.x(), o.y(), o.z()).dot(down) > fallen) break;
+    if (Vec3(o.x(), o.y(), o.z()).dot(down) / Impl::kScale > fallen) break;
   }
   r.final_pose = impl_->objectPose(*body);
   impl_->finish(body);

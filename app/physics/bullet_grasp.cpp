@@ -24,31 +24,11 @@ const char* shakeDirectionName(int i) {
   return i >= 0 && i < kShakeDirections ? kNames[i] : "?";
 }
 
-namespace {
-
-// Bullet's convex distance code has absolute tolerances tuned for bodies of about a metre (GJK treats squared
-// distances below 1.2e-7 as touching, separating axes shorter than 1 mm as degenerate, 1 mm as its EPA threshold):
-// at a hand's scale, with contacts a tenth of a millimetre apart, its normals come out arbitrary and contacts
-// sticky or missing. So the shake test runs in a world kScale times larger: lengths (meshes, poses, margins)
-// times kScale, gravity times kScale, mass 1 kg, so inertias grow by kScale^2 and forces by kScale; contact
-// stiffness (force per length) and damping (force per speed) and friction keep their values, times stay seconds:
-// the motion is the same, kScale times larger. Results come back in metres.
-constexpr double kScale = 100;
-
-Mesh scaledMesh(const Mesh& mesh, double s) {
-  Mesh out = mesh;
-  for (Vec3& v : out.vertices) v *= s;
-  if (!out.bounds.isEmpty()) out.bounds = Eigen::AlignedBox3d(out.bounds.min() * s, out.bounds.max() * s);
-  return out;
-}
-
-Pose scaledPose(const Pose& pose, double s) {
-  Pose p = pose;
-  p.translation() *= s;
-  return p;
-}
-
-}  // namespace
+// The shake test's world is kWorldScale times larger than the grasp's (bullet_shapes.h).
+constexpr double kScale = kWorldScale;
+// Its pieces look for contacts within their margin only: a held object barely moves, and 5 mm boxes (the placement
+// check's) tripled the shake's time for the same verdicts (session 23).
+constexpr double kShakeSearch = 0;
 
 struct GraspShake::Impl {
   ShakeParams params;
@@ -85,7 +65,7 @@ struct GraspShake::Impl {
         gripper(g),
         mass(massProperties(mass_mesh)),
         object(scaledMesh(mass_mesh, kScale), scaledMesh(collision, kScale), p.shape, kScale * p.margin,
-               kScale * p.depth) {
+               kScale * p.depth, kShakeSearch) {
     registerGImpact(dispatcher);
     world.getSolverInfo().m_numIterations = p.solver_iterations;
     // static friction in any direction in the contact plane, not only along the sliding velocity
@@ -97,7 +77,8 @@ struct GraspShake::Impl {
       const GripperLink& link = gripper.links[i];
       if (link.mesh.triangles.empty()) continue;
       link_shapes.push_back(
-          std::make_unique<StaticMeshShape>(scaledMesh(link.mesh, kScale), kScale * p.margin, true, shrink));
+          std::make_unique<StaticMeshShape>(scaledMesh(link.mesh, kScale), kScale * p.margin, true, shrink,
+                                            kShakeSearch));
       btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, link_shapes.back()->shape());
       info.m_friction = btScalar(std::sqrt(p.friction));  // Bullet multiplies the two bodies' frictions
       info.m_restitution = btScalar(p.restitution);

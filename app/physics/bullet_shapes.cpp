@@ -21,7 +21,6 @@
 namespace settle::physics {
 namespace {
 
-constexpr double kContactSearch = 0.005;  // metres: how far around a convex piece Bullet looks for contacts
 
 bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int part_a, int index_a,
                          const btCollisionObjectWrapper* b, int part_b, int index_b) {
@@ -32,6 +31,19 @@ bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a,
 }
 
 }  // namespace
+
+Mesh scaledMesh(const Mesh& mesh, double s) {
+  Mesh out = mesh;
+  for (Vec3& v : out.vertices) v *= s;
+  if (!out.bounds.isEmpty()) out.bounds = Eigen::AlignedBox3d(out.bounds.min() * s, out.bounds.max() * s);
+  return out;
+}
+
+Pose scaledPose(const Pose& pose, double s) {
+  Pose p = pose;
+  p.translation() *= s;
+  return p;
+}
 
 // Bullet finds a piece's contacts by its cached box, made with the margin of the time: kContactSearch wide, not
 // Bullet's default 4 cm, which had every piece of the object tested against every triangle within 4 cm, every step
@@ -191,14 +203,15 @@ bool isConvex(const Mesh& mesh, double tolerance) {
   return true;
 }
 
-StaticMeshShape::StaticMeshShape(const Mesh& original, double margin, bool hull_if_convex, double shrink) {
+StaticMeshShape::StaticMeshShape(const Mesh& original, double margin, bool hull_if_convex, double shrink,
+                                 double search) {
   if (original.triangles.empty()) throw Error(original.name + ": no triangles");
   const Mesh mesh = shrunk(original, shrink);
   if (hull_if_convex && isConvex(original, 1e-4 * original.diagonal())) {
     hull_ = std::make_unique<btConvexHullShape>();
     for (const Vec3& v : mesh.vertices)
       hull_->addPoint(btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())), false);
-    setMarginAndSearchBox(*hull_, margin, kContactSearch);
+    setMarginAndSearchBox(*hull_, margin, search);
     return;
   }
   arrays_ = std::make_unique<MeshArrays>(mesh, Pose::Identity());
@@ -284,7 +297,7 @@ MassProperties massProperties(const Mesh& mesh) {
 }
 
 ObjectShapes::ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, ObjectShape kind, double margin,
-                           double depth) {
+                           double depth, double search) {
   if (collision_mesh.triangles.empty()) throw Error(collision_mesh.name + ": the object has no triangles");
   mass_ = massProperties(mass_mesh);
   Eigen::SelfAdjointEigenSolver<Mat3> eig(mass_.inertia);
@@ -301,7 +314,7 @@ ObjectShapes::ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, Ob
     gimpact_->updateBound();
     return;
   }
-  tetrahedra_ = tetrahedraCompound(*arrays_, depth, margin, kContactSearch, pieces_);
+  tetrahedra_ = tetrahedraCompound(*arrays_, depth, margin, search, pieces_);
 }
 
 ObjectShapes::~ObjectShapes() = default;

@@ -4,7 +4,8 @@
 // gripper link) and the dynamic object's collision shape (tetrahedra or GImpact) with its body frame.
 //
 // The object's body frame is its centre of mass with its principal axes of inertia (`principal`, in the object's
-// mesh frame); its collision shape is built in that frame. Metres, kilograms, seconds.
+// mesh frame); its collision shape is built in that frame. Lengths are Bullet's world units (kWorldScale a metre:
+// meshes come in through scaledMesh()), kilograms, seconds.
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,23 @@ class btTriangleIndexVertexArray;
 struct btTriangleInfoMap;
 
 namespace settle::physics {
+
+/// Bullet's convex distance code has absolute tolerances tuned for bodies of about a metre (its simplex solver takes
+/// support points whose squared distance is below 1e-4 for one, GJK treats squared distances below 1.2e-7 as
+/// touching, EPA stops at 1 mm): at the scale of a 4 mm wire and a few-millimetre tetrahedron its distances come out
+/// millimetres wrong (two pieces of a can's rim and a rack's wire that share a point: 3.2 mm apart in metres, touching
+/// at 100 times the size; tests/bench/RESULTS.md, session 23). So both Bullet worlds here, the placement check and
+/// the shake test, are kWorldScale times larger than the scene: lengths (meshes, poses, margins, the constants of
+/// this folder) times kWorldScale, gravity times kWorldScale, mass 1 kg, so inertias grow by kWorldScale^2 and forces
+/// by kWorldScale; contact stiffness (force per length), damping (force per speed) and friction keep their values,
+/// times stay seconds: the motion is the same, kWorldScale times larger. Results go back in metres.
+inline constexpr double kWorldScale = 100;
+/// How far around a convex piece Bullet looks for its contacts by default (setMarginAndSearchBox()): 5 mm.
+inline constexpr double kContactSearch = 0.005 * kWorldScale;
+/// The mesh with every vertex (and its bounds) times s.
+Mesh scaledMesh(const Mesh& mesh, double s);
+/// The pose with its translation times s.
+Pose scaledPose(const Pose& pose, double s);
 
 enum class ObjectShape { Tetrahedra, GImpact };
 
@@ -99,7 +117,9 @@ bool isConvex(const Mesh& mesh, double tolerance);
 /// first (shrunk()), so that the margin puts the surface back where it was.
 class StaticMeshShape {
  public:
-  StaticMeshShape(const Mesh& mesh, double margin, bool hull_if_convex = false, double shrink = 0);
+  /// `search`: as setMarginAndSearchBox(), for the hull.
+  StaticMeshShape(const Mesh& mesh, double margin, bool hull_if_convex = false, double shrink = 0,
+                  double search = kContactSearch);
   ~StaticMeshShape();
   StaticMeshShape(const StaticMeshShape&) = delete;
   StaticMeshShape& operator=(const StaticMeshShape&) = delete;
@@ -126,7 +146,9 @@ void registerGImpact(btCollisionDispatcher& dispatcher);
 /// shape is the other choice.
 class ObjectShapes {
  public:
-  ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, ObjectShape kind, double margin, double depth);
+  /// `search`: how far around each tetrahedron Bullet looks for contacts (setMarginAndSearchBox()).
+  ObjectShapes(const Mesh& mass_mesh, const Mesh& collision_mesh, ObjectShape kind, double margin, double depth,
+               double search = kContactSearch);
   ~ObjectShapes();
   ObjectShapes(const ObjectShapes&) = delete;
   ObjectShapes& operator=(const ObjectShapes&) = delete;

@@ -19,6 +19,14 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 btVector3 bt(const Vec3& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
 
+// The shape is built in Bullet's world, kWorldScale times the scene (bullet_shapes.h): meshes and points in metres
+// go in through these.
+constexpr double kS = kWorldScale;
+AreaShape areaShape(const Mesh& metres, bool pieces = true) {
+  return AreaShape(scaledMesh(metres, kS), 0.0001 * kS, 0.004 * kS, pieces);
+}
+btVector3 at(double x, double y, double z) { return btVector3(btScalar(x * kS), btScalar(y * kS), btScalar(z * kS)); }
+
 /// The index of a triangle of `mesh` whose normal is `normal` and whose centroid is nearest `near`.
 int faceTowards(const Mesh& mesh, const Vec3& normal, const Vec3& near) {
   int best = -1;
@@ -34,39 +42,39 @@ int faceTowards(const Mesh& mesh, const Vec3& normal, const Vec3& near) {
 
 TEST(AreaShape, ClosedSolidsBecomePiecesOpenSheetsStayAMesh) {
   const Mesh box = makeBox(Vec3(-0.1, -0.1, -0.02), Vec3(0.1, 0.1, 0));
-  const AreaShape solid(box, 0.0001, 0.004);
+  const AreaShape solid = areaShape(box);
   EXPECT_EQ(solid.meshTriangles(), 0u);
   // every triangle split to edges of 2 cm at most: the 20 cm faces into many pieces
   EXPECT_GT(solid.pieceCount(), 100u);
 
-  const AreaShape sheet(makePlane(0.1), 0.0001, 0.004);  // no inside: nothing to sink a piece into
+  const AreaShape sheet = areaShape(makePlane(0.1));  // no inside: nothing to sink a piece into
   EXPECT_EQ(sheet.pieceCount(), 0u);
   EXPECT_EQ(sheet.meshTriangles(), makePlane(0.1).triangles.size());
 
-  const AreaShape as_mesh(box, 0.0001, 0.004, /*pieces=*/false);
+  const AreaShape as_mesh = areaShape(box, /*pieces=*/false);
   EXPECT_EQ(as_mesh.pieceCount(), 0u);
   EXPECT_EQ(as_mesh.meshTriangles(), box.triangles.size());
 
   // a box and a sheet together: each part as it should be
-  const AreaShape both(test::merged({box, makePlane(0.1, 0.05)}), 0.0001, 0.004);
+  const AreaShape both = areaShape(test::merged({box, makePlane(0.1, 0.05)}));
   EXPECT_GT(both.pieceCount(), 100u);
   EXPECT_EQ(both.meshTriangles(), makePlane(0.1).triangles.size());
 }
 
 TEST(AreaShape, ContactNormalsAreTheSurfacesNotThePiecesInnerFaces) {
   const Mesh box = makeBox(Vec3(-0.1, -0.1, -0.02), Vec3(0.1, 0.1, 0));
-  const AreaShape area(box, 0.0001, 0.004);
+  const AreaShape area = areaShape(box);
   const int top = faceTowards(box, Vec3::UnitZ(), Vec3(0.05, 0, 0));
   ASSERT_GE(top, 0);
   // in the middle of the top face, any normal Bullet found (a piece's inner face leans 30-70 degrees) is the face's
   for (const Vec3& found : {Vec3(0.6, 0, 0.8), Vec3(-0.5, 0.5, -0.7), Vec3(0, 0, 1)}) {
     btVector3 n = bt(found.normalized());
-    ASSERT_TRUE(area.surfaceNormal(top, btVector3(0.02, 0.01, 0), n));
+    ASSERT_TRUE(area.surfaceNormal(top, at(0.02, 0.01, 0), n));
     EXPECT_NEAR(n.z(), 1.0, 1e-6);
   }
   // at the box's edge x = 0.1 (convex, 90 degrees), normals between the top's and the side's are kept
   const int near_edge = faceTowards(box, Vec3::UnitZ(), Vec3(0.1, 0.05, 0));
-  const btVector3 on_edge(0.0995, 0.05, 0);
+  const btVector3 on_edge = at(0.0995, 0.05, 0);
   btVector3 between = bt(Vec3(1, 0, 1).normalized());
   ASSERT_TRUE(area.surfaceNormal(near_edge, on_edge, between));
   EXPECT_NEAR(between.x(), std::sqrt(0.5), 1e-6);
@@ -80,12 +88,12 @@ TEST(AreaShape, ContactNormalsAreTheSurfacesNotThePiecesInnerFaces) {
   EXPECT_NEAR(away.z(), 1.0, 1e-6);
   // 2 cm from the edge the edge's normals are no longer allowed
   btVector3 far = bt(Vec3(1, 0, 1).normalized());
-  ASSERT_TRUE(area.surfaceNormal(near_edge, btVector3(0.08, 0.05, 0), far));
+  ASSERT_TRUE(area.surfaceNormal(near_edge, at(0.08, 0.05, 0), far));
   EXPECT_NEAR(far.z(), 1.0, 1e-6);
 
   // an open sheet's triangles have no known outside: Bullet's internal-edge map decides
   const Mesh plane = makePlane(0.1);
-  const AreaShape sheet(plane, 0.0001, 0.004);
+  const AreaShape sheet = areaShape(plane);
   btVector3 n(0, 0, -1);
   EXPECT_FALSE(sheet.surfaceNormal(0, btVector3(0, 0, 0), n));
   EXPECT_EQ(n.z(), btScalar(-1));

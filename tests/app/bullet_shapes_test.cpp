@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <btBulletCollisionCommon.h>
+
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btTetrahedronShape.h>
 #include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
@@ -111,8 +113,8 @@ TEST_P(TetrahedraOfAScan, StayInsideWhereBulletsStickOut) {
 // object's pieces are cached 5 mm wide instead, so that each is tested against the triangles near it only (with 4 cm
 // a dish-rack placement took 25 s, 1.2 s now).
 TEST(Tetrahedra, EveryPieceLooksForContactsWithin5mm) {
-  const Mesh box = makeBox(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.1));
-  const ObjectShapes object(box, box, ObjectShape::Tetrahedra, 1e-4, 0.004);
+  const Mesh box = scaledMesh(makeBox(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.1)), kWorldScale);  // Bullet's world
+  const ObjectShapes object(box, box, ObjectShape::Tetrahedra, 1e-4 * kWorldScale, 0.004 * kWorldScale);
   const auto* compound = static_cast<const btCompoundShape*>(object.shape());
   ASSERT_EQ(compound->getNumChildShapes(), int(box.triangles.size()));
   for (int i = 0; i < compound->getNumChildShapes(); ++i) {
@@ -125,10 +127,47 @@ TEST(Tetrahedra, EveryPieceLooksForContactsWithin5mm) {
       tight_hi.setMax(v);
     }
     for (int a = 0; a < 3; ++a) {  // the search width and the margin, each side
-      EXPECT_NEAR(tight_lo[a] - lo[a], 0.0051, 1e-5) << i;
-      EXPECT_NEAR(hi[a] - tight_hi[a], 0.0051, 1e-5) << i;
+      EXPECT_NEAR(tight_lo[a] - lo[a], 0.0051 * kWorldScale, 1e-5 * kWorldScale) << i;
+      EXPECT_NEAR(hi[a] - tight_hi[a], 0.0051 * kWorldScale, 1e-5 * kWorldScale) << i;
     }
   }
+}
+
+// Two pieces the dish rack's judge met (session 23): a tetrahedron of a TomatoSoupCan's rim and one of a 4 mm wire's
+// crest, whose vertex lies on the rim's facet (metres). Bullet's distance between them, margins 0.1 mm each: in a
+// world of metres 3 mm apart, as if the rim hung above the wire; kWorldScale times larger, touching (-2 margins).
+double bulletDistance(const Tetrahedron& a, const Tetrahedron& b, double scale) {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  auto bt = [scale](const Vec3& v) { return btVector3(btScalar(v.x() * scale), btScalar(v.y() * scale), btScalar(v.z() * scale)); };
+  btBU_Simplex1to4 pa(bt(a[0]), bt(a[1]), bt(a[2]), bt(a[3])), pb(bt(b[0]), bt(b[1]), bt(b[2]), bt(b[3]));
+  pa.setMargin(btScalar(1e-4 * scale));
+  pb.setMargin(btScalar(1e-4 * scale));
+  btCollisionObject oa, ob;
+  oa.setCollisionShape(&pa);
+  ob.setCollisionShape(&pb);
+  struct Nearest : btCollisionWorld::ContactResultCallback {
+    double d = 1e9;
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                             const btCollisionObjectWrapper*, int, int) override {
+      d = std::min(d, double(cp.getDistance()));
+      return 0;
+    }
+  } nearest;
+  nearest.m_closestDistanceThreshold = btScalar(0.01 * scale);
+  world.contactPairTest(&oa, &ob, nearest);
+  return nearest.d / scale;
+}
+
+TEST(Tetrahedra, BulletsWorldIsLargeEnoughForItsDistancesToHoldAtMillimetres) {
+  const Tetrahedron rim{Vec3(0.17438, 0.04628, -0.04613), Vec3(0.17306, 0.04443, -0.04698),
+                        Vec3(0.17650, 0.05210, -0.04544), Vec3(0.17425, 0.04770, -0.04578)};
+  const Tetrahedron crest{Vec3(0.17633, 0.04691, -0.04823), Vec3(0.17702, 0.04691, -0.04693),
+                          Vec3(0.17535, 0.04891, -0.04582), Vec3(0.17712, 0.04858, -0.04746)};
+  EXPECT_NEAR(bulletDistance(rim, crest, kWorldScale), -2e-4, 3e-5) << "touching: the two margins overlap";
+  EXPECT_GT(bulletDistance(rim, crest, 1.0), 1e-3) << "Bullet in metres got these right: is kWorldScale still needed?";
 }
 
 // the two objects on which Bullet's tetrahedra made planned grasps look penetrating (session 5)

@@ -43,6 +43,11 @@
 // 73 of 80, rack 66 of 80, where only 6 of the rack's 80 fail in both engines. Its floors: 95%, 85%, 75%.
 // Session 21: the object's pieces look for contacts 5 mm out instead of Bullet's default 4 cm (bullet_shapes.cpp):
 // the rack's 80 holds take a minute instead of 40, and hold 67 (84%); counter top 80, bus bin 80 of 80.
+// Session 23: Bullet's distances were millimetres wrong between millimetre pieces in a world of metres (its tolerances
+// are tuned for bodies of a metre; the shake test already ran 100 times larger): in Bullet's world 100 times the
+// scene (kWorldScale, bullet_shapes.h) the same rack placements hold 78 of 80 (98%), where 69; counter top and bus bin
+// 80 of 80 as before, and poses the planner leaves unstable still fail (4 of 80 held either way). The rack's floor
+// is the 90%.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -207,7 +212,7 @@ TEST_P(PlacementIntegration, EveryYcbObjectHasStablePlacementsThatHoldInBullet) 
 // The dish rack (19,568 triangles of wire, 24 orientations, trees 8 deep): its own executable, a minute on 2 cores.
 #ifdef SETTLE_INTEGRATION_RACK
 INSTANTIATE_TEST_SUITE_P(YcbRack, PlacementIntegration,
-                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.75, 24, 8, 0.75}),
+                         ::testing::Values(AreaCase{"dishwasher_rack_yup.stl", 'y', 0.90, 24, 8, 0.75}),
                          [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });
 #else
 INSTANTIATE_TEST_SUITE_P(YcbAreas, PlacementIntegration,
