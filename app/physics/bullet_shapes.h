@@ -28,9 +28,9 @@ struct btTriangleInfoMap;
 
 namespace settle::physics {
 
-/// Bullet's convex distance code has absolute tolerances tuned for bodies of about a metre (its simplex solver takes
-/// support points whose squared distance is below 1e-4 for one, GJK treats squared distances below 1.2e-7 as
-/// touching, EPA stops at 1 mm): at the scale of a 4 mm wire and a few-millimetre tetrahedron its distances come out
+/// Bullet's convex distance code has absolute tolerances tuned for bodies of about a metre (among them: its simplex
+/// solver takes support points whose squared distance is below 1e-4 for one, GJK treats squared distances below
+/// 1.2e-7 as touching, EPA stops at 1 mm): at the scale of a 4 mm wire and a few-millimetre tetrahedron its distances come out
 /// millimetres wrong (two pieces of a can's rim and a rack's wire that share a point: 3.2 mm apart in metres, touching
 /// at 100 times the size; tests/bench/RESULTS.md, session 23). So both Bullet worlds here, the placement check and
 /// the shake test, are kWorldScale times larger than the scene: lengths (meshes, poses, margins, the constants of

@@ -22,7 +22,7 @@ class AreaFaces {
   /// Of the normals the area's surface allows at p, the one nearest `wanted` (unit, out of the area): a face's
   /// normal, or within `radius` of a convex edge between two faces near p, one turned from either face's toward the
   /// other's (a wire's crest or a rim, rounded). The common normal of a smooth object and a sharp part of the area
-  /// must be one of these: a can's rim on an inclined wire's crest cannot push along the wire. `wanted` itself when
+  /// must be one of these: a can's side on an inclined wire's crest cannot push along the wire. `wanted` itself when
   /// no face faces it within `radius`.
   Vec3 nearestNormal(const Vec3& p, const Vec3& wanted) const;
 
