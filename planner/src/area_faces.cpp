@@ -2,6 +2,7 @@
 #include "settle/area_faces.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "backend_internal.h"
@@ -89,10 +90,12 @@ Vec3 AreaFaces::nearestNormal(const Vec3& p, const Vec3& wanted) const {
   for (uint32_t f : near)
     for (uint32_t g : near) {
       const auto &a = area_.triangles[f], &b = area_.triangles[g];
-      std::vector<uint32_t> shared;
+      if (f == g) continue;
+      std::array<uint32_t, 3> shared{};
+      size_t count = 0;
       for (uint32_t v : a)
-        if (std::find(b.begin(), b.end(), v) != b.end()) shared.push_back(v);
-      if (f == g || shared.size() != 2) continue;
+        if (std::find(b.begin(), b.end(), v) != b.end()) shared[count++] = v;
+      if (count != 2) continue;
       const Vec3 &e0 = area_.vertices[shared[0]], &e1 = area_.vertices[shared[1]];
       uint32_t far = b[0];
       for (uint32_t v : b)
