@@ -316,15 +316,14 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
       [&](auto&& leaf) {
         turnClusters(
             fixed.vertex_bvh, f2m, c_m, back, tol, end, best,
-            [&](const BvhNode& n, const SweptBall& b) {
+            [&](const BvhNode& n, V3<double> centre, double radius) {
               if (!boxesOverlap(n.box, region)) return false;
-              const V3<double> d = b.centre - c_m;
+              const V3<double> d = centre - c_m;
               const double h = dot(d, back), r = norm(d - h * back);
-              if (h + b.radius < span_m.h_lo || h - b.radius > span_m.h_hi || r + b.radius < span_m.r_lo ||
-                  r - b.radius > span_m.r_hi)
-                return false;
-              return trianglesWithin<Search>(moving, b.swept, &hint_fv);
+              return !(h + radius < span_m.h_lo || h - radius > span_m.h_hi || r + radius < span_m.r_lo ||
+                       r - radius > span_m.r_hi);
             },
+            [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(moving, b.swept, &hint_fv); },
             leaf);
       },
       turnFixedVertex);

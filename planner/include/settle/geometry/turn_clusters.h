@@ -54,19 +54,28 @@ SETTLE_HD void clusterBall(const BvhNode& n, const Rigid<double>& m2f, V3<double
 /// passes. Calls leaf(prims, count) for each leaf whose clusters all pass keep(node, SweptBall); a cluster that fails
 /// is dropped with all below it. best is read again at every node (leaf lowers it). end is the caller's, so that the
 /// search's other arcs share its cos and sin (W0: a third of the sincos calls were these).
-template <class Keep, class Leaf>
+/// near(node, centre, radius), where given, is asked first, before the arc box (the ball grown by pad): a test that
+/// needs no arc (the fixed vertices' region and cylinder tests) spares it for the clusters it drops.
+template <class Near, class Keep, class Leaf>
 SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
-                            ArcSpan& end, const double& best, Keep&& keep, Leaf&& leaf) {
+                            ArcSpan& end, const double& best, Near&& near, Keep&& keep, Leaf&& leaf) {
   walkClusters(
       bvh, [&] { return best > 0.0; },
       [&](const BvhNode& n) {
-        followLimit(end, best);
         V3<double> centre;
         double radius;
         clusterBall(n, m2f, centre, radius);
+        if (!near(n, centre, radius + pad)) return false;
+        followLimit(end, best);
         return keep(n, SweptBall{inflated(arcBox(circleOf(centre, c, a), end), radius + pad), centre, radius + pad});
       },
       leaf);
+}
+template <class Keep, class Leaf>
+SETTLE_HD void turnClusters(const BvhView& bvh, const Rigid<double>& m2f, V3<double> c, V3<double> a, double pad,
+                            ArcSpan& end, const double& best, Keep&& keep, Leaf&& leaf) {
+  turnClusters(
+      bvh, m2f, c, a, pad, end, best, [](const BvhNode&, V3<double>, double) { return true; }, keep, leaf);
 }
 
 }  // namespace settle::geo
