@@ -335,7 +335,8 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     // faces away from the turn (the velocities are the same in either frame, so no transform is needed to tell)
     if (!edgeCanLead(em, cross(a_m, em.p - c_m), cross(a_m, em.q - c_m))) return;
     followLimit(end, best);
-    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
+    // the face normals n1, n2 are not carried: rotateEdgeEdge reads only the edge's outward direction n
+    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n)};
     const CylinderSpan span = cylinderSpan(e.p, e.q, c_f, a_f);
     Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), end);
     growBox(swept, arcBox(circleOf(e.q, c_f, a_f), end));
