@@ -281,9 +281,10 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     if (!Search::arc(other.tri_tree, other.tri_count, circle, end, arc_box, visit))
       BruteSearch::arc(other.tri_tree, other.tri_count, circle, end, arc_box, visit);
   };
+  // whether moving vertex i can lead: not when it turns into its own solid
+  auto canLead = [&](uint32_t i) { return vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m)); };
   auto turnVertex = [&](uint32_t i) {
-    if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) return;  // it turns into its own solid
-    turnPoint(m2f.apply(moving.vertices[i]), c_f, a_f, fixed);
+    if (canLead(i)) turnPoint(m2f.apply(moving.vertices[i]), c_f, a_f, fixed);
   };
   // A cluster of moving vertices (moving.vertex_bvh) whose swept ball meets no fixed triangle's box is dropped at
   // once: on W0 of `settle bench base` 33 vertex arcs a query are searched where 339 were (tests/bench/RESULTS.md).
@@ -294,6 +295,11 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
       [&](auto&& leaf) {
         turnClusters(
             moving.vertex_bvh, m2f, c_f, a_f, tol, end, best,
+            // a leaf of one vertex (the hierarchy's leaves mostly hold one) is first asked its cone: a third of those
+            // in `bench grasp`'s finger closing turn into their own solid
+            [&](const BvhNode& n, V3<double>, double) {
+              return n.count != 1 || canLead(moving.vertex_bvh.prims[n.index]);
+            },
             [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept, &hint_mv); },
             leaf);
       },
