@@ -307,14 +307,17 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   // Fixed vertices on circles the other way round, against the moving triangles, seen from the moving mesh: only
   // those in the moving mesh's swept region can meet it. A cluster of them (fixed.vertex_bvh) is dropped at once when
   // its ball never shares a height along the axis and a distance from it with the moving mesh (the turn keeps both;
-  // most of a bin's vertices fail so), or sweeps past every moving triangle's box.
+  // most of a bin's vertices fail so), or sweeps past every moving triangle's box. These tests come before the
+  // cluster's arc box, which they do not need, and a leaf of one vertex is asked the vertex's own tests too.
   const V3<double> back = -a_m;
   const Box3<double> region = sweptRegion();
-  auto turnFixedVertex = [&](uint32_t j) {
+  // whether fixed vertex j can meet the moving mesh: in its swept region, and not turning into its own solid
+  auto fixedCanLead = [&](uint32_t j) {
     const V3<double> qf = fixed.vertices[j];
-    if (!boxHolds(region, qf)) return;
-    if (!vertexCanLead(fixed, j, cross(qf - c_f, a_f))) return;  // -(a x r): its turn seen from the mesh
-    turnPoint(f2m.apply(qf), c_m, back, moving);
+    return boxHolds(region, qf) && vertexCanLead(fixed, j, cross(qf - c_f, a_f));  // -(a x r): its turn, seen so
+  };
+  auto turnFixedVertex = [&](uint32_t j) {
+    if (fixedCanLead(j)) turnPoint(f2m.apply(fixed.vertices[j]), c_m, back, moving);
   };
   const CylinderSpan span_m = boxSpan(c_m, back, moving.bounds, tol);
   eachFeature<Search>(
@@ -326,8 +329,10 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
               if (!boxesOverlap(n.box, region)) return false;
               const V3<double> d = centre - c_m;
               const double h = dot(d, back), r = norm(d - h * back);
-              return !(h + radius < span_m.h_lo || h - radius > span_m.h_hi || r + radius < span_m.r_lo ||
-                       r - radius > span_m.r_hi);
+              if (h + radius < span_m.h_lo || h - radius > span_m.h_hi || r + radius < span_m.r_lo ||
+                  r - radius > span_m.r_hi)
+                return false;
+              return n.count != 1 || fixedCanLead(fixed.vertex_bvh.prims[n.index]);
             },
             [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(moving, b.swept, &hint_fv); },
             leaf);
