@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace settle {
@@ -157,10 +158,11 @@ struct BvhBuilder {
       geo::growBox(cbox, centres[ids[i]]);
     }
     const size_t n = end - begin;
+    const double radius = ballRadius(ids, begin, end, box);
     size_t mid = begin;
     if (n > 1) mid = chooseSplit(ids, begin, end, box, cbox, depth);
     if (mid == begin) {
-      nodes[self] = {box, static_cast<uint32_t>(prims.size()), static_cast<uint32_t>(n)};
+      nodes[self] = {box, static_cast<uint32_t>(prims.size()), static_cast<uint32_t>(n), radius};
       prims.insert(prims.end(), ids.begin() + static_cast<std::ptrdiff_t>(begin),
                    ids.begin() + static_cast<std::ptrdiff_t>(end));
       return;
@@ -168,7 +170,21 @@ struct BvhBuilder {
     build(ids, begin, mid, depth + 1);
     const uint32_t right = static_cast<uint32_t>(nodes.size());
     build(ids, mid, end, depth + 1);
-    nodes[self] = {box, right, 0};
+    nodes[self] = {box, right, 0, radius};
+  }
+
+  // The farthest corner of any of ids[begin, end)'s boxes from box's centre (as the searches compute that centre).
+  double ballRadius(const std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box) const {
+    const geo::V3<double> c = 0.5 * (box.lo + box.hi);
+    double r2 = 0.0;
+    for (size_t i = begin; i < end; ++i) {
+      const Box& b = boxes[ids[i]];
+      const geo::V3<double> far{std::max(std::abs(b.lo.x - c.x), std::abs(b.hi.x - c.x)),
+                                std::max(std::abs(b.lo.y - c.y), std::abs(b.hi.y - c.y)),
+                                std::max(std::abs(b.lo.z - c.z), std::abs(b.hi.z - c.z))};
+      r2 = std::max(r2, geo::norm2(far));
+    }
+    return std::sqrt(r2);
   }
 
   // Partitions ids and returns the split point, or begin for a leaf.

@@ -56,8 +56,8 @@ Pose randomPose(std::mt19937_64& rng, double spread) {
 
 TEST(RotateClusters, HierarchiesHoldEveryPrimitiveOnce) {
   const MeshData m(makeSphere(0.1), kTol);
-  // Each leaf's box holds its vertices (edges' ends), inflated, each inner node's its children's, and every
-  // primitive is in exactly one leaf.
+  // Each leaf's box holds its vertices (edges' ends), inflated, each inner node's its children's, every primitive is
+  // in exactly one leaf, and each node's ball holds what its box holds.
   auto holds = [](const geo::Box3<double>& outer, V3<double> p) {
     return outer.lo.x <= p.x && outer.lo.y <= p.y && outer.lo.z <= p.z && outer.hi.x >= p.x && outer.hi.y >= p.y &&
            outer.hi.z >= p.z;
@@ -84,6 +84,28 @@ TEST(RotateClusters, HierarchiesHoldEveryPrimitiveOnce) {
       }
     }
     for (int s : seen) EXPECT_EQ(s, 1);
+    // Each node's ball (about its box's centre) holds the inflated boxes of the primitives below it, and is no wider
+    // than the box's own.
+    auto ballHolds = [&](auto&& self, uint32_t n, const geo::BvhNode& ball) -> void {
+      const geo::BvhNode& node = b.nodes[n];
+      if (node.count == 0) {
+        self(self, n + 1, ball);
+        self(self, node.index, ball);
+        return;
+      }
+      const V3<double> c = 0.5 * (ball.box.lo + ball.box.hi);
+      for (uint32_t i = 0; i < node.count; ++i)
+        for (const V3<double>& p : points_of(b.prims[node.index + i]))
+          for (int k = 0; k < 8; ++k) {
+            const V3<double> corner{p.x + (k & 1 ? kTol : -kTol), p.y + (k & 2 ? kTol : -kTol),
+                                    p.z + (k & 4 ? kTol : -kTol)};
+            EXPECT_LE(geo::norm(corner - c), ball.radius * (1 + 1e-12));
+          }
+    };
+    for (uint32_t n = 0; n < b.node_count; ++n) {
+      ballHolds(ballHolds, n, b.nodes[n]);
+      EXPECT_LE(b.nodes[n].radius, 0.5 * geo::norm(b.nodes[n].box.hi - b.nodes[n].box.lo) * (1 + 1e-12));
+    }
   };
   check(m.view().vertex_bvh, m.vertices().size(),
         [&](uint32_t i) { return std::vector<V3<double>>{m.vertices()[i]}; });

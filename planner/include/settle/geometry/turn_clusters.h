@@ -42,10 +42,10 @@ SETTLE_HD void walkClusters(const BvhView& bvh, Go&& go, Keep&& keep, Leaf&& lea
   }
 }
 
-/// A cluster's ball: the box's centre carried by m2f, and its half-diagonal.
+/// A cluster's ball: the box's centre carried by m2f, and the radius that holds its primitives' boxes.
 SETTLE_HD void clusterBall(const BvhNode& n, const Rigid<double>& m2f, V3<double>& centre, double& radius) {
   centre = m2f.apply(0.5 * (n.box.lo + n.box.hi));
-  radius = 0.5 * norm(n.box.hi - n.box.lo);
+  radius = n.radius;
 }
 
 /// The clusters of a hierarchy (boxes in the turning frame, carried into the static one by m2f) turning about (c, a)
