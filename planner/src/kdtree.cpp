@@ -158,11 +158,12 @@ struct BvhBuilder {
       geo::growBox(cbox, centres[ids[i]]);
     }
     const size_t n = end - begin;
-    const double radius = ballRadius(ids, begin, end, box);
+    const geo::V3<double> centre = ballCentre(ids, begin, end, box);
+    const double radius = ballRadius(ids, begin, end, centre);
     size_t mid = begin;
     if (n > 1) mid = chooseSplit(ids, begin, end, box, cbox, depth);
     if (mid == begin) {
-      nodes[self] = {box, static_cast<uint32_t>(prims.size()), static_cast<uint32_t>(n), radius};
+      nodes[self] = {box, static_cast<uint32_t>(prims.size()), static_cast<uint32_t>(n), centre, radius};
       prims.insert(prims.end(), ids.begin() + static_cast<std::ptrdiff_t>(begin),
                    ids.begin() + static_cast<std::ptrdiff_t>(end));
       return;
@@ -170,12 +171,11 @@ struct BvhBuilder {
     build(ids, begin, mid, depth + 1);
     const uint32_t right = static_cast<uint32_t>(nodes.size());
     build(ids, mid, end, depth + 1);
-    nodes[self] = {box, right, 0, radius};
+    nodes[self] = {box, right, 0, centre, radius};
   }
 
-  // The farthest corner of any of ids[begin, end)'s boxes from box's centre (as the searches compute that centre).
-  double ballRadius(const std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box) const {
-    const geo::V3<double> c = 0.5 * (box.lo + box.hi);
+  // The distance from c of the farthest corner of any of ids[begin, end)'s boxes.
+  double ballRadius(const std::vector<uint32_t>& ids, size_t begin, size_t end, geo::V3<double> c) const {
     double r2 = 0.0;
     for (size_t i = begin; i < end; ++i) {
       const Box& b = boxes[ids[i]];
@@ -186,6 +186,24 @@ struct BvhBuilder {
     }
     return std::sqrt(r2);
   }
+
+  // Near the centre of the least ball around ids[begin, end)'s boxes: from the box's centre, Badoiu and Clarkson's
+  // steps toward the farthest box centre; the box's centre where that ends no better.
+  geo::V3<double> ballCentre(const std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box) const {
+    const geo::V3<double> start = 0.5 * (box.lo + box.hi);
+    geo::V3<double> c = start;
+    for (int step = 1; step <= kBallSteps && end - begin > 1; ++step) {
+      geo::V3<double> far = c;
+      double d2 = -1.0;
+      for (size_t i = begin; i < end; ++i) {
+        const double d = geo::norm2(centres[ids[i]] - c);
+        if (d > d2) d2 = d, far = centres[ids[i]];
+      }
+      c = c + (1.0 / (step + 1)) * (far - c);
+    }
+    return ballRadius(ids, begin, end, c) < ballRadius(ids, begin, end, start) ? c : start;
+  }
+  static constexpr int kBallSteps = 32;
 
   // Partitions ids and returns the split point, or begin for a leaf.
   size_t chooseSplit(std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box, const Box& cbox,

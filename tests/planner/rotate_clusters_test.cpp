@@ -84,7 +84,7 @@ TEST(RotateClusters, HierarchiesHoldEveryPrimitiveOnce) {
       }
     }
     for (int s : seen) EXPECT_EQ(s, 1);
-    // Each node's ball (about its box's centre) holds the inflated boxes of the primitives below it, and is no wider
+    // Each node's ball holds the inflated boxes of the primitives below it, and is no wider
     // than the box's own.
     auto ballHolds = [&](auto&& self, uint32_t n, const geo::BvhNode& ball) -> void {
       const geo::BvhNode& node = b.nodes[n];
@@ -93,7 +93,7 @@ TEST(RotateClusters, HierarchiesHoldEveryPrimitiveOnce) {
         self(self, node.index, ball);
         return;
       }
-      const V3<double> c = 0.5 * (ball.box.lo + ball.box.hi);
+      const V3<double> c = ball.centre;
       for (uint32_t i = 0; i < node.count; ++i)
         for (const V3<double>& p : points_of(b.prims[node.index + i]))
           for (int k = 0; k < 8; ++k) {

@@ -12,8 +12,9 @@ struct BvhNode {
   Box3<double> box;  // union of the node's primitives' boxes (inflated by the contact tolerance)
   uint32_t index;    // inner: the right child (the left child follows the node); leaf: first primitive slot
   uint32_t count;    // leaf: number of primitives (1..kBvhMaxLeaf); 0 for an inner node
-  // the least distance from the box's centre that holds every primitive's (inflated) box: the cluster's ball, tighter
-  // than the box's half-diagonal where the primitives leave the box's corners empty
+  // the cluster's ball: a centre near that of the least ball around the primitives' (inflated) boxes, and the least
+  // radius about it that holds them, tighter than the box's half-diagonal where the primitives leave its corners empty
+  V3<double> centre;
   double radius;
 };
 

@@ -42,9 +42,9 @@ SETTLE_HD void walkClusters(const BvhView& bvh, Go&& go, Keep&& keep, Leaf&& lea
   }
 }
 
-/// A cluster's ball: the box's centre carried by m2f, and the radius that holds its primitives' boxes.
+/// A cluster's ball: its centre carried by m2f, and its radius.
 SETTLE_HD void clusterBall(const BvhNode& n, const Rigid<double>& m2f, V3<double>& centre, double& radius) {
-  centre = m2f.apply(0.5 * (n.box.lo + n.box.hi));
+  centre = m2f.apply(n.centre);
   radius = n.radius;
 }
 
