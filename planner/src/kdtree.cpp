@@ -134,6 +134,10 @@ namespace {
 struct BvhBuilder {
   std::span<const geo::Box3<double>> boxes;  // inflated
   std::vector<geo::V3<double>> centres;
+  // the points whose inflated boxes the clusters' balls hold: a primitive's box corners, or where given its ends (an
+  // edge's two), which hold all of it; inflate, the boxes' inflation
+  std::span<const geo::V3<double>> ends;
+  double inflate = 0.0;
   std::vector<geo::BvhNode>& nodes;
   std::vector<uint32_t>& prims;
   int max_depth_seen = 0;
@@ -174,30 +178,45 @@ struct BvhBuilder {
     nodes[self] = {box, right, 0, centre, radius};
   }
 
-  // The distance from c of the farthest corner of any of ids[begin, end)'s boxes.
+  // The distance from c of the farthest corner of any box of ids[begin, end): a primitive's (inflated) box, or where
+  // ends are given, those of its ends inflated alike.
   double ballRadius(const std::vector<uint32_t>& ids, size_t begin, size_t end, geo::V3<double> c) const {
     double r2 = 0.0;
+    auto far = [&](const Box& b) {
+      const geo::V3<double> f{std::max(std::abs(b.lo.x - c.x), std::abs(b.hi.x - c.x)),
+                              std::max(std::abs(b.lo.y - c.y), std::abs(b.hi.y - c.y)),
+                              std::max(std::abs(b.lo.z - c.z), std::abs(b.hi.z - c.z))};
+      r2 = std::max(r2, geo::norm2(f));
+    };
     for (size_t i = begin; i < end; ++i) {
-      const Box& b = boxes[ids[i]];
-      const geo::V3<double> far{std::max(std::abs(b.lo.x - c.x), std::abs(b.hi.x - c.x)),
-                                std::max(std::abs(b.lo.y - c.y), std::abs(b.hi.y - c.y)),
-                                std::max(std::abs(b.lo.z - c.z), std::abs(b.hi.z - c.z))};
-      r2 = std::max(r2, geo::norm2(far));
+      if (ends.empty()) {
+        far(boxes[ids[i]]);
+      } else {
+        for (size_t k = 0; k < 2; ++k) far(geo::inflated(Box{ends[2 * ids[i] + k], ends[2 * ids[i] + k]}, inflate));
+      }
     }
     return std::sqrt(r2);
   }
 
   // Near the centre of the least ball around ids[begin, end)'s boxes: from the box's centre, Badoiu and Clarkson's
-  // steps toward the farthest box centre; the box's centre where that ends no better.
+  // steps toward the farthest box centre (or end); the box's centre where that ends no better.
   geo::V3<double> ballCentre(const std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box) const {
     const geo::V3<double> start = 0.5 * (box.lo + box.hi);
     geo::V3<double> c = start;
     for (int step = 1; step <= kBallSteps && end - begin > 1; ++step) {
       geo::V3<double> far = c;
       double d2 = -1.0;
+      auto farther = [&](geo::V3<double> p) {
+        const double d = geo::norm2(p - c);
+        if (d > d2) d2 = d, far = p;
+      };
       for (size_t i = begin; i < end; ++i) {
-        const double d = geo::norm2(centres[ids[i]] - c);
-        if (d > d2) d2 = d, far = centres[ids[i]];
+        if (ends.empty()) {
+          farther(centres[ids[i]]);
+        } else {
+          farther(ends[2 * ids[i]]);
+          farther(ends[2 * ids[i] + 1]);
+        }
       }
       c = c + (1.0 / (step + 1)) * (far - c);
     }
@@ -267,7 +286,7 @@ struct BvhBuilder {
 
 }  // namespace
 
-Bvh Bvh::build(std::span<const geo::Box3<double>> boxes, double inflate) {
+Bvh Bvh::build(std::span<const geo::Box3<double>> boxes, double inflate, std::span<const geo::V3<double>> ends) {
   Bvh bvh;
   if (boxes.empty()) return bvh;
   std::vector<Box> grown(boxes.size());
@@ -278,7 +297,7 @@ Bvh Bvh::build(std::span<const geo::Box3<double>> boxes, double inflate) {
   }
   std::vector<uint32_t> ids(boxes.size());
   for (uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
-  BvhBuilder builder{grown, std::move(centres), bvh.nodes_, bvh.prims_};
+  BvhBuilder builder{grown, std::move(centres), ends, inflate, bvh.nodes_, bvh.prims_};
   builder.build(ids, 0, ids.size(), 0);
   bvh.depth_ = builder.max_depth_seen;
   return bvh;

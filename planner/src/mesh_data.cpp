@@ -70,7 +70,9 @@ MeshData::MeshData(const Mesh& mesh, double tolerance) {
   std::vector<geo::Box3<double>> boxes;
   for (const auto& e : edges_) boxes.push_back(boxOf({e.p, e.q}));
   edge_tree_ = KdTree::build(boxes, tolerance);
-  edge_bvh_ = Bvh::build(boxes, tolerance);
+  std::vector<geo::V3<double>> ends;
+  for (const auto& e : edges_) ends.insert(ends.end(), {e.p, e.q});
+  edge_bvh_ = Bvh::build(boxes, tolerance, ends);
   boxes.clear();
   for (const auto& v : vertices_) boxes.push_back({v, v});
   vertex_tree_ = KdTree::build(boxes, tolerance);
