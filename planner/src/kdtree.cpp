@@ -162,8 +162,9 @@ struct BvhBuilder {
       geo::growBox(cbox, centres[ids[i]]);
     }
     const size_t n = end - begin;
-    const geo::V3<double> centre = ballCentre(ids, begin, end, box);
-    const double radius = ballRadius(ids, begin, end, centre);
+    geo::V3<double> centre;
+    double radius;
+    ball(ids, begin, end, box, centre, radius);
     size_t mid = begin;
     if (n > 1) mid = chooseSplit(ids, begin, end, box, cbox, depth);
     if (mid == begin) {
@@ -178,29 +179,28 @@ struct BvhBuilder {
     nodes[self] = {box, right, 0, centre, radius};
   }
 
-  // The distance from c of the farthest corner of any box of ids[begin, end): a primitive's (inflated) box, or where
-  // ends are given, those of its ends inflated alike.
+  // The least radius about c of a ball holding the balls around ids[begin, end)'s boxes (each about its centre, of
+  // its half-diagonal) or, where ends are given, around its ends (of the inflation's half-diagonal): the margin a
+  // leaf of one vertex had as its box's half-diagonal, which the searches' slacks rely on.
   double ballRadius(const std::vector<uint32_t>& ids, size_t begin, size_t end, geo::V3<double> c) const {
-    double r2 = 0.0;
-    auto far = [&](const Box& b) {
-      const geo::V3<double> f{std::max(std::abs(b.lo.x - c.x), std::abs(b.hi.x - c.x)),
-                              std::max(std::abs(b.lo.y - c.y), std::abs(b.hi.y - c.y)),
-                              std::max(std::abs(b.lo.z - c.z), std::abs(b.hi.z - c.z))};
-      r2 = std::max(r2, geo::norm2(f));
-    };
+    const double end_radius = std::sqrt(3.0) * inflate;
+    double r = 0.0;
     for (size_t i = begin; i < end; ++i) {
       if (ends.empty()) {
-        far(boxes[ids[i]]);
+        const Box& b = boxes[ids[i]];
+        r = std::max(r, geo::norm(centres[ids[i]] - c) + 0.5 * geo::norm(b.hi - b.lo));
       } else {
-        for (size_t k = 0; k < 2; ++k) far(geo::inflated(Box{ends[2 * ids[i] + k], ends[2 * ids[i] + k]}, inflate));
+        for (size_t k = 0; k < 2; ++k) r = std::max(r, geo::norm(ends[2 * ids[i] + k] - c) + end_radius);
       }
     }
-    return std::sqrt(r2);
+    return r;
   }
 
-  // Near the centre of the least ball around ids[begin, end)'s boxes: from the box's centre, Badoiu and Clarkson's
-  // steps toward the farthest box centre (or end); the box's centre where that ends no better.
-  geo::V3<double> ballCentre(const std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box) const {
+  // The cluster's ball: about a centre near the least ball's (Badoiu and Clarkson's steps toward the farthest box
+  // centre or end, from the box's centre), or about the box's centre where that ends no better, and then no wider
+  // than the box's own ball (its half-diagonal, the bound before).
+  void ball(const std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box, geo::V3<double>& centre,
+            double& radius) const {
     const geo::V3<double> start = 0.5 * (box.lo + box.hi);
     geo::V3<double> c = start;
     for (int step = 1; step <= kBallSteps && end - begin > 1; ++step) {
@@ -220,7 +220,10 @@ struct BvhBuilder {
       }
       c = c + (1.0 / (step + 1)) * (far - c);
     }
-    return ballRadius(ids, begin, end, c) < ballRadius(ids, begin, end, start) ? c : start;
+    const double r_start = std::min(ballRadius(ids, begin, end, start), 0.5 * geo::norm(box.hi - box.lo));
+    const double r = ballRadius(ids, begin, end, c);
+    centre = r < r_start ? c : start;
+    radius = r < r_start ? r : r_start;
   }
   static constexpr int kBallSteps = 32;
 
