@@ -251,7 +251,18 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
     for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
     region_for = best;
-    return region_now = inflated(swept, tol);
+    region_now = inflated(swept, tol);
+    // over the hierarchies, within the swept box of the vertices' root ball too, which holds the mesh as well
+    if constexpr (UsesHierarchies<Search>::value) {
+      if (moving.vertex_bvh.node_count > 0) {
+        const BvhNode& root = moving.vertex_bvh.nodes[0];
+        const Box3<double> b =
+            inflated(arcBox(circleOf(m2f.apply(root.centre), c_f, a_f), end), root.radius + tol);
+        region_now = {{maxT(region_now.lo.x, b.lo.x), maxT(region_now.lo.y, b.lo.y), maxT(region_now.lo.z, b.lo.z)},
+                      {minT(region_now.hi.x, b.hi.x), minT(region_now.hi.y, b.hi.y), minT(region_now.hi.z, b.hi.z)}};
+      }
+    }
+    return region_now;
   };
   if (!boxesOverlap(sweptRegion(), fixed.tri_tree.bounds)) return {best, false};  // a link far from the object
   // Point p of one mesh on its circle about (c, a), in the frame of `other`, against other's triangles.
