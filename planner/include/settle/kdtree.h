@@ -37,7 +37,8 @@ class Bvh {
  public:
   /// ends: empty, or each primitive's two ends (ends[2 i], ends[2 i + 1]; an edge's), which its clusters' balls need
   /// hold rather than all of its box.
-  static Bvh build(std::span<const geo::Box3<double>> boxes, double inflate, std::span<const geo::V3<double>> ends = {});
+  static Bvh build(std::span<const geo::Box3<double>> boxes, double inflate,
+                   std::span<const geo::V3<double>> ends = {});
 
   geo::BvhView view() const;
   size_t nodeCount() const { return nodes_.size(); }

@@ -322,10 +322,11 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   // cluster's arc box, which they do not need, and a leaf of one vertex is asked the vertex's own tests too.
   const V3<double> back = -a_m;
   const Box3<double> region = sweptRegion();
-  // whether fixed vertex j can meet the moving mesh: in its swept region, and not turning into its own solid
+  // whether fixed vertex j can meet the moving mesh: in its swept region, and not turning into its own solid (its
+  // turn seen from the moving mesh is -(a x r))
   auto fixedCanLead = [&](uint32_t j) {
     const V3<double> qf = fixed.vertices[j];
-    return boxHolds(region, qf) && vertexCanLead(fixed, j, cross(qf - c_f, a_f));  // -(a x r): its turn, seen so
+    return boxHolds(region, qf) && vertexCanLead(fixed, j, cross(qf - c_f, a_f));
   };
   auto turnFixedVertex = [&](uint32_t j) {
     if (fixedCanLead(j)) turnPoint(f2m.apply(fixed.vertices[j]), c_m, back, moving);
