@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace settle {
@@ -133,6 +134,10 @@ namespace {
 struct BvhBuilder {
   std::span<const geo::Box3<double>> boxes;  // inflated
   std::vector<geo::V3<double>> centres;
+  // the points whose inflated boxes the clusters' balls hold: a primitive's box corners, or where given its ends (an
+  // edge's two), which hold all of it; inflate, the boxes' inflation
+  std::span<const geo::V3<double>> ends;
+  double inflate = 0.0;
   std::vector<geo::BvhNode>& nodes;
   std::vector<uint32_t>& prims;
   int max_depth_seen = 0;
@@ -157,10 +162,13 @@ struct BvhBuilder {
       geo::growBox(cbox, centres[ids[i]]);
     }
     const size_t n = end - begin;
+    geo::V3<double> centre;
+    double radius;
+    ball(ids, begin, end, box, centre, radius);
     size_t mid = begin;
     if (n > 1) mid = chooseSplit(ids, begin, end, box, cbox, depth);
     if (mid == begin) {
-      nodes[self] = {box, static_cast<uint32_t>(prims.size()), static_cast<uint32_t>(n)};
+      nodes[self] = {box, static_cast<uint32_t>(prims.size()), static_cast<uint32_t>(n), centre, radius};
       prims.insert(prims.end(), ids.begin() + static_cast<std::ptrdiff_t>(begin),
                    ids.begin() + static_cast<std::ptrdiff_t>(end));
       return;
@@ -168,8 +176,56 @@ struct BvhBuilder {
     build(ids, begin, mid, depth + 1);
     const uint32_t right = static_cast<uint32_t>(nodes.size());
     build(ids, mid, end, depth + 1);
-    nodes[self] = {box, right, 0};
+    nodes[self] = {box, right, 0, centre, radius};
   }
+
+  // The least radius about c of a ball holding the balls around ids[begin, end)'s boxes (each about its centre, of
+  // its half-diagonal) or, where ends are given, around its ends (of the inflation's half-diagonal): the margin a
+  // leaf of one vertex had as its box's half-diagonal, which the searches' slacks rely on.
+  double ballRadius(const std::vector<uint32_t>& ids, size_t begin, size_t end, geo::V3<double> c) const {
+    const double end_radius = std::sqrt(3.0) * inflate;
+    double r = 0.0;
+    for (size_t i = begin; i < end; ++i) {
+      if (ends.empty()) {
+        const Box& b = boxes[ids[i]];
+        r = std::max(r, geo::norm(centres[ids[i]] - c) + 0.5 * geo::norm(b.hi - b.lo));
+      } else {
+        for (size_t k = 0; k < 2; ++k) r = std::max(r, geo::norm(ends[2 * ids[i] + k] - c) + end_radius);
+      }
+    }
+    return r;
+  }
+
+  // The cluster's ball: about a centre near the least ball's (Badoiu and Clarkson's steps toward the farthest box
+  // centre or end, from the box's centre), or about the box's centre where that ends no better, and then no wider
+  // than the box's own ball (its half-diagonal, the bound before).
+  void ball(const std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box, geo::V3<double>& centre,
+            double& radius) const {
+    const geo::V3<double> start = 0.5 * (box.lo + box.hi);
+    geo::V3<double> c = start;
+    for (int step = 1; step <= kBallSteps && end - begin > 1; ++step) {
+      geo::V3<double> far = c;
+      double d2 = -1.0;
+      auto farther = [&](geo::V3<double> p) {
+        const double d = geo::norm2(p - c);
+        if (d > d2) d2 = d, far = p;
+      };
+      for (size_t i = begin; i < end; ++i) {
+        if (ends.empty()) {
+          farther(centres[ids[i]]);
+        } else {
+          farther(ends[2 * ids[i]]);
+          farther(ends[2 * ids[i] + 1]);
+        }
+      }
+      c = c + (1.0 / (step + 1)) * (far - c);
+    }
+    const double r_start = std::min(ballRadius(ids, begin, end, start), 0.5 * geo::norm(box.hi - box.lo));
+    const double r = ballRadius(ids, begin, end, c);
+    centre = r < r_start ? c : start;
+    radius = r < r_start ? r : r_start;
+  }
+  static constexpr int kBallSteps = 32;
 
   // Partitions ids and returns the split point, or begin for a leaf.
   size_t chooseSplit(std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box, const Box& cbox,
@@ -233,7 +289,7 @@ struct BvhBuilder {
 
 }  // namespace
 
-Bvh Bvh::build(std::span<const geo::Box3<double>> boxes, double inflate) {
+Bvh Bvh::build(std::span<const geo::Box3<double>> boxes, double inflate, std::span<const geo::V3<double>> ends) {
   Bvh bvh;
   if (boxes.empty()) return bvh;
   std::vector<Box> grown(boxes.size());
@@ -244,7 +300,7 @@ Bvh Bvh::build(std::span<const geo::Box3<double>> boxes, double inflate) {
   }
   std::vector<uint32_t> ids(boxes.size());
   for (uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
-  BvhBuilder builder{grown, std::move(centres), bvh.nodes_, bvh.prims_};
+  BvhBuilder builder{grown, std::move(centres), ends, inflate, bvh.nodes_, bvh.prims_};
   builder.build(ids, 0, ids.size(), 0);
   bvh.depth_ = builder.max_depth_seen;
   return bvh;

@@ -251,7 +251,18 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     Box3<double> swept = arcBox(circleOf(boxCorner(box_m, 0), c_f, a_f), end);
     for (int k = 1; k < 8; ++k) growBox(swept, arcBox(circleOf(boxCorner(box_m, k), c_f, a_f), end));
     region_for = best;
-    return region_now = inflated(swept, tol);
+    region_now = inflated(swept, tol);
+    // over the hierarchies, within the swept box of the vertices' root ball too, which holds the mesh as well
+    if constexpr (UsesHierarchies<Search>::value) {
+      if (moving.vertex_bvh.node_count > 0) {
+        const BvhNode& root = moving.vertex_bvh.nodes[0];
+        const Box3<double> b =
+            inflated(arcBox(circleOf(m2f.apply(root.centre), c_f, a_f), end), root.radius + tol);
+        region_now = {{maxT(region_now.lo.x, b.lo.x), maxT(region_now.lo.y, b.lo.y), maxT(region_now.lo.z, b.lo.z)},
+                      {minT(region_now.hi.x, b.hi.x), minT(region_now.hi.y, b.hi.y), minT(region_now.hi.z, b.hi.z)}};
+      }
+    }
+    return region_now;
   };
   if (!boxesOverlap(sweptRegion(), fixed.tri_tree.bounds)) return {best, false};  // a link far from the object
   // Point p of one mesh on its circle about (c, a), in the frame of `other`, against other's triangles.
@@ -281,9 +292,10 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     if (!Search::arc(other.tri_tree, other.tri_count, circle, end, arc_box, visit))
       BruteSearch::arc(other.tri_tree, other.tri_count, circle, end, arc_box, visit);
   };
+  // whether moving vertex i can lead: not when it turns into its own solid
+  auto canLead = [&](uint32_t i) { return vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m)); };
   auto turnVertex = [&](uint32_t i) {
-    if (!vertexCanLead(moving, i, cross(a_m, moving.vertices[i] - c_m))) return;  // it turns into its own solid
-    turnPoint(m2f.apply(moving.vertices[i]), c_f, a_f, fixed);
+    if (canLead(i)) turnPoint(m2f.apply(moving.vertices[i]), c_f, a_f, fixed);
   };
   // A cluster of moving vertices (moving.vertex_bvh) whose swept ball meets no fixed triangle's box is dropped at
   // once: on W0 of `settle bench base` 33 vertex arcs a query are searched where 339 were (tests/bench/RESULTS.md).
@@ -294,6 +306,11 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
       [&](auto&& leaf) {
         turnClusters(
             moving.vertex_bvh, m2f, c_f, a_f, tol, end, best,
+            // a leaf of one vertex (the hierarchy's leaves mostly hold one) is first asked its cone: a third of those
+            // in `bench grasp`'s finger closing turn into their own solid
+            [&](const BvhNode& n, V3<double>, double) {
+              return n.count != 1 || canLead(moving.vertex_bvh.prims[n.index]);
+            },
             [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(fixed, b.swept, &hint_mv); },
             leaf);
       },
@@ -301,14 +318,18 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
   // Fixed vertices on circles the other way round, against the moving triangles, seen from the moving mesh: only
   // those in the moving mesh's swept region can meet it. A cluster of them (fixed.vertex_bvh) is dropped at once when
   // its ball never shares a height along the axis and a distance from it with the moving mesh (the turn keeps both;
-  // most of a bin's vertices fail so), or sweeps past every moving triangle's box.
+  // most of a bin's vertices fail so), or sweeps past every moving triangle's box. These tests come before the
+  // cluster's arc box, which they do not need, and a leaf of one vertex is asked the vertex's own tests too.
   const V3<double> back = -a_m;
   const Box3<double> region = sweptRegion();
-  auto turnFixedVertex = [&](uint32_t j) {
+  // whether fixed vertex j can meet the moving mesh: in its swept region, and not turning into its own solid (its
+  // turn seen from the moving mesh is -(a x r))
+  auto fixedCanLead = [&](uint32_t j) {
     const V3<double> qf = fixed.vertices[j];
-    if (!boxHolds(region, qf)) return;
-    if (!vertexCanLead(fixed, j, cross(qf - c_f, a_f))) return;  // -(a x r): its turn seen from the mesh
-    turnPoint(f2m.apply(qf), c_m, back, moving);
+    return boxHolds(region, qf) && vertexCanLead(fixed, j, cross(qf - c_f, a_f));
+  };
+  auto turnFixedVertex = [&](uint32_t j) {
+    if (fixedCanLead(j)) turnPoint(f2m.apply(fixed.vertices[j]), c_m, back, moving);
   };
   const CylinderSpan span_m = boxSpan(c_m, back, moving.bounds, tol);
   eachFeature<Search>(
@@ -316,15 +337,16 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
       [&](auto&& leaf) {
         turnClusters(
             fixed.vertex_bvh, f2m, c_m, back, tol, end, best,
-            [&](const BvhNode& n, const SweptBall& b) {
+            [&](const BvhNode& n, V3<double> centre, double radius) {
               if (!boxesOverlap(n.box, region)) return false;
-              const V3<double> d = b.centre - c_m;
+              const V3<double> d = centre - c_m;
               const double h = dot(d, back), r = norm(d - h * back);
-              if (h + b.radius < span_m.h_lo || h - b.radius > span_m.h_hi || r + b.radius < span_m.r_lo ||
-                  r - b.radius > span_m.r_hi)
+              if (h + radius < span_m.h_lo || h - radius > span_m.h_hi || r + radius < span_m.r_lo ||
+                  r - radius > span_m.r_hi)
                 return false;
-              return trianglesWithin<Search>(moving, b.swept, &hint_fv);
+              return n.count != 1 || fixedCanLead(fixed.vertex_bvh.prims[n.index]);
             },
+            [&](const BvhNode&, const SweptBall& b) { return trianglesWithin<Search>(moving, b.swept, &hint_fv); },
             leaf);
       },
       turnFixedVertex);
@@ -336,7 +358,8 @@ SETTLE_HD FirstContact rotateWithin(const MeshView& moving, const MeshView& fixe
     // faces away from the turn (the velocities are the same in either frame, so no transform is needed to tell)
     if (!edgeCanLead(em, cross(a_m, em.p - c_m), cross(a_m, em.q - c_m))) return;
     followLimit(end, best);
-    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n), m2f.rotate(em.n1), m2f.rotate(em.n2)};
+    // the face normals n1, n2 are not carried: rotateEdgeEdge reads only the edge's outward direction n
+    const EdgeSeg<double> e{m2f.apply(em.p), m2f.apply(em.q), m2f.rotate(em.n)};
     const CylinderSpan span = cylinderSpan(e.p, e.q, c_f, a_f);
     Box3<double> swept = arcBox(circleOf(e.p, c_f, a_f), end);
     growBox(swept, arcBox(circleOf(e.q, c_f, a_f), end));
