@@ -62,6 +62,28 @@ std::vector<TurningLink> turningLinks(const Gripper& g, const CloseStep& s) {
   return out;
 }
 
+// Where a step's exact contact lies, in degrees of its joint: no contact, at the start (a link already touching as
+// its joint turns on), then up to each bound.
+struct ContactBand {
+  const char* name;
+  double below_degrees;
+  size_t steps = 0;
+  double exact_ms = 0, stepping_ms = 0;
+};
+
+std::vector<ContactBand> contactBands() {
+  return {{"none", 0},          {"at the start", 0.01}, {"< 1 degree", 1},     {"< 5 degrees", 5},
+          {"< 15 degrees", 15}, {"< 45 degrees", 45},   {">= 45 degrees", 360}};
+}
+
+size_t bandOf(const std::vector<ContactBand>& bands, bool hit, double angle) {
+  if (!hit) return 0;
+  const double degrees = angle * 180 / std::numbers::pi;
+  for (size_t k = 1; k + 1 < bands.size(); ++k)
+    if (degrees < bands[k].below_degrees) return k;
+  return bands.size() - 1;
+}
+
 Pose turned(const TurningLink& t, double angle) {
   return Eigen::Translation3d(t.point) * Eigen::AngleAxisd(angle * t.scale, t.axis) * Eigen::Translation3d(-t.point) *
          t.pose;
@@ -149,37 +171,38 @@ json runGraspBench(const GraspBenchOptions& o) {
   }
   size_t checks = 0, interpolation_checks = 0, distances = 0;
   std::vector<double> contact_angle(steps.size());
+  auto stepOne = [&](size_t i, bool interpolate, size_t& counter) {
+    const SteppedJoint& sj = stepped[i];
+    if (interpolate) contact_angle[i] = sj.limit;
+    if (!(sj.limit > 0)) return;
+    for (double a = kStep; a <= sj.limit + 1e-12; a += kStep) {
+      std::vector<const TurningLink*> hit;
+      for (const TurningLink& t : sj.links) {
+        ++counter;
+        if (fclCollide(*fcl_links[t.link], turned(t, a), fcl_object, Pose::Identity())) {
+          hit.push_back(&t);
+          if (!interpolate) break;
+        }
+      }
+      if (hit.empty()) continue;
+      if (!interpolate) return;
+      contact_angle[i] = interpolateToContact(a - kStep, a, kInterpolationStop, [&](double angle) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const TurningLink* l : hit) {
+          ++distances;
+          d = std::min(d, fclDistance(*fcl_links[l->link], turned(*l, angle), fcl_object, Pose::Identity()));
+          if (d <= 0) break;
+        }
+        return d;
+      });
+      return;
+    }
+  };
   auto step = [&](bool interpolate) {
     size_t& counter = interpolate ? interpolation_checks : checks;
     counter = 0;
     if (interpolate) distances = 0;
-    for (size_t i = 0; i < steps.size(); ++i) {
-      const SteppedJoint& sj = stepped[i];
-      if (interpolate) contact_angle[i] = sj.limit;
-      if (!(sj.limit > 0)) continue;
-      for (double a = kStep; a <= sj.limit + 1e-12; a += kStep) {
-        std::vector<const TurningLink*> hit;
-        for (const TurningLink& t : sj.links) {
-          ++counter;
-          if (fclCollide(*fcl_links[t.link], turned(t, a), fcl_object, Pose::Identity())) {
-            hit.push_back(&t);
-            if (!interpolate) break;
-          }
-        }
-        if (hit.empty()) continue;
-        if (!interpolate) break;
-        contact_angle[i] = interpolateToContact(a - kStep, a, kInterpolationStop, [&](double angle) {
-          double d = std::numeric_limits<double>::infinity();
-          for (const TurningLink* l : hit) {
-            ++distances;
-            d = std::min(d, fclDistance(*fcl_links[l->link], turned(*l, angle), fcl_object, Pose::Identity()));
-            if (d <= 0) break;
-          }
-          return d;
-        });
-        break;
-      }
-    }
+    for (size_t i = 0; i < steps.size(); ++i) stepOne(i, interpolate, counter);
   };
   auto stepping = [&] { step(false); };
   auto interpolating = [&] { step(true); };
@@ -210,6 +233,30 @@ json runGraspBench(const GraspBenchOptions& o) {
       gap = std::min(gap, fclDistance(*fcl_links[t.link], turned(t, exact_angle[i]), fcl_object, Pose::Identity()));
     if (gap <= bo.tolerance) ++touching;
   }
+
+  // Each step again, timed alone by both methods (one run): where a step's contact lies tells where the ratio is won
+  // and lost, the steps paying a check a degree up to the contact, the exact search about the same wherever it lies.
+  // A step's exact queries follow one another in `queries`, one group.
+  std::vector<ContactBand> bands = contactBands();
+  std::vector<Motion> alone(queries.size());
+  const std::vector<size_t> one_group(queries.size(), 0);
+  size_t timing_checks = 0;  // counted in the runs above already
+  for (size_t q = 0, i = 0; i < steps.size(); ++i) {
+    const size_t first = q;
+    while (q < queries.size() && step_of[q] == i) ++q;
+    if (q == first) continue;  // no angle left to close
+    ContactBand& b = bands[bandOf(bands, exact_hit[i], exact_angle[i])];
+    ++b.steps;
+    b.exact_ms += 1000 * secondsOf([&] {
+      rotateTogether(*exact_backend, std::span(queries).subspan(first, q - first),
+                     std::span(one_group).first(q - first), 1, std::span(alone).subspan(first, q - first));
+    });
+    b.stepping_ms += 1000 * secondsOf([&] { stepOne(i, false, timing_checks); });
+  }
+  json by_contact = json::array();
+  for (const ContactBand& b : bands)
+    by_contact.push_back(
+        {{"contact", b.name}, {"steps", b.steps}, {"exact_ms", b.exact_ms}, {"stepping_ms", b.stepping_ms}});
 
   const double total_s = r.timing.total_ms / 1000;
   return {{"schema", "settle.bench.grasp/1"},
@@ -249,7 +296,8 @@ json runGraspBench(const GraspBenchOptions& o) {
             {"exact_contacts_touching", touching},
             {"steps_fcl_passed_a_touch", fcl_passed},
             {"steps_exact_missed_a_contact", exact_missed},
-            {"runs", exact_t.runs}}},
+            {"runs", exact_t.runs},
+            {"by_contact", by_contact}}},
           {"targets", {{"total_s", 2.0}, {"speedup", 20.0}}}};
 }
 
@@ -280,6 +328,13 @@ void printGraspBench(const json& r) {
               c["exact_contacts_touching"].get<size_t>(), c["exact_contacts"].get<size_t>(),
               r["tolerance"].get<double>(), c["steps_fcl_passed_a_touch"].get<size_t>(),
               c["steps_exact_missed_a_contact"].get<size_t>());
+  std::printf("  by where a step's contact lies (each step timed alone, one run):\n");
+  std::printf("    %-14s %6s %10s %12s %7s\n", "contact", "steps", "exact ms", "stepping ms", "ratio");
+  for (const json& b : c["by_contact"]) {
+    const double e = b["exact_ms"].get<double>(), st = b["stepping_ms"].get<double>();
+    std::printf("    %-14s %6zu %10.1f %12.1f %6.1fx\n", b["contact"].get<std::string>().c_str(),
+                b["steps"].get<size_t>(), e, st, e > 0 ? st / e : 0.0);
+  }
   const double total_s = p["total_ms"].get<double>() / 1000;
   auto verdict = [](double x) { return x >= 20 ? "met" : "missed"; };
   std::printf("  targets: total <= 2 s (%s, %.2f s), >= 20x faster than stepping (%s: %.1fx 1-degree steps alone, "

@@ -5,7 +5,8 @@
 // from the same start states, against the exact rotations of those same steps; once the steps alone (contacts to a
 // degree), once with the first colliding step bisected by distance until the links are within 0.05 mm of the object, as
 // GraspIt!'s auto-grasp goes on to do (`Robot::interpolateJoints`, half its 0.1 mm contact threshold). Every exact
-// contact is checked against FCL's distance.
+// contact is checked against FCL's distance. Then each step once more, timed alone by the exact search and the steps,
+// the times summed by where the step's exact contact lies (none, at the start, under 1, 5, 15, 45 degrees, farther).
 #include <string>
 
 #include <nlohmann/json.hpp>

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -223,6 +224,35 @@ TEST(BenchPlace, ReportsThePlannerAndBulletOnAllCores) {
   EXPECT_GT(b["ms_per_position"].get<double>(), 0);
   EXPECT_NEAR(j["speedup_vs_bullet"].get<double>(),
               b["estimated_all_ms"].get<double>() / j["planner"]["total_ms"].get<double>(), 1e-9);
+}
+
+// settle bench grasp, once: the finger closing's steps by where their exact contact lies, each counted once.
+TEST(BenchGrasp, ReportsTheFingerClosingByWhereItsContactLies) {
+  SETTLE_REQUIRE_DATA();
+  const Outcome r = settle("bench grasp --data " + dataDir().string() + " --repeats 1 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "settle.bench.grasp/1");
+  const nlohmann::json& c = j["closing"];
+  const std::vector<std::string> names{"none",         "at the start", "< 1 degree",   "< 5 degrees",
+                                       "< 15 degrees", "< 45 degrees", ">= 45 degrees"};
+  ASSERT_EQ(c["by_contact"].size(), names.size());
+  size_t with_contact = 0, all = 0;
+  double stepping_ms = 0;
+  for (size_t k = 0; k < names.size(); ++k) {
+    const nlohmann::json& b = c["by_contact"][k];
+    EXPECT_EQ(b["contact"], names[k]);
+    EXPECT_GE(b["exact_ms"].get<double>(), 0);
+    if (k > 0) with_contact += b["steps"].get<size_t>();
+    all += b["steps"].get<size_t>();
+    stepping_ms += b["stepping_ms"].get<double>();
+  }
+  // every step with an exact contact falls in one band of contacts, and every step that turns in one band
+  EXPECT_EQ(with_contact, c["exact_contacts"].get<size_t>());
+  EXPECT_LE(all, c["steps"].get<size_t>());
+  EXPECT_GT(c["by_contact"][0]["steps"].get<size_t>(), 0u);  // some fingers close all the way
+  EXPECT_GT(c["by_contact"][1]["steps"].get<size_t>(), 0u);  // and some links touch as their joint turns on
+  EXPECT_GT(stepping_ms, 0);
 }
 
 }  // namespace
