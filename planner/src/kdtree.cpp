@@ -203,6 +203,9 @@ struct BvhBuilder {
             double& radius) const {
     const geo::V3<double> start = 0.5 * (box.lo + box.hi);
     geo::V3<double> c = start;
+    // a large cluster's steps look at every stride-th primitive only (its radius below holds them all): the steps over
+    // all of them made building the dish rack's hierarchies 2.2x slower
+    const size_t stride = (end - begin + kBallSample - 1) / kBallSample;
     for (int step = 1; step <= kBallSteps && end - begin > 1; ++step) {
       geo::V3<double> far = c;
       double d2 = -1.0;
@@ -210,7 +213,7 @@ struct BvhBuilder {
         const double d = geo::norm2(p - c);
         if (d > d2) d2 = d, far = p;
       };
-      for (size_t i = begin; i < end; ++i) {
+      for (size_t i = begin; i < end; i += stride) {
         if (ends.empty()) {
           farther(centres[ids[i]]);
         } else {
@@ -226,6 +229,7 @@ struct BvhBuilder {
     radius = r < r_start ? r : r_start;
   }
   static constexpr int kBallSteps = 32;
+  static constexpr size_t kBallSample = 256;
 
   // Partitions ids and returns the split point, or begin for a leaf.
   size_t chooseSplit(std::vector<uint32_t>& ids, size_t begin, size_t end, const Box& box, const Box& cbox,
