@@ -21,7 +21,6 @@
 namespace settle::physics {
 namespace {
 
-
 bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int part_a, int index_a,
                          const btCollisionObjectWrapper* b, int part_b, int index_b) {
   if (correctAreaContact(cp, a, b)) return true;

@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "settle/area_faces.h"
 #include "settle/contact_normals.h"
 #include "settle/error.h"
 #include "settle/initial_poses.h"

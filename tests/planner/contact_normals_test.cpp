@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "settle/area_faces.h"
 #include "settle/backend.h"
 #include "settle/contact_normals.h"
 #include "settle/shapes.h"

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "settle/area_faces.h"
 #include "settle/error.h"
 #include "settle/initial_poses.h"
 #include "settle/placement.h"

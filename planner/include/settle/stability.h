@@ -11,7 +11,6 @@
 #include <array>
 #include <vector>
 
-#include "settle/area_faces.h"
 #include "settle/contact.h"
 #include "settle/mesh.h"
 #include "settle/trace.h"
