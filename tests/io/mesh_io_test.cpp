@@ -305,6 +305,13 @@ TEST_F(MeshIoTest, RejectsNanAndInfinity) {
   std::string inf = cube;
   inf.replace(inf.find("v 0 1 0"), 7, "v 0 inf 0");
   expectRejected(write("inf.obj", inf), "non-finite");
+  // a NaN vertex used only by a later face, which welding used to merge away into a "degenerate triangle"
+  const std::string tail = cube + "v 5 nan 7\nf 1 2 5\n";
+  expectRejected(write("nan_tail.obj", tail), "non-finite coordinate (NaN or infinity) in a vertex of face 5");
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n";
+  expectRejected(write("nan.ply", ply), "in a vertex of face 1");
   // scaling a finite file into overflow is caught too
   std::string huge = cube;
   huge.replace(huge.find("v 1 0 0"), 7, "v 1e300 0 0");

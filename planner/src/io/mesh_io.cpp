@@ -85,6 +85,24 @@ double widen(float x) {
   return out;
 }
 
+/// A NaN or infinite coordinate, before post-processing: welding would merge a NaN vertex into another (NaN
+/// compares unequal to everything, and the spatial sort then misplaces it), hiding it behind a "degenerate triangle".
+/// Named by face: importers copy vertices per face corner, so a vertex's number is not the file's.
+void checkFinite(const std::string& path, const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& src = *scene.mMeshes[m];
+    for (unsigned f = 0; f < src.mNumFaces; ++f)
+      for (unsigned k = 0; k < src.mFaces[f].mNumIndices; ++k) {
+        const unsigned v = src.mFaces[f].mIndices[k];
+        if (v >= src.mNumVertices) continue;
+        const aiVector3D& p = src.mVertices[v];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          throw Error(path + ": non-finite coordinate (NaN or infinity) in a vertex of face " + std::to_string(f + 1) +
+                      (scene.mNumMeshes > 1 ? " of mesh " + std::to_string(m + 1) : std::string()));
+      }
+  }
+}
+
 /// Row-major 4x4 from assimp's matrix (a1..d4 are rows).
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d out;
@@ -163,6 +181,7 @@ Mesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces && !faces; ++f)
       faces = scene->mMeshes[m]->mNumVertices > 0 && scene->mMeshes[m]->mFaces[f].mNumIndices >= 3;
   if (!faces) throw Error(path + ": no triangles in the file");
+  checkFinite(path, *scene);
   scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure | aiProcess_Triangulate |
                                        aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr) throw Error(path + ": invalid mesh data: " + oneLine(importer.GetErrorString()));
