@@ -15,13 +15,18 @@ int main(int argc, char** argv) {
   // one line, as settle's own errors read (CLI11's default adds "Run with --help for more information." below)
   app.failure_message([](const CLI::App* root, const CLI::Error& e) {
     std::string command = "settle";  // and the subcommands parsed before the failure
-    for (const CLI::App* a = root; a && !a->get_subcommands().empty(); a = a->get_subcommands().front())
-      command += " " + a->get_subcommands().front()->get_name();
+    const CLI::App* last = root;
+    for (; !last->get_subcommands().empty(); last = last->get_subcommands().front())
+      command += " " + last->get_subcommands().front()->get_name();
     std::string message = e.what();
     // CLI11 calls a word that names no command (or an option that settle lacks) a missing subcommand
-    if (root->get_subcommands().empty() && !root->remaining().empty()) {
-      const std::string word = root->remaining().front();
-      message = (word.rfind('-', 0) == 0 ? "unknown option '" : "unknown command '") + word + "'";
+    // and "The following argument was not expected" for an option a command lacks
+    const bool has_commands = !last->get_subcommands([](const CLI::App*) { return true; }).empty();
+    const bool extra = dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr;
+    if ((has_commands || extra) && !last->remaining().empty()) {
+      const std::string word = last->remaining().front();
+      const bool option = word.rfind('-', 0) == 0;
+      message = (option ? "unknown option '" : has_commands ? "unknown command '" : "unexpected argument '") + word + "'";
     }
     return "settle: error: " + message + " (see " + command + " --help)\n";
   });

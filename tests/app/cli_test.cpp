@@ -68,6 +68,17 @@ TEST_F(Cli, UnknownCommandIsNamed) {
   EXPECT_NE(r.err.find("unknown command 'palce' (see settle --help)"), std::string::npos) << r.err;
   const Outcome o = settle("--verbose");
   EXPECT_NE(o.err.find("unknown option '--verbose'"), std::string::npos) << o.err;
+  // below a command too: a mistyped benchmark, an option the command lacks, a stray word
+  const Outcome bench = settle("bench plcae");
+  EXPECT_NE(bench.code, 0);
+  EXPECT_NE(bench.err.find("unknown command 'plcae' (see settle bench --help)"), std::string::npos) << bench.err;
+  const Outcome option = settle("mesh info " + cube_ + " --colour red");
+  EXPECT_NE(option.code, 0);
+  EXPECT_NE(option.err.find("unknown option '--colour' (see settle mesh info --help)"), std::string::npos)
+      << option.err;
+  const Outcome word = settle("mesh info " + cube_ + " " + plane_);
+  EXPECT_NE(word.code, 0);
+  EXPECT_NE(word.err.find("unexpected argument '" + plane_ + "'"), std::string::npos) << word.err;
   const Outcome none = settle("");
   EXPECT_NE(none.err.find("A subcommand is required"), std::string::npos) << none.err;
 }
