@@ -39,15 +39,21 @@ const CLI::Validator& nonNegativeNumber() {
   return check;
 }
 
-const CLI::Validator& positiveWholeNumber() {
-  static const CLI::Validator check(
-      [](std::string& text) -> std::string {
-        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-        if (digits && text.find_first_not_of('0') != std::string::npos) return {};
-        return "must be a positive whole number, got " + text;
-      },
-      "N>0");
-  return check;
+const CLI::Validator& triangleTarget(bool zero_allowed) {
+  auto make = [](bool zero) {
+    const std::string expected = zero ? "0 (as it is) or a whole number of at least 4" : "a whole number of at least 4";
+    return CLI::Validator(
+        [zero, expected](std::string& text) -> std::string {
+          const bool digits =
+              !text.empty() && text.size() < 10 && text.find_first_not_of("0123456789") == std::string::npos;
+          const long n = digits ? std::stol(text) : -1;
+          if ((zero && n == 0) || n >= 4) return {};
+          return "must be " + expected + ", got " + text;
+        },
+        zero ? "0|N>=4" : "N>=4");
+  };
+  static const CLI::Validator with_zero = make(true), without = make(false);
+  return zero_allowed ? with_zero : without;
 }
 
 }  // namespace settle::app

@@ -9,7 +9,8 @@ namespace settle::app {
 const CLI::Validator& positiveNumber();
 /// A finite number not below zero: "must be zero or a positive number, got -1".
 const CLI::Validator& nonNegativeNumber();
-/// Digits only, not all zeros: "must be a positive whole number, got 0".
-const CLI::Validator& positiveWholeNumber();
+/// A simplification target: a whole number, 4 or more (the fewest of a closed surface), or 0 where "as it is" is
+/// allowed: "must be 0 (as it is) or a whole number of at least 4, got 2".
+const CLI::Validator& triangleTarget(bool zero_allowed);
 
 }  // namespace settle::app

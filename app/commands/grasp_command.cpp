@@ -228,7 +228,8 @@ void addGraspCommand(CLI::App& root) {
   cmd->add_option("--object-pose", o->object_pose, "with --area: the object's pose on it, 16 numbers row-major");
   cmd->add_option("--scale", o->scale, "units of the mesh files (0.01 for cm)")->check(positiveNumber());
   cmd->add_option("--up", o->up, "up axis of the mesh files")->check(CLI::IsMember({"x", "y", "z"}));
-  cmd->add_option("--triangles", o->triangles, "simplify the object to this many triangles first (0: as it is)");
+  cmd->add_option("--triangles", o->triangles, "simplify the object to this many triangles first (0: as it is)")
+      ->check(triangleTarget(true));
   cmd->add_option("--presets", o->presets, "positioning presets to try, comma-separated (default: all the hand's)");
   cmd->add_option("--turns", o->turns, "approaches per surface patch, turned about the approach axis")
       ->check(positiveNumber());

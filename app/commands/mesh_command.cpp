@@ -110,7 +110,7 @@ void addMeshCommand(CLI::App& root) {
   info->add_option("--scale", opts->scale, "Multiply file coordinates by this (0.01 for centimetres)");
   info->add_option("--up", opts->up, "The file's up axis")->check(CLI::IsMember({"x", "y", "z"}));
   info->add_option("--triangles", opts->triangles, "Simplify to at most this many triangles first")
-      ->check(positiveWholeNumber());
+      ->check(triangleTarget(false));
   info->add_option("--out", opts->out, "Write the (simplified) mesh here: .obj or .ply");
   info->add_flag("--json", opts->json, "Print a JSON object instead of text");
   info->callback([opts] { runMeshInfo(*opts); });

@@ -153,8 +153,10 @@ void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
   cmd->add_option("--depth", o.depth, "largest tree depth");
   cmd->add_option("--orientations", o.orientations, "extra initial orientations (faces down, turns about gravity)");
   cmd->add_option("--object-pose", o.object_pose, "the object's given orientation, 16 numbers row-major");
-  cmd->add_option("--triangles", o.triangles, "simplify the object to this many triangles first (0: as it is)");
-  cmd->add_option("--area-triangles", o.area_triangles, "simplify the area first (0: as it is)");
+  cmd->add_option("--triangles", o.triangles, "simplify the object to this many triangles first (0: as it is)")
+      ->check(triangleTarget(true));
+  cmd->add_option("--area-triangles", o.area_triangles, "simplify the area first (0: as it is)")
+      ->check(triangleTarget(true));
   cmd->add_option("--top", o.top, "placements to keep")->check(positiveNumber());
   cmd->add_option("--com", o.com, "centre of mass: vertex (mean of vertices, the paper's), surface or volume");
   cmd->add_option("--friction", o.friction, "support planes steeper than atan(friction) do not hold");

@@ -334,7 +334,8 @@ void addValidateCommand(CLI::App& root) {
   cmd->add_option("--up", o->up, "with --object: up axis of the mesh file")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->add_option("--triangles", o->triangles,
                   "with --grasps: simplify the object to this many triangles, as settle grasp did (0: as it is)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(triangleTarget(true));
   cmd->add_option("--gripper", o->gripper, "with --grasps: gripper URDF (default: the bundled settle_hand)");
   cmd->add_option("--hand", o->hand, "with --grasps: hand file (settle.hand/1; default: beside the URDF)");
   cmd->add_option("--out", o->out,

@@ -95,7 +95,18 @@ TEST_F(Cli, OutOfRangeNumbersReadPlainly) {
   EXPECT_EQ(ok.code, 0) << ok.err;
   const Outcome none = settle("mesh info " + cube_ + " --triangles 0");
   EXPECT_NE(none.code, 0);
-  EXPECT_NE(none.err.find("--triangles: must be a positive whole number, got 0"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("--triangles: must be a whole number of at least 4, got 0"), std::string::npos) << none.err;
+  // a closed surface has at least 4 triangles: fewer used to give back the mesh unsimplified, without a word
+  for (const std::string& bad : {std::string("3"), std::string("-1"), std::string("1e3")}) {
+    const Outcome r = settle("grasp --object " + cube_ + " --triangles " + bad);
+    EXPECT_NE(r.code, 0) << bad;
+    EXPECT_NE(r.err.find("--triangles: must be 0 (as it is) or a whole number of at least 4, got " + bad),
+              std::string::npos)
+        << r.err;
+  }
+  const Outcome area = settle("place --object " + cube_ + " --area " + plane_ + " --area-triangles 2");
+  EXPECT_NE(area.err.find("--area-triangles: must be 0 (as it is)"), std::string::npos) << area.err;
+  EXPECT_EQ(settle("mesh info " + cube_ + " --triangles 4").code, 0);
 }
 
 TEST_F(Cli, TranslateAnswersJson) {

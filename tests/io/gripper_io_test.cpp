@@ -233,6 +233,10 @@ TEST_F(GripperIo, HandFileErrors) {
   e = fails(R"({"schema": "settle.hand/1", "palm": {"approach": [0, 0, 1], "sliding": [0, 1, 1]},
     "fingers": [{"name": "arm", "closing": ["shoulder"]}]})");
   EXPECT_NE(e.find("orthogonal"), std::string::npos) << e;
+  e = fails(R"({"schema": "settle.hand/1", "palm": {"approach": [0, 0, 1], "normal": "up"},
+    "fingers": [{"name": "arm", "closing": ["shoulder"]}]})");
+  EXPECT_NE(e.find("palm.normal: expected an array of 3 numbers"), std::string::npos) << e;
+  EXPECT_EQ(e.find("bad.hand.json"), e.rfind("bad.hand.json")) << "the file named once: " << e;
   e = fails(R"({"schema": "settle.hand/1", "palm": {"link": "arm", "approach": [0, 0, 1], "sliding": [1, 0, 0]},
     "fingers": [{"name": "arm", "closing": ["shoulder"]}]})");
   EXPECT_NE(e.find("not rigidly attached"), std::string::npos) << e;

@@ -87,9 +87,11 @@ Hand parseHand(const Context& ctx, const json& doc, const Gripper& g, const Warn
   const json& palm = doc["palm"];
   checkKeys(ctx, palm, "palm", {"link", "origin", "normal", "sliding", "approach"});
   if (!palm.contains("approach")) ctx.fail("palm.approach", "missing");
+  // read before the try: their own errors name the file already
+  const Vec3 origin = vec3(ctx, palm, "palm", "origin"), normal = vec3(ctx, palm, "palm", "normal"),
+             sliding = vec3(ctx, palm, "palm", "sliding"), approach = vec3(ctx, palm, "palm", "approach");
   try {
-    h.palm = palmFromNsa(vec3(ctx, palm, "palm", "origin"), vec3(ctx, palm, "palm", "normal"),
-                         vec3(ctx, palm, "palm", "sliding"), vec3(ctx, palm, "palm", "approach"));
+    h.palm = palmFromNsa(origin, normal, sliding, approach);
   } catch (const Error& e) {
     throw Error(ctx.file + ": " + e.what());
   }
