@@ -62,6 +62,23 @@ Pose parsePose(const std::string& text, const std::string& option) {
   return pose;
 }
 
+JointValues graspJointValues(const std::string& file, const GraspResult& result, size_t index, const Gripper& gripper,
+                             const std::string& gripper_name) {
+  const Grasp& g = result.grasps.at(index);
+  const std::string key = file + ": grasps[" + std::to_string(index) + "]";
+  if (!g.base_pose.matrix().allFinite()) throw Error(key + ".base_pose: not finite");
+  // the gripper the file names lacking it means a broken file; another gripper, a missing --gripper
+  const bool planned_with = !result.gripper.empty() && std::filesystem::path(gripper.source) == std::filesystem::path(result.gripper);
+  for (const auto& [name, value] : g.joints)
+    if (findJoint(gripper, name) < 0)
+      throw Error(key + ".joints: " + name + " is not a joint of " + gripper_name +
+                  (planned_with ? std::string(", the gripper the file names")
+                                : " (planned with " +
+                                      (result.gripper.empty() ? std::string("another gripper") : result.gripper) +
+                                      "; give it with --gripper)"));
+  return jointValues(gripper, g.joints);
+}
+
 nlohmann::json toJson(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
 nlohmann::json toJson(const Contact& c) {

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "settle/contact.h"
+#include "settle/grasp.h"
+#include "settle/gripper.h"
 #include "settle/io/scene.h"
 #include "settle/placement.h"
 #include "settle/types.h"
@@ -28,6 +30,12 @@ void progressBar(const char* label, const char* unit, int done, int all);
 /// The scene's "gripper": {"urdf": PATH, "hand": PATH}, paths relative to the scene file; fills urdf and hand
 /// where they are still empty (options given on the command line win).
 void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand);
+
+/// The joint values of grasp `index` of `result` (read from `file`) for `gripper`, named `gripper_name` in messages:
+/// a joint the gripper lacks, or a base pose not finite, is one error naming the grasp, the gripper it was planned
+/// with and --gripper.
+JointValues graspJointValues(const std::string& file, const GraspResult& result, size_t index, const Gripper& gripper,
+                             const std::string& gripper_name);
 
 nlohmann::json toJson(const Vec3& v);
 nlohmann::json toJson(const Contact& c);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "commands/cli_checks.h"
 #include "commands/common.h"
 #include "commands/placement_pictures.h"
 #include "settle/error.h"
@@ -61,8 +62,9 @@ void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
     throw Error(o.grasps + ": --grasp " + std::to_string(o.grasp) + ": the file has " +
                 std::to_string(r.grasps.size()) + " grasps (0 to " + std::to_string(int(r.grasps.size()) - 1) + ")");
   const Grasp& g = r.grasps[o.grasp];
-  const Gripper gripper = loadGripper(o.gripper.empty() ? r.gripper : o.gripper, o.hand);
-  const JointValues q = jointValues(gripper, g.joints, zeroValues(gripper));
+  const std::string urdf = o.gripper.empty() ? r.gripper : o.gripper;
+  const Gripper gripper = loadGripper(urdf, o.hand);
+  const JointValues q = graspJointValues(o.grasps, r, size_t(o.grasp), gripper, urdf);
   const std::vector<Pose> poses = linkPoses(gripper, q, g.base_pose);
   for (size_t l = 0; l < gripper.links.size(); ++l)
     if (!gripper.links[l].mesh.triangles.empty()) content.gripper.push_back({shareMesh(gripper.links[l].mesh), poses[l]});
@@ -171,11 +173,13 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->add_option("--scale", options->scale, "quick look: multiply file coordinates by this (0.01 for cm)");
   cmd->add_option("--up", options->up, "quick look: the files' up axis, x, y or z");
   cmd->add_option("--grasps", options->grasps, "quick look: a grasp result (settle.grasps/1) to draw from");
-  cmd->add_option("--grasp", options->grasp, "quick look: which grasp of --grasps (rank, from 0)");
+  cmd->add_option("--grasp", options->grasp, "quick look: which grasp of --grasps (rank, from 0)")
+      ->check(nonNegativeNumber());
   cmd->add_option("--placements", options->placements,
                   "with --scene: a placement result (settle.placements/1, or settle validate --out's) to draw from; "
                   "writes OUT/placement_K.png and OUT/placement_K_close.png");
-  cmd->add_option("--placement", options->placement, "with --placements: which placement (rank, from 0)");
+  cmd->add_option("--placement", options->placement, "with --placements: which placement (rank, from 0)")
+      ->check(nonNegativeNumber());
   cmd->add_option("--gripper", options->gripper, "quick look: the gripper URDF (default: the one the result names)");
   cmd->add_option("--hand", options->hand, "quick look: the gripper's hand file (default: beside the URDF)");
   cmd->add_option("--width", options->width, "image width in pixels")->check(CLI::Range(1, 8192));

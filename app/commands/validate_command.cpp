@@ -241,8 +241,10 @@ void runValidateGrasps(ValidateOptions o) {
     gripper = loadGripper(o.gripper, o.hand);
   else if (!o.hand.empty())
     gripper = loadGripper(std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf", o.hand);
-  else
+  else {
     gripper = makeSettleHand();  // what assets/grippers/settle_hand/ holds, settle grasp's default
+    gripper.source = std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf";
+  }
   const std::string gripper_name = o.gripper.empty() ? "the bundled " + gripper.name : o.gripper;
   if (o.triangles < 0) throw Error("--triangles: must be 0 (as it is) or more");
   // the grasps' base poses are in the frame of the mesh they were planned on: the simplified one, as settle grasp
@@ -252,17 +254,7 @@ void runValidateGrasps(ValidateOptions o) {
   const size_t n = o.top == 0 ? result.grasps.size() : std::min<size_t>(size_t(o.top), result.grasps.size());
   // every grasp's joints and base first: a grasps file for another gripper is one error, before any table
   std::vector<JointValues> values(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Grasp& g = result.grasps[i];
-    const std::string key = o.grasps + ": grasps[" + std::to_string(i) + "]";
-    if (!g.base_pose.matrix().allFinite()) throw Error(key + ".base_pose: not finite");
-    for (const auto& [name, value] : g.joints)
-      if (findJoint(gripper, name) < 0)
-        throw Error(key + ".joints: " + name + " is not a joint of " + gripper_name + " (planned with " +
-                    (result.gripper.empty() ? std::string("another gripper") : result.gripper) +
-                    "; give it with --gripper)");
-    values[i] = jointValues(gripper, g.joints);
-  }
+  for (size_t i = 0; i < n; ++i) values[i] = graspJointValues(o.grasps, result, i, gripper, gripper_name);
 
   physics::ShakeParams params;
   if (o.friction_given) params.friction = o.friction;

@@ -215,6 +215,21 @@ TEST_F(Cli, GraspOfABoxWritesRankedForceClosureGrasps) {
   const Outcome s = settle("snapshot --object " + box + " --grasps " + out.string() + " --grasp 0 --out " + png.string());
   EXPECT_EQ(s.code, 0) << s.err;
   EXPECT_TRUE(fs::exists(png));
+  const Outcome negative =
+      settle("snapshot --object " + box + " --grasps " + out.string() + " --grasp -1 --out " + png.string());
+  EXPECT_NE(negative.err.find("--grasp: must be zero or a positive number, got -1"), std::string::npos)
+      << negative.err;
+  // a grasp naming a joint its own gripper lacks: the file is broken, and both commands say where
+  nlohmann::json broken = nlohmann::json::parse(std::ifstream(out));
+  broken["grasps"][0]["joints"]["elbow"] = 0.5;
+  const fs::path broken_file = dir_ / "broken.json";
+  std::ofstream(broken_file) << broken.dump();
+  for (const std::string& command : {"snapshot --out " + png.string() + " --grasp 0", std::string("validate")}) {
+    const Outcome r = settle(command + " --object " + box + " --grasps " + broken_file.string());
+    EXPECT_EQ(r.code, 1) << command;
+    EXPECT_NE(r.err.find("broken.json: grasps[0].joints: elbow is not a joint of"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the gripper the file names"), std::string::npos) << r.err;
+  }
 }
 
 TEST_F(Cli, GraspBadInputIsAOneLineError) {
