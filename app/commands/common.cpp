@@ -91,9 +91,19 @@ nlohmann::json toJson(const Contacts& contacts) {
   return out;
 }
 
-void requireOutputs(const std::string& out, const std::string& trace, const std::string& snapshot_dir) {
-  if (!out.empty()) requireWritable(out);
-  if (!trace.empty()) requireWritable(trace);
+void requireNotInput(const std::string& output, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (output.empty() || !fs::exists(output, ec)) return;
+  for (const std::string& input : inputs)
+    if (!input.empty() && fs::equivalent(output, input, ec))
+      throw Error(output + ": is an input of this run (" + input + "); not overwritten");
+}
+
+void requireOutputs(const std::string& out, const std::string& trace, const std::string& snapshot_dir,
+                    const std::vector<std::string>& inputs) {
+  for (const std::string& file : {out, trace})
+    if (!file.empty()) requireWritable(file), requireNotInput(file, inputs);
   if (!snapshot_dir.empty()) requireCreatableFolder(snapshot_dir);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Parsing and printing shared by the commands.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,8 +20,13 @@ Vec3 parseVec3(const std::string& text, const std::string& option);
 Pose parsePose(const std::string& text, const std::string& option);
 
 /// Throws settle::Error for an output path that cannot be written (an empty one is not asked for): the result and
-/// trace files, and the snapshot folder to be created. Called before planning, so a typo fails at once.
-void requireOutputs(const std::string& out, const std::string& trace, const std::string& snapshot_dir);
+/// trace files, and the snapshot folder to be created; and for a result or trace file that is one of the run's
+/// inputs. Called before planning, so a typo fails at once.
+void requireOutputs(const std::string& out, const std::string& trace, const std::string& snapshot_dir,
+                    const std::vector<std::string>& inputs);
+/// Throws settle::Error when `output` is one of `inputs` (the same file by any path: a result written over the
+/// object's mesh would lose it). Empty paths and inputs that do not exist are passed over.
+void requireNotInput(const std::string& output, const std::vector<std::string>& inputs);
 
 /// --com: vertex, surface or volume; throws settle::Error otherwise.
 CentreOfMass parseCentreOfMass(const std::string& text);

@@ -71,11 +71,14 @@ void printSummary(const GraspResult& r) {
 void runGrasp(GraspOptions o) {
   Mesh object;
   std::optional<Mesh> obstacle;
+  std::vector<std::string> inputs{o.scene, o.object, o.area, o.gripper, o.hand};
   if (!o.scene.empty()) {
     if (!o.object.empty() || !o.area.empty()) throw Error("grasp: give --scene or --object [--area], not both");
     const Scene scene = loadScene(o.scene);
     object = loadSceneMesh(scene, scene.object, "object");
     o.object = scene.object.resolved;
+    inputs.push_back(scene.object.resolved);
+    if (scene.area) inputs.push_back(scene.area->resolved);
     // the object stands where the scene puts it; plan in its frame, the area an obstacle there
     if (scene.area)
       obstacle = transformed(loadSceneMesh(scene, *scene.area, "area"),
@@ -109,7 +112,9 @@ void runGrasp(GraspOptions o) {
   p.min_weight = o.min_weight;
   p.presets = splitList(o.presets);
   p.com = parseCentreOfMass(o.com);
-  requireOutputs(o.out, o.trace, o.snapshot);
+  inputs.push_back(o.gripper);  // the scene's, or the bundled one
+  inputs.push_back(o.hand);
+  requireOutputs(o.out, o.trace, o.snapshot, inputs);
   BackendOptions bo;
   bo.tolerance = defaultTolerance(object, object);
   auto backend = makeBackend(o.backend, bo);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/cli_checks.h"
+#include "commands/common.h"
 #include "commands/commands.h"
 #include "settle/io/mesh_io.h"
 #include "settle/simplify.h"
@@ -90,7 +91,7 @@ void runMeshInfo(const MeshInfoOptions& o) {
   load.up = o.up.empty() ? 'z' : o.up[0];
   const Mesh loaded = loadMesh(o.file, load);
   const Mesh mesh = o.triangles > 0 ? simplifyMesh(loaded, o.triangles) : loaded;
-  if (!o.out.empty()) saveMesh(mesh, o.out);
+  if (!o.out.empty()) requireNotInput(o.out, {o.file}), saveMesh(mesh, o.out);
   const nlohmann::json j = report(loaded, mesh, o);
   if (o.json)
     std::printf("%s\n", j.dump(2).c_str());

@@ -126,7 +126,7 @@ void runPlace(PlaceOptions o) {
   p.support = o.support;
   p.balance = o.balance;
   p.com = parseCentreOfMass(o.com);
-  requireOutputs(o.out, o.trace, o.snapshot);
+  requireOutputs(o.out, o.trace, o.snapshot, {o.scene, o.object, o.area});
   auto backend = makeBackend(o.backend, object, area);
   Trace trace;
   PlacementResult r = planPlacements(object, area, p, *backend, &trace, object_pose, placeProgress);

@@ -131,6 +131,7 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
   const fs::path parent = fs::path(o.out).parent_path();
   std::error_code ec;
   if (!parent.empty() && !fs::is_directory(parent, ec)) throw Error(o.out + ": folder " + parent.string() + " does not exist");
+  requireNotInput(o.out, {o.object, o.area, o.grasps, o.gripper, o.hand});
   jobs.push_back({o.out, render::buildDrawList(content), std::nullopt});
   return jobs;
 }

@@ -121,6 +121,7 @@ void runValidatePlacements(const ValidateOptions& o) {
     throw Error("--object, --gripper, --hand: only with --grasps (placements take the object from --scene)");
   const Scene scene = loadScene(o.scene);
   if (!scene.area) throw Error(o.scene + ": area: missing (validate needs an area to put the object on)");
+  requireNotInput(o.out, {o.scene, o.result, scene.object.resolved, scene.area->resolved});
   const PlacementResult result = readPlacements(o.result);
   const Mesh object = loadSceneMesh(scene, scene.object, "object");
   const Mesh area = loadSceneMesh(scene, *scene.area, "area");

@@ -77,6 +77,26 @@ TEST_F(PlaceCli, BalanceAsksForEquilibriumUnderTheTippingAngle) {
   EXPECT_TRUE(readPlacements(path("heuristic.json")).placements[0].stable);
 }
 
+TEST_F(PlaceCli, AnOutputNamingAnInputIsRefusedBeforePlanning) {
+  // --out or --trace over the object or the area, by any path to it, would lose the mesh
+  const auto size = fs::file_size(cube_);
+  const std::string other_path = (dir_ / "." / "cube.obj").string();
+  for (const std::string& more : {"--out " + cube_, "--trace " + other_path, "--out " + plane_}) {
+    const CliOutcome r = place(plane_, more);
+    EXPECT_EQ(r.code, 1) << more;
+    EXPECT_NE(r.err.find(": is an input of this run ("), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;  // before the planning
+  }
+  EXPECT_EQ(fs::file_size(cube_), size);
+  EXPECT_EQ(loadMesh(cube_).triangles.size(), 12u);
+  EXPECT_EQ(loadMesh(plane_).triangles.size(), makePlane(0.3).triangles.size());
+  // and mesh info --out over its own input
+  const CliOutcome info = runSettle("mesh info " + cube_ + " --out " + cube_);
+  EXPECT_EQ(info.code, 1);
+  EXPECT_NE(info.err.find("is an input of this run"), std::string::npos) << info.err;
+  EXPECT_EQ(fs::file_size(cube_), size);
+}
+
 TEST_F(PlaceCli, NoStablePlacementWritesTheTraceAndNoResult) {
   const std::string trace = path("t.json"), out = path("r.json");
   const fs::path pictures = dir_ / "pictures";

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "settle/error.h"
+#include "settle/io/atomic_write.h"
 #include "settle/io/results_io.h"
 #include "test_support.h"
 
@@ -444,6 +445,23 @@ TEST_F(ResultsIoTest, FailedWriteLeavesNoFile) {
   EXPECT_THROW(writeTrace(someTrace(), path("taken")), Error);
   EXPECT_TRUE(fs::is_directory(dir_ / "taken"));
   EXPECT_FALSE(fs::exists(path("taken.tmp")));
+
+  // a read-only file (test data, a result kept for reference) is not replaced, though its folder is writable and
+  // the tests may run as root, whom permissions do not stop
+  const std::string kept = write("kept.obj", "v 0 0 0\n");
+  fs::permissions(kept, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  try {
+    writePlacements(someResult(), kept);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), kept + ": cannot write: the file is read-only; not replaced");
+  }
+  EXPECT_THROW(requireWritable(kept), Error);
+  EXPECT_FALSE(fs::exists(kept + ".tmp"));
+  std::ifstream in(kept);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "v 0 0 0\n");
+  fs::permissions(kept, fs::perms::owner_write, fs::perm_options::add);
+  EXPECT_NO_THROW(requireWritable(kept));
 }
 
 }  // namespace

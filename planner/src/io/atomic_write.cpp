@@ -9,6 +9,20 @@
 #include "settle/error.h"
 
 namespace settle {
+namespace {
+
+// A file nobody may write (test data, a result kept for reference): not replaced, though a move over it would
+// succeed (it needs only the folder writable, and root may write anything).
+bool writeProtected(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status s = fs::status(path, ec);
+  if (ec || !fs::is_regular_file(s)) return false;
+  return (s.permissions() & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) ==
+         fs::perms::none;
+}
+
+}  // namespace
 
 void commitWrite(const std::string& path, bool ok) {
   namespace fs = std::filesystem;
@@ -17,6 +31,10 @@ void commitWrite(const std::string& path, bool ok) {
   if (!ok) {
     fs::remove(tmp, ec);
     throw Error(path + ": writing failed");
+  }
+  if (writeProtected(path)) {
+    fs::remove(tmp, ec);
+    throw Error(path + ": cannot write: the file is read-only; not replaced");
   }
   fs::rename(tmp, path, ec);
   if (ec) {
@@ -54,6 +72,7 @@ std::string folderProblem(const fs::path& folder) {
 void requireWritable(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Error(path + ": cannot write: it is a folder");
+  if (writeProtected(path)) throw Error(path + ": cannot write: the file is read-only; not replaced");
   const std::string problem = folderProblem(fs::path(path).parent_path());
   if (!problem.empty()) throw Error(path + ": cannot write: " + problem);
 }
