@@ -1,12 +1,18 @@
 #include "settle/initial_poses.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "settle/error.h"
 #include "settle/geometry/primitives.h"
 #include "settle/mesh_data.h"
 
 namespace settle {
+namespace {
+// W0 is 1218; a million takes minutes on 2 cores, more is a mistaken spacing
+constexpr double kMaxGridPoints = 1e6;
+}  // namespace
 
 std::vector<Vec3> visibleAreaPoints(const Mesh& area, const Vec3& gravity, double spacing) {
   const Vec3 g = gravity.normalized();
@@ -21,7 +27,17 @@ std::vector<Vec3> visibleAreaPoints(const Mesh& area, const Vec3& gravity, doubl
   const MeshData data(area, 0.0);
   const geo::MeshView& view = data.view();
   const double start = top - 1.0 - area.diagonal();
-  const int nu = static_cast<int>(std::floor((uhi - ulo) / spacing)), nv = static_cast<int>(std::floor((vhi - vlo) / spacing));
+  // a spacing far too fine for the area would loop for hours (and overflow the counts): refused, with the numbers
+  const double cells_u = std::floor((uhi - ulo) / spacing), cells_v = std::floor((vhi - vlo) / spacing);
+  if (!((cells_u + 1) * (cells_v + 1) <= kMaxGridPoints)) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "spacing %g m gives %.3g initial positions over the area's %.3g x %.3g m (at most %.0f): "
+                  "choose a larger spacing",
+                  spacing, (cells_u + 1) * (cells_v + 1), uhi - ulo, vhi - vlo, kMaxGridPoints);
+    throw Error(text);
+  }
+  const int nu = static_cast<int>(cells_u), nv = static_cast<int>(cells_v);
   // Centre the grid on the area.
   const double u0 = 0.5 * (ulo + uhi - nu * spacing), v0 = 0.5 * (vlo + vhi - nv * spacing);
   std::vector<Vec3> points;

@@ -476,5 +476,21 @@ TEST(InitialPoses, VisiblePointsSkipTheUndersideOfAShelf) {
   EXPECT_EQ(initialOrientations(Mat3::Identity(), {0, 0, -1}, 6).size(), 7u);
 }
 
+TEST(InitialPoses, ASpacingFarTooFineIsRefusedWithItsNumbers) {
+  // 1e-9 m over a 0.6 m board is 3.6e17 grid points: hours of rays, and counts past int; an error at once instead
+  const Mesh board = makeBox({-0.3, -0.3, 0}, {0.3, 0.3, 0.02});
+  for (double spacing : {1e-9, 1e-300}) {
+    try {
+      visibleAreaPoints(board, {0, 0, -1}, spacing);
+      ADD_FAILURE() << spacing << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("initial positions over the area's 0.6 x 0.6 m (at most 1000000)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(visibleAreaPoints(board, {0, 0, -1}, 0.001).size(), 601u * 601u);  // 361,201: still allowed
+}
+
 }  // namespace
 }  // namespace settle::test

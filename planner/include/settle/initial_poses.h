@@ -8,7 +8,8 @@
 namespace settle {
 
 /// Points of `area` hit first by rays along `gravity` from above, on a grid of `spacing` over the area as seen against
-/// gravity, so a box's floor counts and the underside of a shelf does not.
+/// gravity, so a box's floor counts and the underside of a shelf does not. Throws settle::Error for a spacing that
+/// would give more than a million points.
 std::vector<Vec3> visibleAreaPoints(const Mesh& area, const Vec3& gravity, double spacing);
 
 /// The given orientation first, then `extra` more: each of the six faces of the object's frame turned down, then the
