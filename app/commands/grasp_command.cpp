@@ -236,11 +236,12 @@ void addGraspCommand(CLI::App& root) {
   cmd->add_option("--triangles", o->triangles, "simplify the object to this many triangles first (0: as it is)")
       ->check(triangleTarget(true));
   cmd->add_option("--presets", o->presets, "positioning presets to try, comma-separated (default: all the hand's)");
-  cmd->add_option("--turns", o->turns, "approaches per surface patch, turned about the approach axis")
-      ->check(positiveNumber());
+  // past a degree apart the turns only multiply the time (and the trace's memory)
+  cmd->add_option("--turns", o->turns, "approaches per surface patch, turned about the approach axis (1 to 360)")
+      ->check(CLI::Range(1, 360));
   cmd->add_option("--max-turns", o->max_turns,
                   "with fewer than --top grasps, plan again with twice the turns, up to this many (1: one pass)")
-      ->check(positiveNumber());
+      ->check(CLI::Range(1, 360));
   cmd->add_option("--base-steps", o->base_steps, "base rotations after the approach, at most")
       ->check(nonNegativeNumber());
   cmd->add_option("--max-candidates", o->max_candidates, "approach candidates, largest patches first (0: all)")

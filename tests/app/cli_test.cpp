@@ -107,6 +107,12 @@ TEST_F(Cli, OutOfRangeNumbersReadPlainly) {
   const Outcome area = settle("place --object " + cube_ + " --area " + plane_ + " --area-triangles 2");
   EXPECT_NE(area.err.find("--area-triangles: must be 0 (as it is)"), std::string::npos) << area.err;
   EXPECT_EQ(settle("mesh info " + cube_ + " --triangles 4").code, 0);
+  // turns past one a degree only multiply the time and the trace's memory
+  for (const std::string& option : {std::string("--turns"), std::string("--max-turns")})
+    for (const std::string& bad : {std::string("0"), std::string("361")}) {
+      const Outcome r = settle("grasp --object " + cube_ + " " + option + " " + bad);
+      EXPECT_NE(r.err.find(option + ": Value " + bad + " not in range 1 to 360"), std::string::npos) << r.err;
+    }
 }
 
 TEST_F(Cli, TranslateAnswersJson) {
