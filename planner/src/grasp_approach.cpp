@@ -153,4 +153,17 @@ std::vector<ApproachCandidate> approachCandidates(const Gripper& gripper, const 
   return out;
 }
 
+double openHandRadius(const Gripper& gripper, const std::vector<std::string>& presets) {
+  double r = 0;
+  const Vec3 palm = gripper.hand.palm.translation();
+  std::vector<std::string> all = presets;
+  if (all.empty()) all.push_back("");
+  for (const std::string& p : all) {
+    const std::vector<Pose> poses = linkPoses(gripper, openValues(gripper, p));
+    for (size_t l = 0; l < gripper.links.size(); ++l)
+      for (const Vec3& v : gripper.links[l].mesh.vertices) r = std::max(r, (poses[l] * v - palm).norm());
+  }
+  return r;
+}
+
 }  // namespace settle

@@ -22,6 +22,7 @@ namespace settle {
 namespace {
 
 using detail::HandMotion;
+using detail::HandMotionResult;
 using detail::LinkContact;
 using detail::MovingLink;
 
@@ -79,6 +80,8 @@ class Planner {
   bool slideStart(Tree& t, double from, double reach);
   void positionBase(std::vector<Tree>& trees);
   void closeJoint(std::vector<Tree>& trees, int joint);
+  void traceClosingContacts(const std::vector<HandMotion>& motions, const std::vector<Tree*>& moving,
+                            const std::vector<HandMotionResult>& r);
   Grasp rate(const Tree& t) const;
   double closingSense(int joint) const {
     for (const Finger& f : gripper_.hand.fingers)
@@ -136,24 +139,6 @@ void Planner::contactsOf(std::vector<Tree*>& trees) {
   for (size_t i = 0; i < trees.size(); ++i) trees[i]->contacts = std::move(found[i]);
 }
 
-TraceMotion translation(const Vec3& d, double distance, bool hit) {
-  TraceMotion m;
-  m.direction = d;
-  m.distance = distance;
-  m.hit = hit;
-  return m;
-}
-
-TraceMotion rotation(const Vec3& point, const Vec3& axis, double angle, bool hit) {
-  TraceMotion m;
-  m.rotation = true;
-  m.axis_point = point;
-  m.axis = axis;
-  m.angle = angle;
-  m.hit = hit;
-  return m;
-}
-
 // The open hand along the approach until it first touches: the object, else the tree is done. A start that the
 // obstacle is in the way of (the hand reaching through a bin's wall, or outside it with the object inside) slides
 // along the approach toward the object, to the first of a few starts on its free way to the object that are clear
@@ -206,7 +191,7 @@ void Planner::approachFrom(const std::vector<Tree*>& trees, std::vector<Tree*>* 
     }
     t.base = Eigen::Translation3d(r[i].amount * t.start.approach) * t.base;
     setPose(t);
-    record(t, TraceStep::BaseTranslate, translation(t.start.approach, r[i].amount, r[i].hit),
+    record(t, TraceStep::BaseTranslate, TraceMotion::translation(t.start.approach, r[i].amount, r[i].hit),
            TraceOutcome::Expanded, note);
     if (inside[i])
       reject(t, "the open hand starts inside the area");
@@ -317,8 +302,8 @@ void Planner::positionBase(std::vector<Tree>& trees) {
       t.base = Eigen::Translation3d(m.axis_point) * turn * Eigen::Translation3d(-m.axis_point) * t.base;
       setPose(t);
       t.contacts.clear();
-      record(t, TraceStep::BaseRotate, rotation(m.axis_point, m.axis, r[i].amount, r[i].hit), TraceOutcome::Expanded,
-             "");
+      record(t, TraceStep::BaseRotate, TraceMotion::turn(m.axis_point, m.axis, r[i].amount, r[i].hit),
+             TraceOutcome::Expanded, "");
       if (!r[i].hit) {
         reject(t, "the base turns freely");
       } else if (r[i].by_obstacle) {
@@ -381,12 +366,36 @@ void Planner::closeJoint(std::vector<Tree>& trees, int joint) {
     ax.direction *= sense;
     setPose(t);
     t.contacts.clear();
-    record(t, TraceStep::FingerClose, rotation(ax.point, ax.direction, r[i].amount, r[i].hit), TraceOutcome::Expanded,
+    record(t, TraceStep::FingerClose, TraceMotion::turn(ax.point, ax.direction, r[i].amount, r[i].hit),
+           TraceOutcome::Expanded,
            name + (!r[i].hit            ? " at its limit"
                    : r[i].by_link >= 0  ? " stopped by " + gripper_.links[r[i].by_link].name
                    : r[i].by_obstacle   ? " stopped by the area"
                                         : " touches"));
   }
+  if (trace_) traceClosingContacts(motions, moving, r);
+}
+
+// Where the links a step moved touch the object (and the area, where it stopped them), for the trace alone: the
+// planner needs the hand's contacts only once its fingers are closed. Counted apart, so that a traced run reports the
+// planner's own work.
+void Planner::traceClosingContacts(const std::vector<HandMotion>& motions, const std::vector<Tree*>& moving,
+                                   const std::vector<HandMotionResult>& r) {
+  std::vector<std::vector<MovingLink>> on_object(moving.size()), on_area(moving.size());
+  for (size_t i = 0; i < moving.size(); ++i) {
+    if (!r[i].hit || r[i].by_link >= 0) continue;
+    for (const MovingLink& l : motions[i].links) {
+      const MovingLink now{l.link, moving[i]->poses[l.link]};
+      (r[i].by_obstacle ? on_area : on_object)[i].push_back(now);
+    }
+  }
+  size_t queries = 0;
+  double ms = 0;
+  const auto object = bodies_.contacts(on_object, false, queries, ms);
+  const auto area = bodies_.contacts(on_area, true, queries, ms);
+  for (size_t i = 0; i < moving.size(); ++i)
+    for (const auto* found : {&object[i], &area[i]})
+      for (const LinkContact& c : *found) trace_->nodes[moving[i]->node].contacts.push_back(c.contact);
 }
 
 // Farthest-point sampling: the k contacts of a link that span its contact patch.
@@ -550,19 +559,6 @@ GraspResult Planner::run(const GraspProgress& progress) {
 }
 
 }  // namespace
-
-double openHandRadius(const Gripper& gripper, const std::vector<std::string>& presets) {
-  double r = 0;
-  const Vec3 palm = gripper.hand.palm.translation();
-  std::vector<std::string> all = presets;
-  if (all.empty()) all.push_back("");
-  for (const std::string& p : all) {
-    const std::vector<Pose> poses = linkPoses(gripper, openValues(gripper, p));
-    for (size_t l = 0; l < gripper.links.size(); ++l)
-      for (const Vec3& v : gripper.links[l].mesh.vertices) r = std::max(r, (poses[l] * v - palm).norm());
-  }
-  return r;
-}
 
 GraspResult planGrasps(const Mesh& object, const Gripper& gripper, const GraspParams& params, QueryBackend& backend,
                        Trace* trace, const GraspObstacle& obstacle, const GraspProgress& progress) {

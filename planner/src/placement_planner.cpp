@@ -156,20 +156,13 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
       n.root = s.root;
       n.depth = s.depth;
       n.step = s.kind;
-      TraceMotion m;
-      m.rotation = s.rotation();
-      m.hit = motion[i].hit;
-      if (m.rotation) {
-        m.axis_point = s.axis_point;
-        m.axis = s.axis;
-        m.angle = motion[i].amount;
+      const TraceMotion m = s.rotation() ? TraceMotion::turn(s.axis_point, s.axis, motion[i].amount, motion[i].hit)
+                                         : TraceMotion::translation(s.direction, motion[i].amount, motion[i].hit);
+      if (m.rotation)
         n.pose = Eigen::Translation3d(s.axis_point) * Eigen::AngleAxisd(m.angle, s.axis) *
                  Eigen::Translation3d(-s.axis_point) * s.from;
-      } else {
-        m.direction = s.direction;
-        m.distance = motion[i].amount;
+      else
         n.pose = Eigen::Translation3d(s.direction * m.distance) * s.from;
-      }
       n.motion = m;
       if (s.kind == TraceStep::Drop && !m.hit) {
         n.outcome = TraceOutcome::NoContact;

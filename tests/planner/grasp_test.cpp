@@ -246,7 +246,7 @@ TEST_F(GraspBox, TraceRecordsEveryStepOfEveryTree) {
   Trace trace;
   const GraspResult r = planGrasps(box_, hand_, {}, *backend, &trace);
   EXPECT_EQ(trace.planner, "grasp");
-  int roots = 0;
+  int roots = 0, touching = 0;
   for (const TraceNode& n : trace.nodes) {
     if (n.parent < 0) {
       ++roots;
@@ -261,7 +261,18 @@ TEST_F(GraspBox, TraceRecordsEveryStepOfEveryTree) {
     if (parent.step == TraceStep::FingerClose) EXPECT_EQ(n.step, TraceStep::FingerClose);
     ASSERT_TRUE(n.motion.has_value());
     EXPECT_TRUE(n.motion->rotation);
+    // a finger step shows where it touches, on the box's surface; a step that reached its limit touches nothing new
+    if (n.step == TraceStep::FingerClose && n.outcome == TraceOutcome::Expanded) {
+      const bool touches = n.note.find(" touches") != std::string::npos;
+      EXPECT_EQ(!n.contacts.empty(), touches) << "node " << n.id << " (" << n.note << ")";
+      touching += touches;
+      for (const Contact& c : n.contacts) {
+        const Vec3 d = (c.point - lo_).cwiseMin(hi_ - c.point);
+        EXPECT_NEAR(d.minCoeff(), 0.0, 1e-5) << "node " << n.id;
+      }
+    }
   }
+  EXPECT_GT(touching, r.candidates);  // most trees' fingers touch at several steps
   EXPECT_EQ(roots, r.candidates);
   for (const Grasp& g : r.grasps) {
     const TraceNode& leaf = trace.nodes.at(g.trace_node);

@@ -98,8 +98,4 @@ using GraspProgress = std::function<void(int, int)>;
 GraspResult planGrasps(const Mesh& object, const Gripper& gripper, const GraspParams& params, QueryBackend& backend,
                        Trace* trace = nullptr, const GraspObstacle& obstacle = {}, const GraspProgress& progress = {});
 
-/// The open hand's size: the largest distance of any link's geometry from the palm origin with the hand open in
-/// `preset`, over every preset.
-double openHandRadius(const Gripper& gripper, const std::vector<std::string>& presets);
-
 }  // namespace settle

@@ -34,6 +34,10 @@ struct ApproachCandidate {
   double standoff = 0;            // palm origin's distance from the patch centre along the normal
 };
 
+/// The open hand's size: the largest distance of any link's geometry from the palm origin with the hand open in
+/// `preset`, over every preset.
+double openHandRadius(const Gripper& gripper, const std::vector<std::string>& presets);
+
 /// Candidates for every patch and `turns` turns about the approach axis (at least 1). hand_radius: the largest
 /// distance of the open hand's geometry from the palm origin; `centre`, `radius`: the object's bounding sphere.
 /// The fixed finger (the first finger marked fixed, else the first finger) sets the turn: its first closing joint's

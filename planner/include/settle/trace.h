@@ -28,6 +28,17 @@ struct TraceMotion {
   Vec3 axis = Vec3::Zero();       // rotation: unit, right hand
   double angle = 0;               // rotation: how far it turned
   bool hit = false;               // the motion ended in a contact (false: it ran to its limit)
+
+  static TraceMotion translation(const Vec3& direction, double distance, bool hit) {
+    TraceMotion m;
+    m.direction = direction, m.distance = distance, m.hit = hit;
+    return m;
+  }
+  static TraceMotion turn(const Vec3& axis_point, const Vec3& axis, double angle, bool hit) {
+    TraceMotion m;
+    m.rotation = true, m.axis_point = axis_point, m.axis = axis, m.angle = angle, m.hit = hit;
+    return m;
+  }
 };
 
 /// The stability analysis of a pose (placement) in world coordinates.
