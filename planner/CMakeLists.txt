@@ -20,6 +20,7 @@ add_library(settle_core
   src/grasp_quality.cpp
   src/grasp_approach.cpp
   src/grasp_planner.cpp
+  src/back_contacts.cpp
   src/hand_motion.cpp
   src/grouped_queries.cpp
   src/mesh_intersection.cpp

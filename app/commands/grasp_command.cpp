@@ -55,7 +55,8 @@ void printSummary(const GraspResult& r) {
   std::printf("  %-28s %d\n", "base on the object", r.base_reached);
   std::printf("  %-28s %zu hand translations, %zu hand and finger rotations (%zu, %zu link queries)\n", "motions",
               r.timing.hand_translations, r.timing.hand_rotations, r.timing.translations, r.timing.rotations);
-  std::printf("  %-28s %d (%d rejected as weak)\n", "force-closure grasps", r.force_closure, r.weak);
+  std::printf("  %-28s %d (%d rejected as weak%s)\n", "force-closure grasps", r.force_closure, r.weak,
+              r.behind > 0 ? (", " + std::to_string(r.behind) + " touching the surface from behind").c_str() : "");
   if (r.passes > 1)
     std::printf("  %-28s %d per patch (%d passes: fewer than the grasps asked for with fewer turns)\n", "turns",
                 r.turns, r.passes);

@@ -56,7 +56,7 @@ struct ValidateOptions {
   bool bullet_only_given = false;  // --iterations, --shape or --area-shape, which ODE has no use for
   double squeeze = physics::ShakeParams{}.squeeze;
   double grip = physics::ShakeParams{}.grip;
-  std::string shape = "tetrahedra";
+  std::string shape = "auto";
   std::string area_shape = "pieces";  // placements, Bullet
   bool area_shape_given = false;
   std::string engine = "bullet";  // placements: bullet, ode or both
@@ -73,6 +73,15 @@ int processes(int jobs, size_t n) {
   const size_t k = jobs > 0 ? size_t(jobs) : std::max(1u, std::thread::hardware_concurrency());
   return int(std::min<size_t>(k, std::max<size_t>(n, 1)));
 }
+
+// --shape auto: tetrahedra inside a closed surface; an open one (a scan) has no inside for them to keep to (they give
+// its sheet 4 mm of thickness on one side, where a finger wrapping its cut edge then "penetrates" it), so its
+// triangles.
+physics::ObjectShape objectShape(const std::string& option, const Mesh& collision) {
+  if (option == "gimpact" || (option == "auto" && !collision.stats.watertight)) return physics::ObjectShape::GImpact;
+  return physics::ObjectShape::Tetrahedra;
+}
+const char* shapeName(physics::ObjectShape s) { return s == physics::ObjectShape::GImpact ? "gimpact" : "tetrahedra"; }
 
 // The checked placements where the engine left them: the pose and centre of mass moved, contacts and support hull
 // dropped (they were the planned pose's), stable = held, and what happened under "validation". With both engines,
@@ -99,6 +108,7 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
     j["validation"]["solver_iterations"] = params.solver_iterations;
     j["validation"]["margin_m"] = params.margin;
     j["validation"]["area_shape"] = params.area_pieces ? "pieces" : "mesh";
+    j["validation"]["object_shape"] = shapeName(params.shape);
   }
   for (size_t i = 0; i < holds.size(); ++i) {
     nlohmann::json pose = nlohmann::json::array();
@@ -137,7 +147,7 @@ void runValidatePlacements(const ValidateOptions& o) {
   params.hz = o.hz;
   params.solver_iterations = o.iterations;
   if (o.margin_given) params.margin = o.margin;
-  params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
+  params.shape = objectShape(o.shape, object);
   params.area_pieces = o.area_shape == "pieces";
   const bool use_bullet = o.engine != "ode", use_ode = o.engine != "bullet", both = use_bullet && use_ode;
   if (!use_bullet && (o.margin_given || o.bullet_only_given))
@@ -158,8 +168,11 @@ void runValidatePlacements(const ValidateOptions& o) {
               n, result.placements.size(), judges, o.seconds, o.hz, o.friction, hold_cm, hold_deg, jobs,
               jobs == 1 ? "" : "es");
   if (use_bullet)
-    std::printf("  Bullet: %d solver iterations, margin %g mm, the area as %s\n", params.solver_iterations,
-                1000 * params.margin, params.area_pieces ? "tetrahedra where solid" : "a triangle mesh");
+    std::printf("  Bullet: %d solver iterations, margin %g mm, the area as %s, the object as %s%s\n",
+                params.solver_iterations, 1000 * params.margin,
+                params.area_pieces ? "tetrahedra where solid" : "a triangle mesh",
+                params.shape == physics::ObjectShape::GImpact ? "its triangles" : "tetrahedra",
+                object.stats.watertight ? "" : " (an open mesh)");
   if (use_ode) std::printf("  ODE: exact LCP steps, released %g mm up\n", 1000 * ode_params.lift);
   if (both)
     std::printf("%5s %9s %7s %9s %11s %6s %9s %11s %6s %5s\n", "rank", "quality", "stable", "moved cm", "turned deg",
@@ -264,14 +277,15 @@ void runValidateGrasps(ValidateOptions o) {
   params.margin = o.margin;
   params.squeeze = o.squeeze;
   params.grip = o.grip;
-  params.shape = o.shape == "gimpact" ? physics::ObjectShape::GImpact : physics::ObjectShape::Tetrahedra;
+  params.shape = objectShape(o.shape, collision);
   physics::GraspShake shake(object, collision, gripper, params);
   const int jobs = processes(o.jobs, n);
   std::printf("validating %zu of %zu grasps in Bullet: the hand still at the planned joints, the object (1 kg) pulled "
               "by gravity along +x -x +y -y +z -z in turn, %g s each at %g Hz, friction %g, grip %g N; held = "
-              "moved < %g cm in all six; %d process%s\n",
+              "moved < %g cm in all six; object shape %s%s; %d process%s\n",
               n, result.grasps.size(), params.seconds, params.hz, params.friction, params.grip,
-              100 * physics::kShakeHoldDistance, jobs, jobs == 1 ? "" : "es");
+              100 * physics::kShakeHoldDistance, shapeName(params.shape),
+              collision.stats.watertight ? "" : " (an open mesh)", jobs, jobs == 1 ? "" : "es");
   std::printf("%5s %9s %6s %9s  %s %6s %6s %5s\n", "rank", "epsilon", "worst", "moved cm",
               "    +x     -x     +y     -y     +z     -z", "links", "pen mm", "held");
   size_t held = 0;
@@ -367,9 +381,10 @@ void addValidateCommand(CLI::App& root) {
                                  "released two margins up; 0.00015 for grasps, more than half the squeeze)")
                      ->check(CLI::Range(0.0, 0.005));
   auto* shape = cmd->add_option("--shape", o->shape,
-                  "the object's collision shape: tetrahedra (one per triangle, inside the surface; the default) or "
-                  "gimpact (its triangles, which miss contacts)")
-      ->check(CLI::IsMember({"tetrahedra", "gimpact"}));
+                  "the object's collision shape: tetrahedra (one per triangle, inside the surface), gimpact (its "
+                  "triangles, which miss contacts) or auto (tetrahedra for a closed mesh, gimpact for an open one; "
+                  "the default)")
+      ->check(CLI::IsMember({"auto", "tetrahedra", "gimpact"}));
   auto* area_shape = cmd->add_option("--area-shape", o->area_shape,
                   "with --result: the area's collision shape in Bullet: pieces (a tetrahedron a triangle, inside "
                   "the surface, where there is solid behind it; the default) or mesh (its triangles)")

@@ -11,6 +11,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "back_contacts.h"
 #include "hand_motion.h"
 #include "mesh_intersection.h"
 #include "self_collision.h"
@@ -52,7 +53,9 @@ class Planner {
         trace_(trace),
         bodies_(gripper, object, obstacle.mesh, backend),
         obstacle_(obstacle.mesh),
-        cross_tol_(10 * backend.tolerance()) {
+        cross_tol_(10 * backend.tolerance()),
+        object_normals_(object) {
+    for (const GripperLink& l : gripper.links) link_normals_.emplace_back(l.mesh);
     com_ = centreOfMass(object, params.com);
     for (const Vec3& v : object.vertices) radius_ = std::max(radius_, (v - com_).norm());
     merge_ = std::max(0.01 * object.diagonal(), 10 * backend.tolerance());
@@ -83,6 +86,14 @@ class Planner {
   void traceClosingContacts(const std::vector<HandMotion>& motions, const std::vector<Tree*>& moving,
                             const std::vector<HandMotionResult>& r);
   Grasp rate(const Tree& t) const;
+  /// The first link that touches the object's surface from behind (back_contacts.h), or -1.
+  int linkBehindSurface(const Tree& t) const {
+    for (const LinkContact& c : t.contacts)
+      if (detail::touchesFromBehind(c.contact, gripper_.links[c.link].mesh, link_normals_[c.link], t.poses[c.link],
+                                    object_, object_normals_))
+        return c.link;
+    return -1;
+  }
   double closingSense(int joint) const {
     for (const Finger& f : gripper_.hand.fingers)
       for (size_t k = 0; k < f.closing_joints.size(); ++k)
@@ -101,6 +112,8 @@ class Planner {
   double radius_ = 0;
   double merge_ = 0;  // contact points closer than this are one point for the base's case analysis
   detail::LinkPairs self_pairs_;  // link pairs that must not cross each other (self_collision.h)
+  ObjectNormals object_normals_;
+  std::vector<ObjectNormals> link_normals_;  // by link index
   GraspTiming timing_;
 };
 
@@ -511,31 +524,26 @@ GraspResult Planner::run(const GraspProgress& progress) {
       n.outcome = g.quality.force_closure ? TraceOutcome::Stable : TraceOutcome::Rejected;
       if (!g.quality.force_closure) n.note += "; not force closure";
     }
-    if (g.quality.force_closure && (handCrosses(t, object_) || (obstacle_ && handCrosses(t, *obstacle_)))) {
+    if (!g.quality.force_closure) continue;
+    if (handCrosses(t, object_) || (obstacle_ && handCrosses(t, *obstacle_))) {
       // cannot happen when every motion stopped at its first contact; kept as the independent guard
-      if (trace_ && t.node >= 0) trace_->nodes[t.node].outcome = TraceOutcome::Rejected,
-                                 trace_->nodes[t.node].note += "; a link crosses a surface";
+      reject(t, "a link crosses a surface");
       continue;
     }
-    if (g.quality.force_closure) {
-      // fingers stop at each other while closing (still links): this is the guard, as the surface check above
-      const auto [a, b] = detail::crossingLinks(gripper_, t.poses, self_pairs_, cross_tol_);
-      if (a >= 0) {
-        if (trace_ && t.node >= 0) trace_->nodes[t.node].outcome = TraceOutcome::Rejected,
-                                   trace_->nodes[t.node].note += "; links " + gripper_.links[a].name + " and " +
-                                                                 gripper_.links[b].name + " cross each other";
-        continue;
-      }
+    // fingers stop at each other while closing (still links): this is the guard, as the surface check above
+    if (const auto [a, b] = detail::crossingLinks(gripper_, t.poses, self_pairs_, cross_tol_); a >= 0) {
+      reject(t, "links " + gripper_.links[a].name + " and " + gripper_.links[b].name + " cross each other");
+      continue;
     }
-    if (g.quality.force_closure) {
-      ++result.force_closure;
-      if (g.quality.weight < params_.min_weight) {  // force closure, but only under a squeeze of many weights
-        ++result.weak;
-        if (trace_ && t.node >= 0) trace_->nodes[t.node].outcome = TraceOutcome::Rejected,
-                                   trace_->nodes[t.node].note += "; weight " + std::to_string(g.quality.weight) +
-                                                                 " below " + std::to_string(params_.min_weight);
-        continue;
-      }
+    ++result.force_closure;
+    // an open scan's link through a hole: on the real object, where its unseen side is
+    if (const int l = linkBehindSurface(t); l >= 0) {
+      ++result.behind;
+      reject(t, gripper_.links[l].name + " touches the object's surface from behind (through a hole of the mesh)");
+    } else if (g.quality.weight < params_.min_weight) {  // force closure, but only under a squeeze of many weights
+      ++result.weak;
+      reject(t, "weight " + std::to_string(g.quality.weight) + " below " + std::to_string(params_.min_weight));
+    } else {
       result.grasps.push_back(g);
     }
   }

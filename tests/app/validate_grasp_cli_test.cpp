@@ -97,6 +97,27 @@ TEST_F(ValidateGraspCli, JobsGiveTheSameTable) {
   EXPECT_NE(rows(two.out).find("held: "), std::string::npos) << two.out;
 }
 
+// The object as tetrahedra inside its surface where it is closed; an open mesh (a scan) has no inside to keep them to,
+// so by default it is shaken as its triangles, and the table's header says which.
+TEST_F(ValidateGraspCli, AnOpenMeshIsShakenAsItsTriangles) {
+  Mesh open = makeBox({-0.025, -0.03, -0.06}, {0.025, 0.03, 0.06});
+  std::vector<std::array<uint32_t, 3>> kept;
+  for (size_t t = 0; t < open.triangles.size(); ++t)
+    if (open.face_normals[t].x() < 0.5) kept.push_back(open.triangles[t]);  // the +x side unseen
+  open.triangles = kept;
+  finalizeMesh(open);
+  ASSERT_FALSE(open.stats.watertight);
+  saveMesh(open, path("open.obj"));
+  const std::string args = " --top 1 --seconds 0.25 --triangles 0 --grasps " + path("g.json") + " --object ";
+  const CliOutcome closed = runSettle("validate" + args + path("box.obj"));
+  const CliOutcome scan = runSettle("validate" + args + path("open.obj"));
+  const CliOutcome forced = runSettle("validate" + args + path("open.obj") + " --shape tetrahedra");
+  for (const CliOutcome* r : {&closed, &scan, &forced}) ASSERT_EQ(r->code, 0) << r->err;
+  EXPECT_NE(closed.out.find("; object shape tetrahedra;"), std::string::npos) << closed.out;
+  EXPECT_NE(scan.out.find("; object shape gimpact (an open mesh);"), std::string::npos) << scan.out;
+  EXPECT_NE(forced.out.find("; object shape tetrahedra (an open mesh);"), std::string::npos) << forced.out;
+}
+
 TEST_F(ValidateGraspCli, GraspsAreShakenInBulletOnly) {
   const std::string args = "validate --grasps " + path("g.json") + " --object " + path("box.obj") + " --engine ode";
   expectOneLineError(runSettle(args), "--engine ode: only with --result", args);

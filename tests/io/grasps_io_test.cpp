@@ -28,6 +28,7 @@ GraspResult someGrasps() {
   r.base_reached = 80;
   r.force_closure = 12;
   r.weak = 3;
+  r.behind = 2;
   r.turns = 4;
   r.passes = 3;
   r.timing.total_ms = 1234.5;
@@ -74,6 +75,7 @@ TEST_F(GraspsIoTest, RoundTrip) {
   EXPECT_EQ(b.gripper, a.gripper);
   EXPECT_EQ(b.force_closure, a.force_closure);
   EXPECT_EQ(b.weak, a.weak);
+  EXPECT_EQ(b.behind, a.behind);
   EXPECT_EQ(b.turns, a.turns);
   EXPECT_EQ(b.passes, a.passes);
   EXPECT_EQ(b.timing.total_ms, a.timing.total_ms);
@@ -105,11 +107,13 @@ TEST_F(GraspsIoTest, RoundTrip) {
 TEST_F(GraspsIoTest, FilesWithoutWeightReadWithDefaults) {
   json j = toJson(someGrasps());
   j.erase("weak");
+  j.erase("behind");
   j.erase("turns");
   j.erase("passes");
   for (json& g : j["grasps"]) g["quality"].erase("weight");
   const GraspResult r = graspsFromJson(j, "old.json");
   EXPECT_EQ(r.weak, 0);
+  EXPECT_EQ(r.behind, 0);
   EXPECT_EQ(r.turns, 1);
   EXPECT_EQ(r.passes, 1);
   ASSERT_EQ(r.grasps.size(), 2u);

@@ -14,6 +14,8 @@
 #include "settle/grasp_approach.h"
 #include "settle/shapes.h"
 #include "settle/trace.h"
+#include "back_contacts.h"
+#include "settle/contact_normals.h"
 #include "self_collision.h"
 #include "test_support.h"
 
@@ -366,6 +368,105 @@ TEST(GraspPlanner, FingersStopAtEachOtherAroundAThinRod) {
   }
   EXPECT_GT(stopped, 0);  // the rod makes them meet
   EXPECT_GT(checked, 100);
+}
+
+// A cube touching a floor (normal +z) with a corner or a face: from above, head on; from below, from behind.
+TEST(BackContacts, ALinkOnTheBackOfTheSurfaceIsTold) {
+  const Mesh floor = makePlane(0.5);
+  const Mesh cube = makeBox({-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01});
+  const ObjectNormals floor_normals(floor), cube_normals(cube);
+  auto vertexAt = [&](const Vec3& p) {
+    for (size_t v = 0; v < cube.vertices.size(); ++v)
+      if ((cube.vertices[v] - p).norm() < 1e-12) return static_cast<int>(v);
+    return -1;
+  };
+  auto faceAlong = [&](const Vec3& n) {
+    for (size_t f = 0; f < cube.face_normals.size(); ++f)
+      if (cube.face_normals[f].dot(n) > 0.999) return static_cast<int>(f);
+    return -1;
+  };
+  ASSERT_GT(floor.face_normals[0].z(), 0.999);
+  const Pose at = Pose::Identity();
+  // a corner on a floor face: the bottom corner from above, the top corner from below
+  const Contact below_corner{Vec3::Zero(), Vec3::UnitZ(), ContactKind::VertexFace, vertexAt({-0.01, -0.01, -0.01}), 0};
+  const Contact top_corner{Vec3::Zero(), Vec3::UnitZ(), ContactKind::VertexFace, vertexAt({0.01, 0.01, 0.01}), 0};
+  EXPECT_FALSE(detail::touchesFromBehind(below_corner, cube, cube_normals, at, floor, floor_normals));
+  EXPECT_TRUE(detail::touchesFromBehind(top_corner, cube, cube_normals, at, floor, floor_normals));
+  // a face of the cube on a floor vertex: its bottom face from above, its top face from below
+  const Contact bottom_face{Vec3::Zero(), Vec3::UnitZ(), ContactKind::FaceVertex, faceAlong(-Vec3::UnitZ()), 0};
+  const Contact top_face{Vec3::Zero(), Vec3::UnitZ(), ContactKind::FaceVertex, faceAlong(Vec3::UnitZ()), 0};
+  EXPECT_FALSE(detail::touchesFromBehind(bottom_face, cube, cube_normals, at, floor, floor_normals));
+  EXPECT_TRUE(detail::touchesFromBehind(top_face, cube, cube_normals, at, floor, floor_normals));
+  // the cube turned over: its top corner is now the lowest, on the floor from above
+  Pose flipped = Pose::Identity();
+  flipped.linear() = Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitX()).toRotationMatrix();
+  const Contact flipped_corner{Vec3::Zero(), Vec3::UnitZ(), ContactKind::VertexFace, vertexAt({0.01, -0.01, 0.01}), 0};
+  EXPECT_FALSE(detail::touchesFromBehind(flipped_corner, cube, cube_normals, flipped, floor, floor_normals));
+  // edge-edge contacts and contacts without features are not judged
+  EXPECT_FALSE(detail::touchesFromBehind({Vec3::Zero(), Vec3::UnitZ(), ContactKind::EdgeEdge, 0, 0}, cube,
+                                         cube_normals, at, floor, floor_normals));
+  EXPECT_FALSE(detail::touchesFromBehind({Vec3::Zero(), Vec3::UnitZ(), ContactKind::VertexFace, -1, 0}, cube,
+                                         cube_normals, at, floor, floor_normals));
+}
+
+// A can seen from one side only (the shell of a cylinder, a fifth of its round cut away and more): a hand can reach
+// through the open side and touch the shell from inside, where the real can's unseen side is. Those grasps are
+// rejected, with the reason in the trace; the whole can has none.
+TEST(GraspPlanner, AnOpenShellIsNotGraspedFromBehind) {
+  const Mesh can = makeCylinder(0.033, 0.1, 64);
+  Mesh shell;
+  shell.vertices = can.vertices;
+  for (const auto& t : can.triangles)
+    if ((can.vertices[t[0]] + can.vertices[t[1]] + can.vertices[t[2]]).x() / 3 > 0.015) shell.triangles.push_back(t);
+  finalizeMesh(shell);
+  ASSERT_FALSE(shell.stats.watertight);
+  const Gripper hand = makeSettleHand();
+  GraspParams p;
+  p.top = 50;
+  p.turns = 4;
+  auto backend = makeCpuBackend({1e-6, 0});
+  Trace trace;
+  const GraspResult r = planGrasps(shell, hand, p, *backend, &trace);
+  EXPECT_GT(r.behind, 0);
+  EXPECT_GT(r.grasps.size(), 5u);  // the rest are kept
+  int noted = 0;
+  for (const TraceNode& n : trace.nodes)
+    if (n.note.find("touches the object's surface from behind") != std::string::npos) {
+      ++noted;
+      EXPECT_EQ(n.outcome, TraceOutcome::Rejected);
+    }
+  EXPECT_EQ(noted, r.behind);
+  // no kept grasp touches from behind: its leaf's contacts (with their features) judged again
+  const ObjectNormals shell_normals(shell);
+  int judged = 0;
+  for (const Grasp& g : r.grasps) {
+    const TraceNode& leaf = trace.nodes.at(g.trace_node);
+    const std::vector<Pose> poses = linkPoses(hand, jointValues(hand, leaf.joints), leaf.pose);
+    for (const Contact& c : leaf.contacts)
+      for (size_t l = 0; l < hand.links.size(); ++l) {
+        // the contact's link is not in the trace: the link whose feature lies at the contact point is it
+        const Mesh& m = hand.links[l].mesh;
+        if (c.moving_feature < 0 || c.kind == ContactKind::EdgeEdge) continue;
+        const auto f = static_cast<size_t>(c.moving_feature);
+        if (c.kind == ContactKind::VertexFace &&
+            (f >= m.vertices.size() || (poses[l] * m.vertices[f] - c.point).norm() > 1e-6))
+          continue;
+        if (c.kind == ContactKind::FaceVertex) {
+          if (f >= m.triangles.size()) continue;
+          Eigen::AlignedBox3d box;
+          for (uint32_t v : m.triangles[f]) box.extend(poses[l] * m.vertices[v]);
+          const Vec3 n = poses[l].linear() * m.face_normals[f];
+          if (std::abs(n.dot(c.point - poses[l] * m.vertices[m.triangles[f][0]])) > 1e-6 ||
+              box.exteriorDistance(c.point) > 1e-6)
+            continue;
+        }
+        EXPECT_FALSE(detail::touchesFromBehind(c, m, ObjectNormals(m), poses[l], shell, shell_normals))
+            << "grasp " << g.rank << ", " << hand.links[l].name;
+        ++judged;
+      }
+  }
+  EXPECT_GT(judged, 10);
+  EXPECT_EQ(planGrasps(can, hand, p, *backend).behind, 0);
 }
 
 TEST(GraspPlanner, RejectsAGripperWithoutAHand) {

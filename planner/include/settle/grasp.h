@@ -79,6 +79,7 @@ struct GraspResult {
   int base_reached = 0;      // of them, with the base resting on the object
   int force_closure = 0;     // grasps with epsilon > 0
   int weak = 0;              // of them, rejected for a weight below GraspParams::min_weight
+  int behind = 0;            // of them, rejected for a link touching the surface from behind (an open mesh's hole)
   int turns = 1;             // approaches per patch of the pass that gave the grasps (see GraspParams::max_turns)
   int passes = 1;            // planning passes (the timing and counts are of all of them)
   GraspTiming timing;

@@ -53,6 +53,7 @@ json toJson(const GraspResult& r) {
           {"base_reached", r.base_reached},
           {"force_closure", r.force_closure},
           {"weak", r.weak},
+          {"behind", r.behind},
           {"turns", r.turns},
           {"passes", r.passes},
           {"timing_ms",
@@ -84,6 +85,7 @@ GraspResult graspsFromJson(const json& j, const std::string& file) {
   out.force_closure = r.integer(r.at(j, "", "force_closure"), "force_closure");
   // weight and weak came after the first files: absent, none counted
   if (j.contains("weak")) out.weak = r.integer(j["weak"], "weak");
+  if (j.contains("behind")) out.behind = r.integer(j["behind"], "behind");  // later still
   // so did turns and passes: absent, one pass of one turn
   if (j.contains("turns")) out.turns = r.integer(j["turns"], "turns");
   if (j.contains("passes")) out.passes = r.integer(j["passes"], "passes");
