@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     if ((has_commands || extra) && !last->remaining().empty()) {
       const std::string word = last->remaining().front();
       const bool option = word.rfind('-', 0) == 0;
-      message = (option ? "unknown option '" : has_commands ? "unknown command '" : "unexpected argument '") + word + "'";
+      const char* what = option ? "unknown option '" : has_commands ? "unknown command '" : "unexpected argument '";
+      message = what + word + "'";
     }
     return "settle: error: " + message + " (see " + command + " --help)\n";
   });

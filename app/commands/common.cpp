@@ -68,7 +68,8 @@ JointValues graspJointValues(const std::string& file, const GraspResult& result,
   const std::string key = file + ": grasps[" + std::to_string(index) + "]";
   if (!g.base_pose.matrix().allFinite()) throw Error(key + ".base_pose: not finite");
   // the gripper the file names lacking it means a broken file; another gripper, a missing --gripper
-  const bool planned_with = !result.gripper.empty() && std::filesystem::path(gripper.source) == std::filesystem::path(result.gripper);
+  const bool planned_with =
+      !result.gripper.empty() && std::filesystem::path(gripper.source) == std::filesystem::path(result.gripper);
   for (const auto& [name, value] : g.joints)
     if (findJoint(gripper, name) < 0)
       throw Error(key + ".joints: " + name + " is not a joint of " + gripper_name +

@@ -15,7 +15,8 @@ void commitWrite(const std::string& path, bool ok);
 void writeFileAtomically(const std::string& text, const std::string& path);
 
 /// Throws settle::Error naming `path` unless a file can be written there: its folder exists, is a folder and is
-/// writable, and `path` is not a read-only file. Asked before a long run, so that a typo in an output path fails at once rather than after the planning.
+/// writable, and `path` is not a read-only file. Asked before a long run, so that a typo in an output path fails at
+/// once rather than after the planning.
 void requireWritable(const std::string& path);
 /// The same for a folder that a run will create (with its parents): the nearest one that exists must be a writable
 /// folder.
