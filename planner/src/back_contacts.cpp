@@ -18,4 +18,14 @@ bool touchesFromBehind(const Contact& c, const Mesh& link, const ObjectNormals& 
   return (link_pose.linear() * link_side).dot(object_side) > kAlong;
 }
 
+int linkBehindSurface(const std::vector<LinkContact>& contacts, const Gripper& gripper,
+                      const std::vector<ObjectNormals>& link_normals, const std::vector<Pose>& poses,
+                      const Mesh& object, const ObjectNormals& object_normals) {
+  for (const LinkContact& c : contacts)
+    if (touchesFromBehind(c.contact, gripper.links[c.link].mesh, link_normals[c.link], poses[c.link], object,
+                          object_normals))
+      return c.link;
+  return -1;
+}
+
 }  // namespace settle::detail

@@ -3,8 +3,12 @@
 // and a link can reach through such a hole and touch the seen surface from behind: from inside the object, where the
 // real object has its unseen side (a palm resting where the back half of a can would be). On a closed surface no link
 // gets there without crossing the surface first.
+#include <vector>
+
+#include "hand_motion.h"
 #include "settle/contact.h"
 #include "settle/contact_normals.h"
+#include "settle/gripper.h"
 #include "settle/mesh.h"
 
 namespace settle::detail {
@@ -16,5 +20,11 @@ namespace settle::detail {
 /// object vertex's; edge-edge contacts are not judged.
 bool touchesFromBehind(const Contact& c, const Mesh& link, const ObjectNormals& link_normals, const Pose& link_pose,
                        const Mesh& object, const ObjectNormals& object_normals);
+
+/// The first link of a hand's contacts with the object that touches it from behind, or -1; `link_normals` and
+/// `poses` by link index.
+int linkBehindSurface(const std::vector<LinkContact>& contacts, const Gripper& gripper,
+                      const std::vector<ObjectNormals>& link_normals, const std::vector<Pose>& poses,
+                      const Mesh& object, const ObjectNormals& object_normals);
 
 }  // namespace settle::detail

@@ -86,14 +86,6 @@ class Planner {
   void traceClosingContacts(const std::vector<HandMotion>& motions, const std::vector<Tree*>& moving,
                             const std::vector<HandMotionResult>& r);
   Grasp rate(const Tree& t) const;
-  /// The first link that touches the object's surface from behind (back_contacts.h), or -1.
-  int linkBehindSurface(const Tree& t) const {
-    for (const LinkContact& c : t.contacts)
-      if (detail::touchesFromBehind(c.contact, gripper_.links[c.link].mesh, link_normals_[c.link], t.poses[c.link],
-                                    object_, object_normals_))
-        return c.link;
-    return -1;
-  }
   double closingSense(int joint) const {
     for (const Finger& f : gripper_.hand.fingers)
       for (size_t k = 0; k < f.closing_joints.size(); ++k)
@@ -537,7 +529,8 @@ GraspResult Planner::run(const GraspProgress& progress) {
     }
     ++result.force_closure;
     // an open scan's link through a hole: on the real object, where its unseen side is
-    if (const int l = linkBehindSurface(t); l >= 0) {
+    if (const int l = detail::linkBehindSurface(t.contacts, gripper_, link_normals_, t.poses, object_, object_normals_);
+        l >= 0) {
       ++result.behind;
       reject(t, gripper_.links[l].name + " touches the object's surface from behind (through a hole of the mesh)");
     } else if (g.quality.weight < params_.min_weight) {  // force closure, but only under a squeeze of many weights
