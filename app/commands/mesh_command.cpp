@@ -91,7 +91,10 @@ void runMeshInfo(const MeshInfoOptions& o) {
   load.up = o.up.empty() ? 'z' : o.up[0];
   const Mesh loaded = loadMesh(o.file, load);
   const Mesh mesh = o.triangles > 0 ? simplifyMesh(loaded, o.triangles) : loaded;
-  if (!o.out.empty()) requireNotInput(o.out, {o.file}), saveMesh(mesh, o.out);
+  if (!o.out.empty()) {
+    requireNotInput(o.out, {o.file});
+    saveMesh(mesh, o.out);
+  }
   const nlohmann::json j = report(loaded, mesh, o);
   if (o.json)
     std::printf("%s\n", j.dump(2).c_str());
