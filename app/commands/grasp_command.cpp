@@ -72,14 +72,13 @@ void printSummary(const GraspResult& r) {
 void runGrasp(GraspOptions o) {
   Mesh object;
   std::optional<Mesh> obstacle;
-  std::vector<std::string> inputs{o.scene, o.object, o.area, o.gripper, o.hand};
+  std::string area_file = o.area;
   if (!o.scene.empty()) {
     if (!o.object.empty() || !o.area.empty()) throw Error("grasp: give --scene or --object [--area], not both");
     const Scene scene = loadScene(o.scene);
     object = loadSceneMesh(scene, scene.object, "object");
     o.object = scene.object.resolved;
-    inputs.push_back(scene.object.resolved);
-    if (scene.area) inputs.push_back(scene.area->resolved);
+    if (scene.area) area_file = scene.area->resolved;
     // the object stands where the scene puts it; plan in its frame, the area an obstacle there
     if (scene.area)
       obstacle = transformed(loadSceneMesh(scene, *scene.area, "area"),
@@ -97,7 +96,6 @@ void runGrasp(GraspOptions o) {
   }
   if (o.gripper.empty()) o.gripper = defaultGripper();
   const Gripper gripper = loadGripper(o.gripper, o.hand);
-  if (o.triangles < 0) throw Error("--triangles must be >= 0");
   if (o.triangles > 0) object = simplifyMesh(object, o.triangles);
   if (!object.stats.watertight)
     std::fprintf(stderr, "settle: warning: %s is not watertight (%zu open edges): a scan; planning goes on\n",
@@ -113,9 +111,7 @@ void runGrasp(GraspOptions o) {
   p.min_weight = o.min_weight;
   p.presets = splitList(o.presets);
   p.com = parseCentreOfMass(o.com);
-  inputs.push_back(o.gripper);  // the scene's, or the bundled one
-  inputs.push_back(o.hand);
-  requireOutputs(o.out, o.trace, o.snapshot, inputs);
+  requireOutputs(o.out, o.trace, o.snapshot, {o.scene, o.object, area_file, o.gripper, o.hand});
   BackendOptions bo;
   bo.tolerance = defaultTolerance(object, object);
   auto backend = makeBackend(o.backend, bo);

@@ -111,7 +111,6 @@ void runPlace(PlaceOptions o) {
   }
   if (!o.object_pose.empty()) object_pose = parsePose(o.object_pose, "--object-pose");
   if (!o.gravity.empty()) p.gravity = parseVec3(o.gravity, "--gravity");
-  if (o.triangles < 0 || o.area_triangles < 0) throw Error("--triangles and --area-triangles must be >= 0");
   if (o.triangles > 0) object = simplifyMesh(object, o.triangles);
   if (o.area_triangles > 0) area = simplifyMesh(area, o.area_triangles);
   if (!object.stats.watertight)

@@ -168,10 +168,9 @@ void runValidatePlacements(const ValidateOptions& o) {
               n, result.placements.size(), judges, o.seconds, o.hz, o.friction, hold_cm, hold_deg, jobs,
               jobs == 1 ? "" : "es");
   if (use_bullet)
-    std::printf("  Bullet: %d solver iterations, margin %g mm, the area as %s, the object as %s%s\n",
+    std::printf("  Bullet: %d solver iterations, margin %g mm, the area as %s, the object shape %s%s\n",
                 params.solver_iterations, 1000 * params.margin,
-                params.area_pieces ? "tetrahedra where solid" : "a triangle mesh",
-                params.shape == physics::ObjectShape::GImpact ? "its triangles" : "tetrahedra",
+                params.area_pieces ? "tetrahedra where solid" : "a triangle mesh", shapeName(params.shape),
                 object.stats.watertight ? "" : " (an open mesh)");
   if (use_ode) std::printf("  ODE: exact LCP steps, released %g mm up\n", 1000 * ode_params.lift);
   if (both)
@@ -260,7 +259,6 @@ void runValidateGrasps(ValidateOptions o) {
     gripper.source = std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf";
   }
   const std::string gripper_name = o.gripper.empty() ? "the bundled " + gripper.name : o.gripper;
-  if (o.triangles < 0) throw Error("--triangles: must be 0 (as it is) or more");
   // the grasps' base poses are in the frame of the mesh they were planned on: the simplified one, as settle grasp
   // simplifies it (mass properties from the full mesh)
   const Mesh collision = o.triangles > 0 ? simplifyMesh(object, size_t(o.triangles)) : object;

@@ -243,6 +243,12 @@ TEST_F(Cli, GraspBadInputIsAOneLineError) {
   EXPECT_NE(missing.code, 0);
   EXPECT_NE(missing.err.find("none.urdf"), std::string::npos) << missing.err;
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+  // a trace written over the object's mesh would lose it: refused before the planning
+  const auto size = fs::file_size(cube_);
+  const Outcome over = settle("grasp --object " + cube_ + " --triangles 0 --trace " + cube_);
+  EXPECT_EQ(over.code, 1);
+  EXPECT_NE(over.err.find(cube_ + ": is an input of this run"), std::string::npos) << over.err;
+  EXPECT_EQ(fs::file_size(cube_), size);
   const Outcome out_of_range = settle("snapshot --object " + cube_ + " --grasps " + cube_ + " --grasp 0 --out x.png");
   EXPECT_NE(out_of_range.code, 0);
   EXPECT_FALSE(fs::exists("x.png"));
