@@ -28,6 +28,7 @@ add_executable(settle
   commands/grasp_pictures.cpp
   commands/gripper_command.cpp
   commands/placement_pictures.cpp
+  commands/trace_pictures.cpp
   bench/bench_base.cpp
   bench/bench_place.cpp
   bench/bench_grasp.cpp

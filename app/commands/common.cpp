@@ -62,21 +62,26 @@ Pose parsePose(const std::string& text, const std::string& option) {
   return pose;
 }
 
+std::string defaultGripper() { return std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf"; }
+
+void requireJoints(const std::string& key, const std::map<std::string, double>& joints, const Gripper& gripper,
+                   const std::string& gripper_name, const std::string& planned) {
+  // the gripper the file names lacking it means a broken file; another gripper, a missing --gripper
+  const bool planned_with = !planned.empty() && std::filesystem::path(gripper.source) == std::filesystem::path(planned);
+  for (const auto& [name, value] : joints)
+    if (findJoint(gripper, name) < 0)
+      throw Error(key + ": " + name + " is not a joint of " + gripper_name +
+                  (planned_with ? std::string(", the gripper the file names")
+                                : " (planned with " + (planned.empty() ? std::string("another gripper") : planned) +
+                                      "; give it with --gripper)"));
+}
+
 JointValues graspJointValues(const std::string& file, const GraspResult& result, size_t index, const Gripper& gripper,
                              const std::string& gripper_name) {
   const Grasp& g = result.grasps.at(index);
   const std::string key = file + ": grasps[" + std::to_string(index) + "]";
   if (!g.base_pose.matrix().allFinite()) throw Error(key + ".base_pose: not finite");
-  // the gripper the file names lacking it means a broken file; another gripper, a missing --gripper
-  const bool planned_with =
-      !result.gripper.empty() && std::filesystem::path(gripper.source) == std::filesystem::path(result.gripper);
-  for (const auto& [name, value] : g.joints)
-    if (findJoint(gripper, name) < 0)
-      throw Error(key + ".joints: " + name + " is not a joint of " + gripper_name +
-                  (planned_with ? std::string(", the gripper the file names")
-                                : " (planned with " +
-                                      (result.gripper.empty() ? std::string("another gripper") : result.gripper) +
-                                      "; give it with --gripper)"));
+  requireJoints(key + ".joints", g.joints, gripper, gripper_name, result.gripper);
   return jointValues(gripper, g.joints);
 }
 

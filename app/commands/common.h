@@ -1,5 +1,6 @@
 #pragma once
 // Parsing and printing shared by the commands.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,14 @@ void progressBar(const char* label, const char* unit, int done, int all);
 /// The scene's "gripper": {"urdf": PATH, "hand": PATH}, paths relative to the scene file; fills urdf and hand
 /// where they are still empty (options given on the command line win).
 void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand);
+
+/// The bundled gripper's URDF (settle_hand): what grasp plans with when no gripper is named.
+std::string defaultGripper();
+
+/// Throws settle::Error "KEY: NAME is not a joint of GRIPPER_NAME ..." for a joint `gripper` lacks, saying which
+/// gripper the file was `planned` with (its URDF; empty when the file names none) and to give it with --gripper.
+void requireJoints(const std::string& key, const std::map<std::string, double>& joints, const Gripper& gripper,
+                   const std::string& gripper_name, const std::string& planned);
 
 /// The joint values of grasp `index` of `result` (read from `file`) for `gripper`, named `gripper_name` in messages:
 /// a joint the gripper lacks, or a base pose not finite, is one error naming the grasp, the gripper it was planned

@@ -38,7 +38,6 @@ struct GraspOptions {
   double friction = 0.2, min_weight = GraspParams{}.min_weight;
 };
 
-std::string defaultGripper() { return std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf"; }
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -119,7 +118,7 @@ void runGrasp(GraspOptions o) {
   GraspResult r =
       planGrasps(object, gripper, p, *backend, &trace, {obstacle ? &*obstacle : nullptr}, graspProgress);
   r.object = o.object;
-  r.gripper = o.gripper;
+  r.gripper = trace.gripper = o.gripper;
   r.device = backendDevice(*backend);
   printSummary(r);
   if (r.grasps.empty()) {
@@ -176,7 +175,7 @@ void runPlan(const PlanOptions& o) {
   GraspResult grasped =
       planGrasps(object, gripper, GraspParams{}, *grasp_backend, &trace, {&obstacle}, graspProgress);
   grasped.object = scene.object.resolved;
-  grasped.gripper = go.gripper.empty() ? defaultGripper() : go.gripper;
+  grasped.gripper = trace.gripper = go.gripper.empty() ? defaultGripper() : go.gripper;
   grasped.device = backendDevice(*grasp_backend);
   printSummary(grasped);
   std::error_code ec;

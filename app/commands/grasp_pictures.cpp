@@ -17,38 +17,6 @@ struct Job {
   render::DrawList list;
 };
 
-class GraspScene {
- public:
-  GraspScene(const Mesh& object, const Mesh* obstacle, const Gripper& gripper) : gripper_(gripper) {
-    base_.object = render::PlacedMesh{std::make_shared<const Mesh>(object), Pose::Identity()};
-    if (obstacle) base_.area = render::PlacedMesh{std::make_shared<const Mesh>(*obstacle), Pose::Identity()};
-    for (const GripperLink& l : gripper.links)
-      links_.push_back(l.mesh.triangles.empty() ? nullptr : std::make_shared<const Mesh>(l.mesh));
-    base_.show_gravity = false;
-  }
-
-  // The hand at a base pose and joint values (by name), with contacts and the motion that led there.
-  render::SceneContent at(const Pose& base, const std::map<std::string, double>& joints, const Contacts& contacts,
-                          const std::optional<TraceMotion>& motion, std::string title) const {
-    render::SceneContent c = base_;
-    const JointValues q = jointValues(gripper_, joints, zeroValues(gripper_));
-    const std::vector<Pose> poses = linkPoses(gripper_, q, base);
-    for (size_t l = 0; l < links_.size(); ++l)
-      if (links_[l]) c.gripper.push_back({links_[l], poses[l]});
-    c.contacts = contacts;
-    if (motion && motion->rotation) c.rotation_axis = render::DirectionMarker{motion->axis_point, motion->axis};
-    if (motion && !motion->rotation)
-      c.translation_direction = render::DirectionMarker{(base * gripper_.hand.palm).translation(), motion->direction};
-    c.title = std::move(title);
-    return c;
-  }
-
- private:
-  const Gripper& gripper_;
-  render::SceneContent base_;
-  std::vector<std::shared_ptr<const Mesh>> links_;
-};
-
 Contacts asContacts(const std::vector<GraspContactPoint>& points) {
   Contacts out;
   for (const GraspContactPoint& p : points) out.push_back({p.point, p.normal, ContactKind::VertexFace});
@@ -57,13 +25,38 @@ Contacts asContacts(const std::vector<GraspContactPoint>& points) {
 
 }  // namespace
 
+GraspScene::GraspScene(render::SceneContent scene, const Gripper& gripper) : gripper_(gripper), scene_(std::move(scene)) {
+  for (const GripperLink& l : gripper.links)
+    links_.push_back(l.mesh.triangles.empty() ? nullptr : std::make_shared<const Mesh>(l.mesh));
+  scene_.show_gravity = false;
+}
+
+render::SceneContent GraspScene::at(const Pose& base, const std::map<std::string, double>& joints,
+                                    const Contacts& contacts, const std::optional<TraceMotion>& motion,
+                                    std::string title) const {
+  render::SceneContent c = scene_;
+  const JointValues q = jointValues(gripper_, joints, zeroValues(gripper_));
+  const std::vector<Pose> poses = linkPoses(gripper_, q, base);
+  for (size_t l = 0; l < links_.size(); ++l)
+    if (links_[l]) c.gripper.push_back({links_[l], poses[l]});
+  c.contacts = contacts;
+  if (motion && motion->rotation) c.rotation_axis = render::DirectionMarker{motion->axis_point, motion->axis};
+  if (motion && !motion->rotation)
+    c.translation_direction = render::DirectionMarker{(base * gripper_.hand.palm).translation(), motion->direction};
+  c.title = std::move(title);
+  return c;
+}
+
 std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obstacle, const Gripper& gripper,
                                             const GraspResult& result, const Trace* trace, const std::string& dir,
                                             int top, int width, int height) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) throw Error(dir + ": cannot create the snapshot folder");
-  const GraspScene scene(object, obstacle, gripper);
+  render::SceneContent around;
+  around.object = render::PlacedMesh{std::make_shared<const Mesh>(object), Pose::Identity()};
+  if (obstacle) around.area = render::PlacedMesh{std::make_shared<const Mesh>(*obstacle), Pose::Identity()};
+  const GraspScene scene(std::move(around), gripper);
   std::vector<Job> jobs;
   for (int k = 0; k < top && k < static_cast<int>(result.grasps.size()); ++k) {
     const Grasp& g = result.grasps[k];

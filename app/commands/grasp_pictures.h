@@ -1,5 +1,7 @@
 #pragma once
 // Pictures of grasp results: the top grasps, and every step of the best one's tree (approach, base turns, fingers).
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -7,9 +9,27 @@
 #include "settle/grasp.h"
 #include "settle/gripper.h"
 #include "settle/mesh.h"
+#include "settle/render/scene_builder.h"
 #include "settle/trace.h"
 
 namespace settle::app {
+
+/// The hand drawn around an object: the gripper's link meshes shared once, posed anew for each picture.
+class GraspScene {
+ public:
+  /// `scene` holds the object (and the obstacle, if any) where the pictures show them; base poses, contacts and
+  /// motions given to `at` are in the pictures' frame.
+  GraspScene(render::SceneContent scene, const Gripper& gripper);
+
+  /// The hand at a base pose and joint values (by name), with contacts and the motion that led there.
+  render::SceneContent at(const Pose& base, const std::map<std::string, double>& joints, const Contacts& contacts,
+                          const std::optional<TraceMotion>& motion, std::string title) const;
+
+ private:
+  const Gripper& gripper_;
+  render::SceneContent scene_;
+  std::vector<std::shared_ptr<const Mesh>> links_;
+};
 
 /// Writes DIR/grasp_K.png for the first `top` grasps and, when `trace` is given, DIR/best_step_D.png along the best
 /// one's path from its root; the object at its own frame, the obstacle (if any) in it. Returns the files written.

@@ -21,8 +21,15 @@ render::SceneContent content(const std::shared_ptr<const Mesh>& object, const st
   return c;
 }
 
-// A trace node as a picture: the pose after its step, its contacts and stability, and the motion that led there.
-render::SceneContent nodeContent(render::SceneContent c, const TraceNode& n) {
+struct Job {
+  std::string file;
+  render::DrawList list;
+  Eigen::AlignedBox3d frame;  // what the camera frames
+};
+
+}  // namespace
+
+render::SceneContent placementNodeContent(render::SceneContent c, const TraceNode& n) {
   c.object->pose = n.pose;
   c.contacts = n.contacts;
   if (n.stability) {
@@ -40,14 +47,6 @@ render::SceneContent nodeContent(render::SceneContent c, const TraceNode& n) {
   }
   return c;
 }
-
-struct Job {
-  std::string file;
-  render::DrawList list;
-  Eigen::AlignedBox3d frame;  // what the camera frames
-};
-
-}  // namespace
 
 Eigen::AlignedBox3d closeUp(const Mesh& object, const Pose& pose) {
   Eigen::AlignedBox3d box;
@@ -68,7 +67,7 @@ std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& 
   std::vector<Job> jobs;
   for (int k = 0; k < top && k < static_cast<int>(result.placements.size()); ++k) {
     const Placement& p = result.placements[k];
-    render::SceneContent c = nodeContent(base, trace.nodes.at(p.trace_node));
+    render::SceneContent c = placementNodeContent(base, trace.nodes.at(p.trace_node));
     c.title = "placement " + std::to_string(k) + "  quality " + std::to_string(p.quality).substr(0, 5);
     const render::DrawList list = render::buildDrawList(c);
     const std::string name = "placement_" + std::to_string(k);
@@ -80,7 +79,7 @@ std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& 
     for (int id = result.placements[0].trace_node; id >= 0; id = trace.nodes.at(id).parent) path.insert(path.begin(), id);
     for (size_t d = 0; d < path.size(); ++d) {
       const TraceNode& n = trace.nodes[path[d]];
-      render::SceneContent c = nodeContent(base, n);
+      render::SceneContent c = placementNodeContent(base, n);
       c.title = "best, step " + std::to_string(d) + ": " + std::string(traceStepName(n.step)) + " -> " +
                 std::string(traceOutcomeName(n.outcome));
       const render::DrawList list = render::buildDrawList(c);

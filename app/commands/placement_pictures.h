@@ -5,9 +5,14 @@
 
 #include "settle/mesh.h"
 #include "settle/placement.h"
+#include "settle/render/scene_builder.h"
 #include "settle/trace.h"
 
 namespace settle::app {
+
+/// A placement trace node as a picture in `scene` (which holds the object and the area): the object at the node's
+/// pose, its contacts and stability, and the motion that led there. The node is in the picture's frame.
+render::SceneContent placementNodeContent(render::SceneContent scene, const TraceNode& n);
 
 /// The object where it was placed with a little around it (15% of its size on each side): what a close-up frames, to
 /// show what a contact or an edge looks like.

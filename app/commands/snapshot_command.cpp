@@ -3,7 +3,8 @@
 // With --grasps R.json --grasp K the quick look draws grasp K of a grasp result: the gripper at its base pose and
 // joint angles around the object, with its contacts. With --scene S.json --placements R.json --placement K it draws
 // placement K of a placement result (or of what settle validate --out wrote: where Bullet left the object) as
-// settle place --snapshot does: OUT/placement_K.png and a close-up, OUT/placement_K_close.png.
+// settle place --snapshot does: OUT/placement_K.png and a close-up, OUT/placement_K_close.png. With --trace T.json
+// --node N it draws node N of a placement or grasp trace (with --path, every node from its root down to N).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -14,7 +15,9 @@
 #include "commands/commands.h"
 #include "commands/cli_checks.h"
 #include "commands/common.h"
+#include "commands/grasp_pictures.h"
 #include "commands/placement_pictures.h"
+#include "commands/trace_pictures.h"
 #include "settle/error.h"
 #include "settle/io/grasps_io.h"
 #include "settle/io/gripper_io.h"
@@ -31,8 +34,9 @@ namespace fs = std::filesystem;
 
 struct SnapshotOptions {
   std::string scene, out, object, area, pose, up = "z", camera = "iso", context = "osmesa";
-  std::string grasps, gripper, hand, placements;
-  int grasp = -1, placement = -1;
+  std::string grasps, gripper, hand, placements, trace;
+  int grasp = -1, placement = -1, node = -1;
+  bool path = false;
   double scale = 1.0;
   int width = 1280, height = 720, samples = 4;
 };
@@ -55,7 +59,8 @@ render::SceneContent sceneContent(const Scene& scene) {
   return content;
 }
 
-// Grasp K of a settle.grasps/1 file: the gripper (the result's, unless --gripper names one) posed around the object.
+// Grasp K of a settle.grasps/1 file: the gripper (the result's, unless --gripper names one) posed around the object
+// where --pose puts it.
 void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
   const GraspResult r = readGrasps(o.grasps);
   if (o.grasp < 0 || o.grasp >= static_cast<int>(r.grasps.size()))
@@ -64,13 +69,43 @@ void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
   const Grasp& g = r.grasps[o.grasp];
   const std::string urdf = o.gripper.empty() ? r.gripper : o.gripper;
   const Gripper gripper = loadGripper(urdf, o.hand);
-  const JointValues q = graspJointValues(o.grasps, r, size_t(o.grasp), gripper, urdf);
-  const std::vector<Pose> poses = linkPoses(gripper, q, g.base_pose);
-  for (size_t l = 0; l < gripper.links.size(); ++l)
-    if (!gripper.links[l].mesh.triangles.empty()) content.gripper.push_back({shareMesh(gripper.links[l].mesh), poses[l]});
-  for (const GraspContactPoint& c : g.contacts) content.contacts.push_back({c.point, c.normal, ContactKind::VertexFace});
-  content.title += "  grasp " + std::to_string(o.grasp) + "  epsilon " + std::to_string(g.quality.epsilon).substr(0, 6);
-  content.show_gravity = false;
+  graspJointValues(o.grasps, r, size_t(o.grasp), gripper, urdf);
+  const Pose& world = content.object->pose;
+  Contacts contacts;
+  for (const GraspContactPoint& c : g.contacts)
+    contacts.push_back({world * c.point, world.linear() * c.normal, ContactKind::VertexFace});
+  const std::string title = content.title + "  grasp " + std::to_string(o.grasp) + "  epsilon " +
+                            std::to_string(g.quality.epsilon).substr(0, 6);
+  content = GraspScene(content, gripper).at(world * g.base_pose, g.joints, contacts, {}, title);
+}
+
+// The gripper a grasp trace is drawn with: --gripper, else the one the trace names, else the scene's, else the
+// bundled hand (what settle grasp plans with when it names none).
+Gripper traceGripper(const SnapshotOptions& o, const Trace& trace, const Scene* scene) {
+  std::string urdf = o.gripper.empty() ? trace.gripper : o.gripper, hand = o.hand;
+  if (scene) gripperFromScene(*scene, urdf, hand);
+  return loadGripper(urdf.empty() ? defaultGripper() : urdf, hand);
+}
+
+// Node --node of --trace (with --path, each node from its root down to it) drawn in `content`: a grasp trace's hand
+// around the object where `object` puts it, a placement trace's object on the area where `area` puts it. The
+// pictures are `file`, or OUT/node_ID.png when `file` is empty.
+void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content, const Pose& object, const Pose& area,
+                  const Scene* scene, const std::string& file, std::vector<SnapshotJob>& jobs) {
+  const Trace trace = readTrace(o.trace);
+  TraceStage stage{content, area};
+  std::optional<Gripper> gripper;
+  if (trace.planner == "grasp") {
+    gripper = traceGripper(o, trace, scene);
+    stage.gripper = &*gripper;
+    stage.frame = object;
+  } else if (!o.pose.empty()) {
+    throw Error("snapshot: --pose: a placement trace's nodes give the object's pose");
+  }
+  for (TracePicture& p : traceNodePictures(trace, o.trace, o.node, o.path, stage)) {
+    const std::string out = file.empty() ? (fs::path(o.out) / ("node_" + std::to_string(p.node) + ".png")).string() : file;
+    jobs.push_back({out, render::buildDrawList(p.content), std::nullopt});
+  }
 }
 
 // Placement K of a settle.placements/1 file in its scene: the object at its pose, its contacts, support hull and
@@ -107,11 +142,16 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
   std::vector<SnapshotJob> jobs;
   if (!o.scene.empty()) {
     const Scene scene = loadScene(o.scene);
-    if (!o.placements.empty()) addPlacementJobs(o, scene, jobs);  // reads everything before the folder is made
+    // read everything before the folder is made
+    if (!o.placements.empty()) addPlacementJobs(o, scene, jobs);
+    if (!o.trace.empty())
+      addTraceJobs(o, sceneContent(scene), scene.object.pose, scene.area ? scene.area->pose : Pose::Identity(), &scene,
+                   "", jobs);
+    requireNotInput(o.out, {o.scene, o.placements, o.trace});
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (!fs::is_directory(o.out, ec)) throw Error(o.out + ": cannot create the output folder");
-    if (o.placements.empty())
+    if (jobs.empty())
       jobs.push_back({(fs::path(o.out) / "scene.png").string(), render::buildDrawList(sceneContent(scene)), std::nullopt});
     return jobs;
   }
@@ -128,11 +168,17 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
     content.title += " in " + fs::path(o.area).filename().string();
   }
   if (!o.grasps.empty()) addGrasp(o, content);
+  if (!o.trace.empty()) addTraceJobs(o, content, pose, Pose::Identity(), nullptr, o.path ? "" : o.out, jobs);
+  requireNotInput(o.out, {o.object, o.area, o.grasps, o.gripper, o.hand, o.trace});
   const fs::path parent = fs::path(o.out).parent_path();
   std::error_code ec;
-  if (!parent.empty() && !fs::is_directory(parent, ec)) throw Error(o.out + ": folder " + parent.string() + " does not exist");
-  requireNotInput(o.out, {o.object, o.area, o.grasps, o.gripper, o.hand});
-  jobs.push_back({o.out, render::buildDrawList(content), std::nullopt});
+  if (o.path) {  // a folder of pictures
+    fs::create_directories(o.out, ec);
+    if (!fs::is_directory(o.out, ec)) throw Error(o.out + ": cannot create the output folder");
+  } else if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    throw Error(o.out + ": folder " + parent.string() + " does not exist");
+  }
+  if (o.trace.empty()) jobs.push_back({o.out, render::buildDrawList(content), std::nullopt});
   return jobs;
 }
 
@@ -143,6 +189,10 @@ void runSnapshot(const SnapshotOptions& o) {
   if (o.placements.empty() != (o.placement < 0)) throw Error("snapshot: --placements and --placement go together");
   if (!o.placements.empty() && o.scene.empty())
     throw Error("snapshot: --placements draws in --scene (the scene the placements were planned for)");
+  if (o.trace.empty() != (o.node < 0)) throw Error("snapshot: --trace and --node go together");
+  if (o.path && o.trace.empty()) throw Error("snapshot: --path draws the nodes of --trace down to --node");
+  if (!o.trace.empty() && (!o.grasps.empty() || !o.placements.empty()))
+    throw Error("snapshot: --trace draws a node of a trace; --grasps and --placements draw results, one at a time");
   if (!o.scene.empty() && (!o.area.empty() || !o.pose.empty()))
     throw Error("snapshot: --area and --pose go with --object; a scene file names its own");
   const render::CameraView view = render::parseCameraView(o.camera, "--camera");
@@ -181,7 +231,16 @@ void addSnapshotCommand(CLI::App& root) {
                   "writes OUT/placement_K.png and OUT/placement_K_close.png");
   cmd->add_option("--placement", options->placement, "with --placements: which placement (rank, from 0)")
       ->check(nonNegativeNumber());
-  cmd->add_option("--gripper", options->gripper, "quick look: the gripper URDF (default: the one the result names)");
+  cmd->add_option("--trace", options->trace,
+                  "a trace (settle.trace/1) to draw a node of: a placement trace on its area (--scene, or --object "
+                  "with --area), a grasp trace around its object");
+  cmd->add_option("--node", options->node,
+                  "with --trace: which node (its id); writes OUT/node_ID.png with --scene, else the --out PNG")
+      ->check(nonNegativeNumber());
+  cmd->add_flag("--path", options->path,
+                "with --trace: every node from the node's root down to it, OUT/node_ID.png each (--out a folder)");
+  cmd->add_option("--gripper", options->gripper,
+                  "the gripper URDF of --grasps or a grasp --trace (default: the one the file names)");
   cmd->add_option("--hand", options->hand, "quick look: the gripper's hand file (default: beside the URDF)");
   cmd->add_option("--width", options->width, "image width in pixels")->check(CLI::Range(1, 8192));
   cmd->add_option("--height", options->height, "image height in pixels")->check(CLI::Range(1, 8192));

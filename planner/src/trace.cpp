@@ -1,4 +1,4 @@
-// Names of trace steps and outcomes as written in settle.trace/1.
+// Names of trace steps and outcomes as written in settle.trace/1, and a node moved into another frame.
 #include "settle/trace.h"
 
 #include <array>
@@ -58,6 +58,25 @@ TraceOutcome parseTraceOutcome(std::string_view name) {
   for (const auto& [value, n] : kOutcomes)
     if (n == name) return value;
   throw Error("unknown trace outcome '" + std::string(name) + "' (expected one of: " + expected(kOutcomes) + ")");
+}
+
+TraceNode movedBy(const Pose& world, TraceNode n) {
+  const auto point = [&](Vec3& p) { p = world * p; };
+  const auto direction = [&](Vec3& d) { d = world.linear() * d; };
+  n.pose = world * n.pose;
+  if (n.motion) {
+    direction(n.motion->direction);
+    point(n.motion->axis_point);
+    direction(n.motion->axis);
+  }
+  for (Contact& c : n.contacts) point(c.point), direction(c.normal);
+  if (n.stability) {
+    Stability& s = *n.stability;
+    point(s.com), point(s.com_projection), point(s.plane_point);
+    direction(s.plane_normal), direction(s.failure_direction), direction(s.gravity);
+    for (Vec3& v : s.hull) point(v);
+  }
+  return n;
 }
 
 }  // namespace settle

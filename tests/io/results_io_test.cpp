@@ -235,10 +235,13 @@ TEST_F(ResultsIoTest, PlacementsFollowTheContract) {
 }
 
 TEST_F(ResultsIoTest, TraceRoundTrip) {
-  const Trace a = someTrace();
+  Trace a = someTrace();
+  a.gripper = "grippers/sdh.urdf";
   writeTrace(a, path("t.json"));
   const Trace b = readTrace(path("t.json"));
   EXPECT_EQ(a.planner, b.planner);
+  EXPECT_EQ(a.gripper, b.gripper);
+  EXPECT_FALSE(toJson(someTrace()).contains("gripper"));  // a placement trace names none
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
   for (size_t i = 0; i < a.nodes.size(); ++i) {
     const TraceNode& n = a.nodes[i];
@@ -396,6 +399,12 @@ TEST_F(ResultsIoTest, BadTracesNameFileAndKey) {
   expectError([](json& j) { j["nodes"][0].erase("stability"); }, "nodes[0].stability");
   expectError([](json& j) { j["nodes"][1]["joints"]["finger_1"] = "open"; }, "nodes[1].joints.finger_1");
   expectError([](json& j) { j["nodes"][2]["pose"] = json::array({1, 2, 3}); }, "nodes[2].pose");
+  expectError([](json& j) { j["gripper"] = 7; }, "gripper");
+  // readers walk from a node to its root: ids out of order, or a parent not before its child (a loop), are errors
+  expectError([](json& j) { j["nodes"][1]["id"] = 5; }, "nodes[1].id");
+  expectError([](json& j) { j["nodes"][1]["parent"] = 1; }, "nodes[1].parent");
+  expectError([](json& j) { j["nodes"][0]["parent"] = 2; }, "nodes[0].parent");
+  expectError([](json& j) { j["nodes"][2]["parent"] = -2; }, "nodes[2].parent");
   EXPECT_EQ(traceError(dir_, [](json&) {}), "(no error)");
 }
 

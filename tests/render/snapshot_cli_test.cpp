@@ -1,71 +1,22 @@
 // `settle snapshot` end to end: a picture from a scene and from the quick look, and bad input that fails with a
 // one-line message naming the file or option, a non-zero exit and no PNG.
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "render/snapshot_cli_support.h"
 #include "settle/io/results_io.h"
 #include "settle/render/image.h"
-#include "test_support.h"
 
 namespace settle {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-CliRun settle(const std::string& args) {
-  const fs::path log = fs::path(::testing::TempDir()) / ("snapshot_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = std::string(SETTLE_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  return {WEXITSTATUS(status), s.str()};
-}
-
-class SnapshotCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("snapshot_cli_" + std::string(
-        ::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    cube_ = (dir_ / "cube.obj").string();
-    std::ofstream(cube_) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
-                            "f 1 3 2\nf 2 3 4\nf 5 6 7\nf 6 8 7\nf 1 2 5\nf 2 6 5\nf 3 7 4\nf 4 7 8\n"
-                            "f 1 5 3\nf 3 5 7\nf 2 4 6\nf 4 8 6\n";
-  }
-  std::string scene(const std::string& body) {
-    const std::string path = (dir_ / "scene.json").string();
-    std::ofstream(path) << body;
-    return path;
-  }
-  bool anyPng(const fs::path& where) {
-    if (!fs::exists(where)) return false;
-    if (fs::is_regular_file(where)) return true;
-    for (const auto& e : fs::recursive_directory_iterator(where))
-      if (e.path().extension() == ".png" || e.path().string().find(".tmp") != std::string::npos) return true;
-    return false;
-  }
-  void expectFailure(const CliRun& r, const std::string& needle, const fs::path& out) {
-    EXPECT_NE(r.code, 0) << r.output;
-    EXPECT_NE(r.output.find(needle), std::string::npos) << r.output;
-    EXPECT_FALSE(anyPng(out)) << out;
-  }
-  fs::path dir_;
-  std::string cube_;
-};
+using test::CliRun;
+using test::settle;
+using test::SnapshotCli;
 
 TEST_F(SnapshotCli, SceneWritesScenePng) {
   const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj", "scale": 0.1}})");

@@ -75,7 +75,12 @@ struct TraceNode {
 
 struct Trace {
   std::string planner;  // "placement" or "grasp"
+  std::string gripper;  // grasp: the gripper's URDF, as the planner was given it (empty when unknown)
   std::vector<TraceNode> nodes;
 };
+
+/// The node seen from another frame: `world` maps the trace's frame (the area's for placements, the object's for
+/// grasps) into it. Moves the pose, the motion, the contacts and the stability analysis alike.
+TraceNode movedBy(const Pose& world, TraceNode node);
 
 }  // namespace settle

@@ -160,7 +160,10 @@ json toJson(const Trace& trace) {
     node["note"] = n.note;
     nodes.push_back(std::move(node));
   }
-  return {{"schema", kTraceSchema}, {"planner", trace.planner}, {"nodes", std::move(nodes)}};
+  json j = {{"schema", kTraceSchema}, {"planner", trace.planner}};
+  if (!trace.gripper.empty()) j["gripper"] = trace.gripper;
+  j["nodes"] = std::move(nodes);
+  return j;
 }
 
 PlacementResult placementsFromJson(const json& j, const std::string& file) {
@@ -216,6 +219,7 @@ Trace traceFromJson(const json& j, const std::string& file) {
   r.schema(j, kTraceSchema);
   Trace out;
   out.planner = r.string(r.at(j, "", "planner"), "planner");
+  if (j.contains("gripper")) out.gripper = r.string(j["gripper"], "gripper");
   const json& nodes = r.array(r.at(j, "", "nodes"), "nodes");
   out.nodes.reserve(nodes.size());
   for (size_t i = 0; i < nodes.size(); ++i) {
@@ -224,6 +228,10 @@ Trace traceFromJson(const json& j, const std::string& file) {
     TraceNode n;
     n.id = r.integer(r.at(nj, k, "id"), k + ".id");
     n.parent = r.integer(r.at(nj, k, "parent"), k + ".parent");
+    // readers walk from a node to its root by parent: ids in order and parents before children keep that finite
+    if (n.id != static_cast<int>(i)) r.fail(k + ".id", "expected " + std::to_string(i) + " (nodes in id order), got " + std::to_string(n.id));
+    if (n.parent < -1 || n.parent >= n.id)
+      r.fail(k + ".parent", "expected -1 or an earlier node's id, got " + std::to_string(n.parent));
     n.root = r.integer(r.at(nj, k, "root"), k + ".root");
     n.depth = r.integer(r.at(nj, k, "depth"), k + ".depth");
     const std::string step = r.string(r.at(nj, k, "step"), k + ".step");
@@ -274,7 +282,8 @@ void writeTrace(const Trace& trace, const std::string& path) {
     throw Error(path + ": " + e.what());
   }
   // one node a line: traces run to many thousands of nodes, and this keeps them small and greppable
-  std::string text = "{\"schema\": " + j["schema"].dump() + ", \"planner\": " + j["planner"].dump() + ", \"nodes\": [";
+  std::string text = "{\"schema\": " + j["schema"].dump() + ", \"planner\": " + j["planner"].dump() +
+                     (j.contains("gripper") ? ", \"gripper\": " + j["gripper"].dump() : "") + ", \"nodes\": [";
   const json& nodes = j["nodes"];
   for (size_t i = 0; i < nodes.size(); ++i) text += (i ? ",\n  " : "\n  ") + nodes[i].dump();
   text += nodes.empty() ? "]}\n" : "\n]}\n";

@@ -1,0 +1,52 @@
+#include "commands/trace_pictures.h"
+
+#include <optional>
+
+#include "commands/common.h"
+#include "commands/grasp_pictures.h"
+#include "commands/placement_pictures.h"
+#include "settle/error.h"
+
+namespace settle::app {
+
+std::string traceNodeTitle(const Trace& trace, const TraceNode& n) {
+  const char* root = trace.planner == "grasp" ? "approach " : "initial position ";
+  return "node " + std::to_string(n.id) + ", " + root + std::to_string(n.root) + ", depth " + std::to_string(n.depth) +
+         ": " + std::string(traceStepName(n.step)) + " -> " + std::string(traceOutcomeName(n.outcome)) +
+         (n.note.empty() ? "" : " (" + n.note + ")");
+}
+
+std::vector<TracePicture> traceNodePictures(const Trace& trace, const std::string& file, int node, bool path,
+                                            const TraceStage& stage) {
+  const int count = static_cast<int>(trace.nodes.size());
+  if (node < 0 || node >= count)
+    throw Error(file + ": --node " + std::to_string(node) + ": the trace has " + std::to_string(count) + " nodes" +
+                (count ? " (0 to " + std::to_string(count - 1) + ")" : ""));
+  const bool grasp = trace.planner == "grasp";
+  if (!grasp && trace.planner != "placement")
+    throw Error(file + ": planner: expected placement or grasp, got '" + trace.planner + "'");
+  if (!grasp && !stage.scene.area) throw Error(file + ": a placement trace is drawn on its area: give one");
+  if (grasp && !stage.gripper) throw Error(file + ": a grasp trace is drawn with its gripper: give one");
+
+  std::vector<int> ids;  // read with ids in order and parents before children: the walk ends
+  for (int id = node; id >= 0 && (path || ids.empty()); id = trace.nodes[id].parent) ids.insert(ids.begin(), id);
+  std::optional<GraspScene> hand;
+  if (grasp) hand.emplace(stage.scene, *stage.gripper);
+  std::vector<TracePicture> pictures;
+  for (int id : ids) {
+    const TraceNode n = movedBy(stage.frame, trace.nodes[id]);
+    render::SceneContent c;
+    if (grasp) {
+      requireJoints(file + ": nodes[" + std::to_string(id) + "].joints", n.joints, *stage.gripper,
+                    stage.gripper->source, trace.gripper);
+      c = hand->at(n.pose, n.joints, n.contacts, n.motion, "");
+    } else {
+      c = placementNodeContent(stage.scene, n);
+    }
+    c.title = (stage.scene.title.empty() ? "" : stage.scene.title + "  ") + traceNodeTitle(trace, n);
+    pictures.push_back({id, std::move(c)});
+  }
+  return pictures;
+}
+
+}  // namespace settle::app

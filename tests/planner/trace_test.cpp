@@ -1,0 +1,76 @@
+// A trace node moved into another frame (what pictures of a trace in a scene need): every point and direction it
+// holds moves with the frame, and distances and angles between them stay as they were.
+#include <gtest/gtest.h>
+
+#include "settle/trace.h"
+
+namespace settle {
+namespace {
+
+TraceNode someNode(bool rotation) {
+  TraceNode n;
+  n.pose = Pose::Identity();
+  n.pose.linear() = Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  n.pose.translation() = Vec3(0.1, -0.2, 0.3);
+  n.motion = rotation ? TraceMotion::turn(Vec3(0.4, 0.5, 0.6), Vec3(0, 0, 1), 0.7, true)
+                      : TraceMotion::translation(Vec3(0, -1, 0), 0.25, true);
+  n.contacts = {{Vec3(1, 0, 0), Vec3(0, 1, 0), ContactKind::VertexFace},
+                {Vec3(0, 2, 0), Vec3(0, 0, -1), ContactKind::EdgeEdge}};
+  Stability s;
+  s.com = Vec3(0.1, 0.1, 0.5);
+  s.com_projection = Vec3(0.1, 0.1, 0);
+  s.plane_point = Vec3(0, 0, 0.01);
+  s.plane_normal = Vec3(0, 0, 1);
+  s.hull = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  s.failure_direction = Vec3(1, 0, 0);
+  s.gravity = Vec3(0, 0, -1);
+  n.stability = s;
+  n.joints = {{"finger", 0.5}};
+  n.note = "kept";
+  return n;
+}
+
+void expectNear(const Vec3& a, const Vec3& b) { EXPECT_LT((a - b).norm(), 1e-12) << a.transpose() << " / " << b.transpose(); }
+
+TEST(TraceNode, MovedByAFrameMovesEveryPointAndDirection) {
+  Pose world = Pose::Identity();
+  world.linear() = Eigen::AngleAxisd(1.1, Vec3(-1, 0.5, 2).normalized()).toRotationMatrix();
+  world.translation() = Vec3(2, -3, 0.5);
+  for (bool rotation : {false, true}) {
+    const TraceNode a = someNode(rotation);
+    const TraceNode b = movedBy(world, a);
+    EXPECT_LT((b.pose.matrix() - (world * a.pose).matrix()).norm(), 1e-12);
+    expectNear(b.motion->axis_point, world * a.motion->axis_point);
+    expectNear(b.motion->axis, world.linear() * a.motion->axis);
+    expectNear(b.motion->direction, world.linear() * a.motion->direction);
+    EXPECT_EQ(b.motion->angle, a.motion->angle);
+    EXPECT_EQ(b.motion->distance, a.motion->distance);
+    ASSERT_EQ(b.contacts.size(), a.contacts.size());
+    for (size_t i = 0; i < a.contacts.size(); ++i) {
+      expectNear(b.contacts[i].point, world * a.contacts[i].point);
+      expectNear(b.contacts[i].normal, world.linear() * a.contacts[i].normal);
+      EXPECT_EQ(b.contacts[i].kind, a.contacts[i].kind);
+    }
+    const Stability& s = *a.stability;
+    const Stability& t = *b.stability;
+    expectNear(t.com, world * s.com);
+    expectNear(t.com_projection, world * s.com_projection);
+    expectNear(t.plane_point, world * s.plane_point);
+    expectNear(t.plane_normal, world.linear() * s.plane_normal);
+    expectNear(t.failure_direction, world.linear() * s.failure_direction);
+    expectNear(t.gravity, world.linear() * s.gravity);
+    ASSERT_EQ(t.hull.size(), s.hull.size());
+    for (size_t i = 0; i < s.hull.size(); ++i) expectNear(t.hull[i], world * s.hull[i]);
+    // what is not geometry stays
+    EXPECT_EQ(b.joints, a.joints);
+    EXPECT_EQ(b.note, a.note);
+    // and back again
+    const TraceNode c = movedBy(world.inverse(), b);
+    EXPECT_LT((c.pose.matrix() - a.pose.matrix()).norm(), 1e-12);
+    expectNear(c.stability->com, s.com);
+    expectNear(c.contacts[1].point, a.contacts[1].point);
+  }
+}
+
+}  // namespace
+}  // namespace settle
