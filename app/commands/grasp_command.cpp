@@ -10,6 +10,7 @@
 #include "commands/cli_checks.h"
 #include "commands/commands.h"
 #include "commands/grasp_pictures.h"
+#include "commands/placement_pictures.h"
 #include "commands/common.h"
 #include "settle/error.h"
 #include "settle/grasp.h"
@@ -71,6 +72,7 @@ void printSummary(const GraspResult& r) {
 void runGrasp(GraspOptions o) {
   Mesh object;
   std::optional<Mesh> obstacle;
+  Pose world = Pose::Identity();  // where the object stands: the pictures show it there
   std::string area_file = o.area;
   if (!o.scene.empty()) {
     if (!o.object.empty() || !o.area.empty()) throw Error("grasp: give --scene or --object [--area], not both");
@@ -79,16 +81,16 @@ void runGrasp(GraspOptions o) {
     o.object = scene.object.resolved;
     if (scene.area) area_file = scene.area->resolved;
     // the object stands where the scene puts it; plan in its frame, the area an obstacle there
+    world = scene.object.pose;
     if (scene.area)
-      obstacle = transformed(loadSceneMesh(scene, *scene.area, "area"),
-                             scene.object.pose.inverse() * scene.area->pose);
+      obstacle = transformed(loadSceneMesh(scene, *scene.area, "area"), world.inverse() * scene.area->pose);
     gripperFromScene(scene, o.gripper, o.hand);
   } else {
     if (o.object.empty()) throw Error("grasp: give --object (or --scene)");
     object = loadMesh(o.object, {o.scale, o.up[0]});
     if (!o.area.empty()) {
-      const Pose object_pose = o.object_pose.empty() ? Pose::Identity() : parsePose(o.object_pose, "--object-pose");
-      obstacle = transformed(loadMesh(o.area, {o.scale, o.up[0]}), object_pose.inverse());
+      if (!o.object_pose.empty()) world = parsePose(o.object_pose, "--object-pose");
+      obstacle = transformed(loadMesh(o.area, {o.scale, o.up[0]}), world.inverse());
     } else if (!o.object_pose.empty()) {
       throw Error("--object-pose: only with --area (where the object stands on it)");
     }
@@ -129,7 +131,8 @@ void runGrasp(GraspOptions o) {
   if (!o.out.empty()) writeGrasps(r, o.out), std::printf("  wrote %s\n", o.out.c_str());
   if (!o.trace.empty()) writeTrace(trace, o.trace), std::printf("  wrote %s\n", o.trace.c_str());
   if (!o.snapshot.empty()) {
-    const auto files = writeGraspPictures(object, obstacle ? &*obstacle : nullptr, gripper, r, &trace, o.snapshot, o.top);
+    const auto files =
+        writeGraspPictures(object, obstacle ? &*obstacle : nullptr, gripper, r, &trace, o.snapshot, o.top, world);
     std::printf("  wrote %zu pictures to %s\n", files.size(), o.snapshot.c_str());
   }
 }
@@ -139,7 +142,19 @@ struct PlanOptions {
   int orientations = 6;
 };
 
-// settle plan: place the object, then grasp it where it stands (the best placement), the area an obstacle.
+// The scene with the object where it was placed: `pose` maps the loaded object into the world. The gripper's paths
+// become absolute, so the file can live in another folder.
+Scene placedScene(Scene scene, const Pose& pose, const std::string& urdf, const std::string& hand) {
+  scene.object.pose = pose;
+  nlohmann::json gripper = {{"urdf", fs::absolute(urdf).lexically_normal().string()}};
+  if (!hand.empty()) gripper["hand"] = fs::absolute(hand).lexically_normal().string();
+  scene.gripper_json = gripper.dump();
+  return scene;
+}
+
+// settle plan: place the object, then grasp it where it stands, the area an obstacle: at the best placement, or the
+// next where the area leaves the hand no grasp. Writes what settle place and settle grasp would, and
+// placed_scene.json: the scene with the object where it was grasped.
 void runPlan(const PlanOptions& o) {
   const Scene scene = loadScene(o.scene);
   requireCreatableFolder(o.out_dir);
@@ -149,7 +164,8 @@ void runPlan(const PlanOptions& o) {
   const Mesh area = transformed(loadSceneMesh(scene, *scene.area, "area"), scene.area->pose);
   GraspOptions go;
   gripperFromScene(scene, go.gripper, go.hand);
-  const Gripper gripper = loadGripper(go.gripper.empty() ? defaultGripper() : go.gripper, go.hand);
+  if (go.gripper.empty()) go.gripper = defaultGripper();
+  const Gripper gripper = loadGripper(go.gripper, go.hand);
 
   PlacementParams pp;
   pp.gravity = scene.gravity;
@@ -158,37 +174,64 @@ void runPlan(const PlanOptions& o) {
   BackendOptions bo;
   bo.tolerance = defaultTolerance(object, area);
   auto backend = makeBackend(o.backend, bo);
-  PlacementResult placed = planPlacements(object, area, pp, *backend, nullptr, scene.object.pose);
+  Trace placement_trace;
+  PlacementResult placed = planPlacements(object, area, pp, *backend, &placement_trace, scene.object.pose);
   placed.object = scene.object.resolved;
   placed.area = scene.area->resolved;
   placed.device = backendDevice(*backend);
   if (placed.placements.empty()) throw Error(o.scene + ": no stable placement found");
-  const Placement& best = placed.placements[0];
-  std::printf("  placed: %d stable poses, best quality %.3f at %.3f %.3f %.3f (%.0f ms)\n", placed.stable_count,
-              best.quality, best.pose.translation().x(), best.pose.translation().y(), best.pose.translation().z(),
+  std::printf("  placed: %d stable poses, %zu kept (%.0f ms)\n", placed.stable_count, placed.placements.size(),
               placed.timing.total_ms);
 
-  // the object stands at the best placement: grasp it there, in its frame, the area an obstacle
-  const Mesh obstacle = transformed(area, best.pose.inverse());
+  // grasp the object where it stands, at the best placement first; where the area leaves the hand no grasp (a
+  // corner, a wall), at the next one
   auto grasp_backend = makeBackend(o.backend, {defaultTolerance(object, object), 0});
-  Trace trace;
-  GraspResult grasped =
-      planGrasps(object, gripper, GraspParams{}, *grasp_backend, &trace, {&obstacle}, graspProgress);
+  struct Attempt {
+    size_t placement = 0;
+    Mesh obstacle;  // the area in the object's frame
+    Trace trace;
+    GraspResult result;
+  };
+  std::optional<Attempt> first, found;
+  for (size_t k = 0; k < placed.placements.size() && !found; ++k) {
+    const Placement& at = placed.placements[k];
+    Attempt a{k, transformed(area, at.pose.inverse()), {}, {}};
+    a.result = planGrasps(object, gripper, GraspParams{}, *grasp_backend, &a.trace, {&a.obstacle}, graspProgress);
+    std::printf("  placement %zu (quality %.3f at %.3f %.3f %.3f): %d force-closure grasps\n", k, at.quality,
+                at.pose.translation().x(), at.pose.translation().y(), at.pose.translation().z(),
+                a.result.force_closure);
+    if (!a.result.grasps.empty()) found = std::move(a);
+    else if (!first) first = std::move(a);
+  }
+  Attempt& attempt = found ? *found : *first;  // none anywhere: the files tell of the best placement's try
+  const size_t k = attempt.placement;
+  const Mesh& obstacle = attempt.obstacle;
+  Trace& grasp_trace = attempt.trace;
+  GraspResult& grasped = attempt.result;
+  const Placement& stands = placed.placements[k];
   grasped.object = scene.object.resolved;
-  grasped.gripper = trace.gripper = go.gripper.empty() ? defaultGripper() : go.gripper;
+  grasped.gripper = grasp_trace.gripper = go.gripper;
   grasped.device = backendDevice(*grasp_backend);
   printSummary(grasped);
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw Error(o.out_dir + ": cannot create the output folder");
-  writePlacements(placed, (fs::path(o.out_dir) / "placements.json").string());
-  writeTrace(trace, (fs::path(o.out_dir) / "grasp_trace.json").string());
-  if (grasped.grasps.empty()) throw Error("no force-closure grasp of the placed object found");
-  writeGrasps(grasped, (fs::path(o.out_dir) / "grasps.json").string());
-  const auto files = writeGraspPictures(object, &obstacle, gripper, grasped, &trace,
-                                        (fs::path(o.out_dir) / "grasp_pictures").string(), 5);
-  std::printf("  wrote placements.json, grasps.json, grasp_trace.json and %zu pictures to %s\n", files.size(),
-              o.out_dir.c_str());
+  const fs::path dir(o.out_dir);
+  // the placement's files first: they stand whether or not a grasp is found
+  writePlacements(placed, (dir / "placements.json").string());
+  writeTrace(placement_trace, (dir / "trace.json").string());
+  writeScene(placedScene(scene, stands.pose, go.gripper, go.hand), (dir / "placed_scene.json").string());
+  writeTrace(grasp_trace, (dir / "grasp_trace.json").string());
+  size_t pictures = writePlacementPictures(object, area, placed, placement_trace, (dir / "pictures").string(), 3).size();
+  if (grasped.grasps.empty())
+    throw Error("no force-closure grasp of the object at any of its " + std::to_string(placed.placements.size()) +
+                " placements (placed_scene.json and grasp_trace.json tell of the best one)");
+  writeGrasps(grasped, (dir / "grasps.json").string());
+  // the grasps drawn in the world: the object where it stands, the area around it
+  pictures += writeGraspPictures(object, &obstacle, gripper, grasped, &grasp_trace, (dir / "grasp_pictures").string(),
+                                 5, stands.pose).size();
+  std::printf("  grasped at placement %zu; wrote placements.json, trace.json, placed_scene.json (the object at that "
+              "placement), grasps.json, grasp_trace.json and %zu pictures to %s\n", k, pictures, o.out_dir.c_str());
 }
 
 }  // namespace

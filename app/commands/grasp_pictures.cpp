@@ -17,9 +17,9 @@ struct Job {
   render::DrawList list;
 };
 
-Contacts asContacts(const std::vector<GraspContactPoint>& points) {
+Contacts asContacts(const std::vector<GraspContactPoint>& points, const Pose& world) {
   Contacts out;
-  for (const GraspContactPoint& p : points) out.push_back({p.point, p.normal, ContactKind::VertexFace});
+  for (const GraspContactPoint& p : points) out.push_back({world * p.point, world.linear() * p.normal, ContactKind::VertexFace});
   return out;
 }
 
@@ -49,13 +49,13 @@ render::SceneContent GraspScene::at(const Pose& base, const std::map<std::string
 
 std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obstacle, const Gripper& gripper,
                                             const GraspResult& result, const Trace* trace, const std::string& dir,
-                                            int top, int width, int height) {
+                                            int top, const Pose& world, int width, int height) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) throw Error(dir + ": cannot create the snapshot folder");
   render::SceneContent around;
-  around.object = render::PlacedMesh{std::make_shared<const Mesh>(object), Pose::Identity()};
-  if (obstacle) around.area = render::PlacedMesh{std::make_shared<const Mesh>(*obstacle), Pose::Identity()};
+  around.object = render::PlacedMesh{std::make_shared<const Mesh>(object), world};
+  if (obstacle) around.area = render::PlacedMesh{std::make_shared<const Mesh>(*obstacle), world};
   const GraspScene scene(std::move(around), gripper);
   std::vector<Job> jobs;
   for (int k = 0; k < top && k < static_cast<int>(result.grasps.size()); ++k) {
@@ -63,13 +63,13 @@ std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obst
     const std::string title = "grasp " + std::to_string(k) + "  epsilon " + std::to_string(g.quality.epsilon).substr(0, 6) +
                               (g.preset.empty() ? "" : "  " + g.preset);
     jobs.push_back({(fs::path(dir) / ("grasp_" + std::to_string(k) + ".png")).string(),
-                    render::buildDrawList(scene.at(g.base_pose, g.joints, asContacts(g.contacts), {}, title))});
+                    render::buildDrawList(scene.at(world * g.base_pose, g.joints, asContacts(g.contacts, world), {}, title))});
   }
   if (trace && !result.grasps.empty() && result.grasps[0].trace_node >= 0) {
     std::vector<int> path;
     for (int id = result.grasps[0].trace_node; id >= 0; id = trace->nodes.at(id).parent) path.insert(path.begin(), id);
     for (size_t d = 0; d < path.size(); ++d) {
-      const TraceNode& n = trace->nodes[path[d]];
+      const TraceNode n = movedBy(world, trace->nodes[path[d]]);
       const std::string title = "best, step " + std::to_string(d) + ": " + std::string(traceStepName(n.step)) +
                                 (n.note.empty() ? "" : " (" + n.note + ")");
       jobs.push_back({(fs::path(dir) / ("best_step_" + std::to_string(d) + ".png")).string(),

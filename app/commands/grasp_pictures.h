@@ -32,10 +32,11 @@ class GraspScene {
 };
 
 /// Writes DIR/grasp_K.png for the first `top` grasps and, when `trace` is given, DIR/best_step_D.png along the best
-/// one's path from its root; the object at its own frame, the obstacle (if any) in it. Returns the files written.
-/// Renders everything before writing anything.
+/// one's path from its root. The obstacle (if any) is given in the object's frame, and `world` maps that frame into
+/// the pictures' (the object where it stands). Returns the files written. Renders everything before writing anything.
 std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obstacle, const Gripper& gripper,
                                             const GraspResult& result, const Trace* trace, const std::string& dir,
-                                            int top, int width = 1280, int height = 720);
+                                            int top, const Pose& world = Pose::Identity(), int width = 1280,
+                                            int height = 720);
 
 }  // namespace settle::app

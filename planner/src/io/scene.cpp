@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "settle/error.h"
+#include "settle/io/atomic_write.h"
 
 namespace settle {
 namespace {
@@ -96,6 +97,30 @@ SceneMesh sceneMesh(const Context& ctx, const json& j, const std::string& key) {
   return m;
 }
 
+// JSON text with each array of numbers alone (a pose's row, a vector) on one line.
+std::string numbersOnOneLine(const std::string& dumped) {
+  std::string text;
+  bool in_string = false;
+  for (size_t i = 0; i < dumped.size(); ++i) {
+    if (in_string && dumped[i] == '\\') {  // an escaped character, the next one, is copied as it is
+      text += dumped.substr(i++, 2);
+      continue;
+    }
+    if (dumped[i] == '"') in_string = !in_string;
+    const size_t close = !in_string && dumped[i] == '[' ? dumped.find_first_of("[]{}\"", i + 1) : std::string::npos;
+    if (close == std::string::npos || dumped[close] != ']') {
+      text += dumped[i];
+      continue;
+    }
+    std::string inner;
+    for (size_t k = i + 1; k < close; ++k)
+      if (dumped[k] != ' ' && dumped[k] != '\n') inner += dumped[k] == ',' ? std::string(", ") : std::string(1, dumped[k]);
+    text += "[" + inner + "]";
+    i = close;
+  }
+  return text;
+}
+
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& file) {
@@ -136,6 +161,25 @@ Scene loadScene(const std::string& path) {
   buffer << in.rdbuf();
   if (in.bad()) throw Error(path + ": cannot read the scene file");
   return parseScene(buffer.str(), path);
+}
+
+void writeScene(const Scene& scene, const std::string& path) {
+  auto meshJson = [&](const SceneMesh& m) {
+    json rows = json::array();
+    for (int r = 0; r < 4; ++r)
+      rows.push_back(json::array({m.pose.matrix()(r, 0), m.pose.matrix()(r, 1), m.pose.matrix()(r, 2), m.pose.matrix()(r, 3)}));
+    if (!m.pose.matrix().allFinite()) throw Error(path + ": a pose is not finite");
+    return json{{"mesh", fs::absolute(m.resolved).lexically_normal().string()},
+                {"scale", m.load.scale},
+                {"up", std::string(1, m.load.up)},
+                {"pose", std::move(rows)}};
+  };
+  json j = {{"schema", kSceneSchema}, {"object", meshJson(scene.object)}};
+  if (scene.area) j["area"] = meshJson(*scene.area);
+  j["gravity"] = json::array({scene.gravity.x(), scene.gravity.y(), scene.gravity.z()});
+  if (!scene.gripper_json.empty()) j["gripper"] = json::parse(scene.gripper_json);
+  if (!scene.planner_json.empty()) j["planner"] = json::parse(scene.planner_json);
+  writeFileAtomically(numbersOnOneLine(j.dump(2)) + "\n", path);
 }
 
 Mesh loadSceneMesh(const Scene& scene, const SceneMesh& mesh, const std::string& key) {

@@ -1,6 +1,6 @@
 #pragma once
 // Scene files (schema "settle.scene/1", JSON): which object and area, where they stand, their units and up axis,
-// gravity, and (reserved for later issues) the gripper and planner parameters. Every error names the file and the key.
+// gravity, the gripper and planner parameters. Every error names the file and the key.
 #include <optional>
 #include <string>
 
@@ -34,6 +34,10 @@ struct Scene {
 Scene loadScene(const std::string& path);
 /// The same from JSON text; `file` names it in messages and relative paths resolve against its folder.
 Scene parseScene(const std::string& text, const std::string& file);
+
+/// Writes `scene` as a settle.scene/1 file at `path` (through a temporary file): absolute mesh paths, poses, units, up axes, gravity, and the gripper and planner objects as they are (so paths in the gripper
+/// object should be absolute). Throws settle::Error naming `path` when it cannot.
+void writeScene(const Scene& scene, const std::string& path);
 
 /// Loads a scene mesh with its units and up axis (loadMesh), naming the scene and key in errors.
 Mesh loadSceneMesh(const Scene& scene, const SceneMesh& mesh, const std::string& key);
