@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "settle/error.h"
 #include "settle/io/scene.h"
@@ -39,6 +40,45 @@ class SceneFileTest : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+// A scene written elsewhere reads back as it was: the same mesh files (by absolute paths), poses to the last bit,
+// units, up axes, gravity, and the gripper and planner objects; strings keep their brackets and spaces.
+TEST_F(SceneFileTest, WrittenScenesReadBackTheSame) {
+  fs::create_directories(dir_ / "odd [1] name");
+  std::ofstream(dir_ / "odd [1] name" / "a b.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  const Scene a = loadScene(write(R"({
+    "schema": "settle.scene/1",
+    "object": {"mesh": "odd [1] name/a b.obj", "scale": 0.01, "up": "y",
+               "pose": [[0,-1,0,0.1],[1,0,0,0.2],[0,0,1,0.3],[0,0,0,1]]},
+    "area": {"mesh": "meshes/tri.obj", "pose": [1,0,0,0, 0,1,0,0, 0,0,1,-0.5, 0,0,0,1]},
+    "gravity": [0, 0, -9.81],
+    "gripper": {"urdf": "/abs/g [2].urdf", "hand": "/abs/g.hand.json"},
+    "planner": {"spacing": 0.09, "list": [1, 2]}
+  })"));
+  Scene changed = a;
+  changed.object.pose.linear() = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  changed.object.pose.translation() = Vec3(1.0 / 3, -2.0 / 7, 0.1);
+  fs::create_directories(dir_ / "elsewhere");
+  const std::string file = (dir_ / "elsewhere" / "w.json").string();
+  writeScene(changed, file);
+  const Scene b = loadScene(file);
+  EXPECT_TRUE(fs::equivalent(b.object.resolved, a.object.resolved));
+  EXPECT_TRUE(fs::path(b.object.path).is_absolute());
+  ASSERT_TRUE(b.area.has_value());
+  EXPECT_TRUE(fs::equivalent(b.area->resolved, a.area->resolved));
+  EXPECT_EQ(b.object.pose.matrix(), changed.object.pose.matrix());
+  EXPECT_EQ(b.area->pose.matrix(), a.area->pose.matrix());
+  EXPECT_EQ(b.object.load.scale, 0.01);
+  EXPECT_EQ(b.object.load.up, 'y');
+  EXPECT_EQ(b.gravity, a.gravity);
+  EXPECT_EQ(nlohmann::json::parse(b.gripper_json), nlohmann::json::parse(a.gripper_json));
+  EXPECT_EQ(nlohmann::json::parse(b.planner_json), nlohmann::json::parse(a.planner_json));
+  // people read it too: a pose's rows each on one line
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("[1.0, 0.0, 0.0, 0.0]"), std::string::npos) << text;
+  EXPECT_NE(text.find("[0.0, 0.0, -1.0]"), std::string::npos) << text;
+}
 
 TEST_F(SceneFileTest, ReadsEveryKey) {
   const std::string path = write(R"({
