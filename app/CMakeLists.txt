@@ -29,6 +29,7 @@ add_executable(settle
   commands/gripper_command.cpp
   commands/placement_pictures.cpp
   commands/trace_pictures.cpp
+  commands/trace_command.cpp
   bench/bench_base.cpp
   bench/bench_place.cpp
   bench/bench_grasp.cpp

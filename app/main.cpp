@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   settle::app::addGraspCommand(app);
   settle::app::addPlanCommand(app);
   settle::app::addGripperCommand(app);
+  settle::app::addTraceCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -38,6 +38,7 @@ settle_add_test(interpolate_contact_test SOURCES app/interpolate_contact_test.cp
 target_include_directories(interpolate_contact_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
 settle_add_test(place_cli_test SOURCES app/place_cli_test.cpp LIBS settle_core settle_io nlohmann_json::nlohmann_json LABELS cli)
 settle_add_test(plan_cli_test SOURCES app/plan_cli_test.cpp LIBS settle_core settle_io LABELS cli)
+settle_add_test(trace_cli_test SOURCES app/trace_cli_test.cpp LIBS settle_core settle_io LABELS cli)
 settle_add_test(scene_test SOURCES io/scene_test.cpp LIBS settle_core settle_io LABELS unit)
 settle_add_test(draw_list_test SOURCES render/draw_list_test.cpp LIBS settle_render_scene settle_io LABELS unit)
 settle_add_test(render_test SOURCES render/golden_test.cpp render/snapshot_cli_test.cpp render/snapshot_trace_test.cpp LIBS settle_render settle_io LABELS render)

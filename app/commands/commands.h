@@ -16,6 +16,7 @@ void addPlaceCommand(CLI::App& root);
 void addGripperCommand(CLI::App& root);
 void addGraspCommand(CLI::App& root);
 void addPlanCommand(CLI::App& root);
+void addTraceCommand(CLI::App& root);
 
 /// settle demo's second half: grasps of the scene's object (alone, as a robot picks it up) into OUT_DIR.
 void runDemoGrasps(const std::string& scene, const std::string& out_dir);

@@ -39,6 +39,7 @@ struct Tree {
   int depth = 0;
   bool alive = true;
   bool base_blocked = false;  // a base turn was stopped by the obstacle
+  bool base_rests = false;    // three or more contacts not on a line: the base steps are over
   double slide = 0;           // how far the start moved toward the object to clear the obstacle
   double opening = 1;         // share of the hand's opening the fingers start at
 };
@@ -249,7 +250,7 @@ void Planner::positionBase(std::vector<Tree>& trees) {
     std::vector<HandMotion> motions;
     std::vector<Tree*> turning;
     for (Tree& t : trees) {
-      if (!t.alive) continue;
+      if (!t.alive || t.base_rests) continue;
       std::vector<Vec3> points;
       for (const LinkContact& c : t.contacts) {
         bool near = false;
@@ -271,7 +272,8 @@ void Planner::positionBase(std::vector<Tree>& trees) {
       if ((a - b).norm() >= merge_ && off_line >= merge_) {
         if (trace_) trace_->nodes[t.node].note += std::string(trace_->nodes[t.node].note.empty() ? "" : "; ") +
                                                   "base rests on " + std::to_string(points.size()) + " points";
-        continue;  // the base rests
+        t.base_rests = true;
+        continue;
       }
       if (step >= params_.base_steps) {
         reject(t, "the base found no rest in " + std::to_string(params_.base_steps) + " turns");

@@ -249,7 +249,12 @@ TEST_F(GraspBox, TraceRecordsEveryStepOfEveryTree) {
   const GraspResult r = planGrasps(box_, hand_, {}, *backend, &trace);
   EXPECT_EQ(trace.planner, "grasp");
   int roots = 0, touching = 0;
+  int rests = 0;
   for (const TraceNode& n : trace.nodes) {
+    // each of a node's notes said once (the base's rest is told where it came to rest, not again at later turns)
+    const size_t rest = n.note.find("base rests on");
+    rests += rest != std::string::npos;
+    if (rest != std::string::npos) EXPECT_EQ(n.note.find("base rests on", rest + 1), std::string::npos) << n.note;
     if (n.parent < 0) {
       ++roots;
       EXPECT_EQ(n.step, TraceStep::BaseTranslate);
@@ -275,6 +280,7 @@ TEST_F(GraspBox, TraceRecordsEveryStepOfEveryTree) {
     }
   }
   EXPECT_GT(touching, r.candidates);  // most trees' fingers touch at several steps
+  EXPECT_GT(rests, 0);
   EXPECT_EQ(roots, r.candidates);
   for (const Grasp& g : r.grasps) {
     const TraceNode& leaf = trace.nodes.at(g.trace_node);
