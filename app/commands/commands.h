@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "settle/placement.h"
+
 namespace settle::app {
 
 void addMeshCommand(CLI::App& root);
@@ -17,6 +19,9 @@ void addGripperCommand(CLI::App& root);
 void addGraspCommand(CLI::App& root);
 void addPlanCommand(CLI::App& root);
 void addTraceCommand(CLI::App& root);
+
+/// What settle place prints when it is done: the run's figures and the ranked placements.
+void printPlacementSummary(const PlacementResult& r);
 
 /// settle demo's second half: grasps of the scene's object (alone, as a robot picks it up) into OUT_DIR.
 void runDemoGrasps(const std::string& scene, const std::string& out_dir);

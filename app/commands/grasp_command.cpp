@@ -179,9 +179,8 @@ void runPlan(const PlanOptions& o) {
   placed.object = scene.object.resolved;
   placed.area = scene.area->resolved;
   placed.device = backendDevice(*backend);
+  printPlacementSummary(placed);
   if (placed.placements.empty()) throw Error(o.scene + ": no stable placement found");
-  std::printf("  placed: %d stable poses, %zu kept (%.0f ms)\n", placed.stable_count, placed.placements.size(),
-              placed.timing.total_ms);
 
   // grasp the object where it stands, at the best placement first; where the area leaves the hand no grasp (a
   // corner, a wall), at the next one

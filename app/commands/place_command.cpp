@@ -40,30 +40,6 @@ std::unique_ptr<QueryBackend> makeBackend(const std::string& name, const Mesh& a
   return app::makeBackend(name, o);
 }
 
-void printSummary(const PlacementResult& r) {
-  std::printf("\n  %-28s %s\n", "object", r.object.c_str());
-  std::printf("  %-28s %s\n", "area", r.area.c_str());
-  std::printf("  %-28s %d\n", "initial positions", r.initial_positions);
-  std::printf("  %-28s %zu (%zu translations, %zu rotations, %zu contact computations)\n", "tree nodes",
-              r.timing.nodes, r.timing.translations, r.timing.rotations, r.timing.contact_queries);
-  std::printf("  %-28s %d\n", "stable poses found", r.stable_count);
-  std::printf("  %-28s %zu\n", "placements kept (distinct)", r.placements.size());
-  std::printf("  %-28s %.3f\n", "best quality", r.placements.empty() ? 0.0 : r.placements[0].quality);
-  if (r.timing.first_stable_ms < 0)
-    std::printf("  %-28s %.1f ms (none stable)\n\n", "time", r.timing.total_ms);
-  else
-    std::printf("  %-28s %.1f ms (first stable after %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.first_stable_ms);
-  if (r.placements.empty()) return;
-  // tip: the least tipping angle over the whole support; level: over the support on faces of the area (degrees)
-  std::printf("  %4s  %7s  %8s  %5s  %5s  %5s  %8s  %s\n", "rank", "quality", "contacts", "tip", "level", "tree",
-              "node", "position (m)");
-  for (const Placement& p : r.placements)
-    std::printf("  %4d  %7.3f  %8zu  %5.1f  %5.1f  %5d  %8d  %.3f %.3f %.3f%s\n", p.rank, p.quality, p.contacts.size(),
-                p.margin * 180 / M_PI, p.level_margin * 180 / M_PI, p.initial_position, p.trace_node,
-                p.pose.translation().x(), p.pose.translation().y(), p.pose.translation().z(),
-                p.leaning ? "  leaning" : "");
-}
-
 // The end of the longest path over all trees (the first such): where a run without a stable placement got furthest.
 int deepestNode(const Trace& trace) {
   int best = 0;
@@ -132,7 +108,7 @@ void runPlace(PlaceOptions o) {
   r.object = o.object;
   r.area = o.area;
   r.device = backendDevice(*backend);
-  printSummary(r);
+  printPlacementSummary(r);
   if (r.placements.empty()) failWithTrace(o, object, area, r, trace);
   if (!o.out.empty()) writePlacements(r, o.out), std::printf("  wrote %s\n", o.out.c_str());
   if (!o.trace.empty()) writeTrace(trace, o.trace), std::printf("  wrote %s\n", o.trace.c_str());
@@ -172,6 +148,30 @@ void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
 }
 
 }  // namespace
+
+void printPlacementSummary(const PlacementResult& r) {
+  std::printf("\n  %-28s %s\n", "object", r.object.c_str());
+  std::printf("  %-28s %s\n", "area", r.area.c_str());
+  std::printf("  %-28s %d\n", "initial positions", r.initial_positions);
+  std::printf("  %-28s %zu (%zu translations, %zu rotations, %zu contact computations)\n", "tree nodes",
+              r.timing.nodes, r.timing.translations, r.timing.rotations, r.timing.contact_queries);
+  std::printf("  %-28s %d\n", "stable poses found", r.stable_count);
+  std::printf("  %-28s %zu\n", "placements kept (distinct)", r.placements.size());
+  std::printf("  %-28s %.3f\n", "best quality", r.placements.empty() ? 0.0 : r.placements[0].quality);
+  if (r.timing.first_stable_ms < 0)
+    std::printf("  %-28s %.1f ms (none stable)\n\n", "time", r.timing.total_ms);
+  else
+    std::printf("  %-28s %.1f ms (first stable after %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.first_stable_ms);
+  if (r.placements.empty()) return;
+  // tip: the least tipping angle over the whole support; level: over the support on faces of the area (degrees)
+  std::printf("  %4s  %7s  %8s  %5s  %5s  %5s  %8s  %s\n", "rank", "quality", "contacts", "tip", "level", "tree",
+              "node", "position (m)");
+  for (const Placement& p : r.placements)
+    std::printf("  %4d  %7.3f  %8zu  %5.1f  %5.1f  %5d  %8d  %.3f %.3f %.3f%s\n", p.rank, p.quality, p.contacts.size(),
+                p.margin * 180 / M_PI, p.level_margin * 180 / M_PI, p.initial_position, p.trace_node,
+                p.pose.translation().x(), p.pose.translation().y(), p.pose.translation().z(),
+                p.leaning ? "  leaning" : "");
+}
 
 void addPlaceCommand(CLI::App& root) {
   auto o = std::make_shared<PlaceOptions>();
