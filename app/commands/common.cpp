@@ -137,7 +137,11 @@ void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand) 
     if (!j.contains(key)) return "";
     if (!j[key].is_string()) throw Error(scene.file + ": gripper." + key + ": expected a path");
     const fs::path p = j[key].get<std::string>();
-    return (p.is_absolute() ? p : dir / p).string();
+    const std::string resolved = (p.is_absolute() ? p : dir / p).lexically_normal().string();
+    std::error_code ec;
+    if (!fs::is_regular_file(resolved, ec))
+      throw Error(scene.file + ": gripper." + key + ": file '" + resolved + "' does not exist");
+    return resolved;
   };
   if (urdf.empty()) urdf = path("urdf");
   if (hand.empty()) hand = path("hand");

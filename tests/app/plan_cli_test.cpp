@@ -74,7 +74,7 @@ TEST(PlanCli, GraspsTheObjectWhereItStands) {
   fs::remove_all(out);
 }
 
-TEST(PlanCli, ASceneWithoutAnAreaIsAnErrorAndWritesNothing) {
+TEST(PlanCli, BadScenesAreErrorsAndWriteNothing) {
   const fs::path dir = freshTempDir("settle_plan_bad");
   const std::string mesh = (dir / "box.obj").string();
   saveMesh(makeBox({0, 0, 0}, {0.05, 0.05, 0.1}), mesh);
@@ -84,6 +84,17 @@ TEST(PlanCli, ASceneWithoutAnAreaIsAnErrorAndWritesNothing) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("scene.json: area: plan needs an area"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+
+  // a gripper the scene names but that is not there: the scene and its key named, before any planning
+  const std::string g = (dir / "gripper.json").string();
+  std::ofstream(g) << R"({"schema": "settle.scene/1", "object": {"mesh": "box.obj"}, "area": {"mesh": "box.obj"},
+                          "gripper": {"urdf": "hands/none.urdf"}})";
+  const CliOutcome missing = runSettle("plan --scene " + g + " --out-dir " + (dir / "out").string());
+  EXPECT_NE(missing.code, 0);
+  EXPECT_NE(missing.err.find("gripper.json: gripper.urdf: file '"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("none.urdf' does not exist"), std::string::npos) << missing.err;
+  EXPECT_EQ(missing.out.find("initial positions"), std::string::npos) << missing.out;  // nothing planned
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
