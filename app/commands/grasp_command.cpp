@@ -221,7 +221,8 @@ void runPlan(const PlanOptions& o) {
   writeTrace(placement_trace, (dir / "trace.json").string());
   writeScene(placedScene(scene, stands.pose, go.gripper, go.hand), (dir / "placed_scene.json").string());
   writeTrace(grasp_trace, (dir / "grasp_trace.json").string());
-  size_t pictures = writePlacementPictures(object, area, placed, placement_trace, (dir / "pictures").string(), 3).size();
+  size_t pictures =
+      writePlacementPictures(object, area, placed, placement_trace, (dir / "pictures").string(), 3).size();
   if (grasped.grasps.empty())
     throw Error("no force-closure grasp of the object at any of its " + std::to_string(placed.placements.size()) +
                 " placements (placed_scene.json and grasp_trace.json tell of the best one)");

@@ -19,13 +19,15 @@ struct Job {
 
 Contacts asContacts(const std::vector<GraspContactPoint>& points, const Pose& world) {
   Contacts out;
-  for (const GraspContactPoint& p : points) out.push_back({world * p.point, world.linear() * p.normal, ContactKind::VertexFace});
+  for (const GraspContactPoint& p : points)
+    out.push_back({world * p.point, world.linear() * p.normal, ContactKind::VertexFace});
   return out;
 }
 
 }  // namespace
 
-GraspScene::GraspScene(render::SceneContent scene, const Gripper& gripper) : gripper_(gripper), scene_(std::move(scene)) {
+GraspScene::GraspScene(render::SceneContent scene, const Gripper& gripper)
+    : gripper_(gripper), scene_(std::move(scene)) {
   for (const GripperLink& l : gripper.links)
     links_.push_back(l.mesh.triangles.empty() ? nullptr : std::make_shared<const Mesh>(l.mesh));
   scene_.show_gravity = false;
@@ -62,8 +64,8 @@ std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obst
     const Grasp& g = result.grasps[k];
     const std::string title = "grasp " + std::to_string(k) + "  epsilon " + std::to_string(g.quality.epsilon).substr(0, 6) +
                               (g.preset.empty() ? "" : "  " + g.preset);
-    jobs.push_back({(fs::path(dir) / ("grasp_" + std::to_string(k) + ".png")).string(),
-                    render::buildDrawList(scene.at(world * g.base_pose, g.joints, asContacts(g.contacts, world), {}, title))});
+    const render::SceneContent c = scene.at(world * g.base_pose, g.joints, asContacts(g.contacts, world), {}, title);
+    jobs.push_back({(fs::path(dir) / ("grasp_" + std::to_string(k) + ".png")).string(), render::buildDrawList(c)});
   }
   if (trace && !result.grasps.empty() && result.grasps[0].trace_node >= 0) {
     std::vector<int> path;

@@ -161,7 +161,8 @@ void printPlacementSummary(const PlacementResult& r) {
   if (r.timing.first_stable_ms < 0)
     std::printf("  %-28s %.1f ms (none stable)\n\n", "time", r.timing.total_ms);
   else
-    std::printf("  %-28s %.1f ms (first stable after %.1f ms)\n\n", "time", r.timing.total_ms, r.timing.first_stable_ms);
+    std::printf("  %-28s %.1f ms (first stable after %.1f ms)\n\n", "time", r.timing.total_ms,
+                r.timing.first_stable_ms);
   if (r.placements.empty()) return;
   // tip: the least tipping angle over the whole support; level: over the support on faces of the area (degrees)
   std::printf("  %4s  %7s  %8s  %5s  %5s  %5s  %8s  %s\n", "rank", "quality", "contacts", "tip", "level", "tree",

@@ -103,7 +103,8 @@ void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content,
     throw Error("snapshot: --pose: a placement trace's nodes give the object's pose");
   }
   for (TracePicture& p : traceNodePictures(trace, o.trace, o.node, o.path, stage)) {
-    const std::string out = file.empty() ? (fs::path(o.out) / ("node_" + std::to_string(p.node) + ".png")).string() : file;
+    const std::string out =
+        file.empty() ? (fs::path(o.out) / ("node_" + std::to_string(p.node) + ".png")).string() : file;
     jobs.push_back({out, render::buildDrawList(p.content), std::nullopt});
   }
 }

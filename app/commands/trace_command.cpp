@@ -23,8 +23,8 @@ struct TraceInfoOptions {
   int node = -1, root = -1, notes = 10;
 };
 
-constexpr TraceStep kSteps[] = {TraceStep::Drop,         TraceStep::Translate,  TraceStep::RotateCw,
-                                TraceStep::RotateCcw,    TraceStep::BaseTranslate, TraceStep::BaseRotate,
+constexpr TraceStep kSteps[] = {TraceStep::Drop,       TraceStep::Translate,     TraceStep::RotateCw,
+                                TraceStep::RotateCcw,  TraceStep::BaseTranslate, TraceStep::BaseRotate,
                                 TraceStep::FingerClose};
 constexpr TraceOutcome kOutcomes[] = {TraceOutcome::Stable, TraceOutcome::Expanded, TraceOutcome::MaxDepth,
                                       TraceOutcome::NoContact, TraceOutcome::Rejected};
@@ -69,7 +69,8 @@ void printSummary(const Trace& t, const std::string& file, int notes) {
   }
   std::printf("trace     %s (%s planner%s)\n", file.c_str(), t.planner.c_str(),
               t.gripper.empty() ? "" : (", gripper " + t.gripper).c_str());
-  std::printf("nodes     %zu in %d trees from %zu %s, deepest %d\n", t.nodes.size(), trees, roots.size(), tree, deepest);
+  std::printf("nodes     %zu in %d trees from %zu %s, deepest %d\n", t.nodes.size(), trees, roots.size(), tree,
+              deepest);
   std::printf("\n  %-15s %7s", "step", "nodes");
   for (TraceOutcome o : kOutcomes) std::printf(" %10s", std::string(traceOutcomeName(o)).c_str());
   std::printf("\n");
@@ -97,7 +98,8 @@ void runTraceInfo(const TraceInfoOptions& o) {
   const int count = static_cast<int>(t.nodes.size());
   if (o.node >= 0) {
     if (o.node >= count)
-      throw Error(o.file + ": --node " + std::to_string(o.node) + ": the trace has " + std::to_string(count) + " nodes");
+      throw Error(o.file + ": --node " + std::to_string(o.node) + ": the trace has " + std::to_string(count) +
+                  " nodes");
     std::vector<int> path;  // ids in order and parents first (checked when read): the walk ends
     for (int id = o.node; id >= 0; id = t.nodes[id].parent) path.insert(path.begin(), id);
     std::printf("node %d: %zu steps from the root of %s %d\n", o.node, path.size(),

@@ -31,8 +31,9 @@ Trace smallTrace() {
     n.step = step;
     n.outcome = outcome;
     n.note = std::move(note);
+    const bool hit = outcome == TraceOutcome::Stable;
     n.motion = step == TraceStep::Drop ? TraceMotion::translation(Vec3(0, 0, -1), 0.0425, true)
-                                       : TraceMotion::turn(Vec3::Zero(), Vec3::UnitX(), 0.5, outcome == TraceOutcome::Stable);
+                                       : TraceMotion::turn(Vec3::Zero(), Vec3::UnitX(), 0.5, hit);
     t.nodes.push_back(n);
   };
   node(-1, 0, TraceStep::Drop, TraceOutcome::Expanded, "the support contacts span no area");
@@ -89,7 +90,8 @@ TEST_F(TraceCli, SummaryCountsTreesStepsOutcomesAndNotes) {
   }
   EXPECT_TRUE(drop && cw) << r.out;
   // notes, the most common first
-  const size_t twice = r.out.find("2  the support contacts span no area"), once = r.out.find("1  dropped through a hole");
+  const size_t twice = r.out.find("2  the support contacts span no area");
+  const size_t once = r.out.find("1  dropped through a hole");
   EXPECT_NE(twice, std::string::npos) << r.out;
   EXPECT_NE(once, std::string::npos) << r.out;
   EXPECT_LT(twice, once);
@@ -111,7 +113,7 @@ TEST_F(TraceCli, NodeShowsItsPathRootFirstAndRootShowsItsTree) {
   const CliOutcome tree = runSettle("trace info " + file_ + " --root 0");
   ASSERT_EQ(tree.code, 0) << tree.err;
   EXPECT_NE(tree.out.find("turned 28.6 deg (limit)"), std::string::npos) << tree.out;  // node 1 ran to its limit
-  EXPECT_EQ(tree.out.find("dropped through a hole"), std::string::npos) << tree.out;  // tree 1's node is not shown
+  EXPECT_EQ(tree.out.find("dropped through a hole"), std::string::npos) << tree.out;   // tree 1's node is not shown
 }
 
 TEST_F(TraceCli, BadRequestsAreOneLineErrors) {

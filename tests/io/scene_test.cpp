@@ -45,7 +45,8 @@ class SceneFileTest : public ::testing::Test {
 // units, up axes, gravity, and the gripper and planner objects; strings keep their brackets and spaces.
 TEST_F(SceneFileTest, WrittenScenesReadBackTheSame) {
   fs::create_directories(dir_ / "odd [1] name");
-  std::ofstream(dir_ / "odd [1] name" / "a b.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  std::ofstream(dir_ / "odd [1] name" / "a b.obj")
+      << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
   const Scene a = loadScene(write(R"({
     "schema": "settle.scene/1",
     "object": {"mesh": "odd [1] name/a b.obj", "scale": 0.01, "up": "y",

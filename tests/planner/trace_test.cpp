@@ -30,7 +30,9 @@ TraceNode someNode(bool rotation) {
   return n;
 }
 
-void expectNear(const Vec3& a, const Vec3& b) { EXPECT_LT((a - b).norm(), 1e-12) << a.transpose() << " / " << b.transpose(); }
+void expectNear(const Vec3& a, const Vec3& b) {
+  EXPECT_LT((a - b).norm(), 1e-12) << a.transpose() << " / " << b.transpose();
+}
 
 TEST(TraceNode, MovedByAFrameMovesEveryPointAndDirection) {
   Pose world = Pose::Identity();

@@ -18,8 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::blob;
-using test::greenBlob;
 using test::CliRun;
+using test::greenBlob;
 using test::settle;
 using test::SnapshotCli;
 using test::tanBlob;
@@ -74,11 +74,15 @@ TEST_F(SnapshotTrace, PlacementNodeInItsScene) {
 
   const fs::path out = dir_ / "out";
   const std::string size = " --width 320 --height 240";
-  const CliRun r = settle("snapshot --scene " + s + " --trace " + trace + " --node 1 --path --out " + out.string() + size);
+  const CliRun r =
+      settle("snapshot --scene " + s + " --trace " + trace + " --node 1 --path --out " + out.string() + size);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("node_0.png"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "scene.png"));
-  ASSERT_EQ(settle("snapshot --scene " + s + " --placements " + placements + " --placement 0 --out " + out.string() + size).code, 0);
+  ASSERT_EQ(
+      settle("snapshot --scene " + s + " --placements " + placements + " --placement 0 --out " + out.string() + size)
+          .code,
+      0);
 
   const test::ColourBlob node = greenBlob(png(out / "node_1.png"));
   const test::ColourBlob placed = greenBlob(png(out / "placement_0.png"));
@@ -103,7 +107,8 @@ TEST_F(SnapshotTrace, GraspNodeIsTheGraspAndFollowsItsObject) {
                           "f 1 3 2\nf 2 3 4\nf 5 6 7\nf 6 8 7\nf 1 2 5\nf 2 6 5\nf 3 7 4\nf 4 7 8\n"
                           "f 1 5 3\nf 3 5 7\nf 2 4 6\nf 4 8 6\n";
   const std::string grasps = (dir_ / "grasps.json").string(), trace = (dir_ / "trace.json").string();
-  const CliRun planned = settle("grasp --object " + cube_ + " --scale 0.06 --top 1 --out " + grasps + " --trace " + trace);
+  const CliRun planned =
+      settle("grasp --object " + cube_ + " --scale 0.06 --top 1 --out " + grasps + " --trace " + trace);
   ASSERT_EQ(planned.code, 0) << planned.output;
   const int node = readGrasps(grasps).grasps.at(0).trace_node;
   ASSERT_GE(node, 0);
@@ -116,7 +121,8 @@ TEST_F(SnapshotTrace, GraspNodeIsTheGraspAndFollowsItsObject) {
   ASSERT_EQ(settle(look + " --grasps " + grasps + " --grasp 0 --out " + g.string()).code, 0);
   const CliRun r = settle(look + " --trace " + trace + " --node " + std::to_string(node) + " --out " + n.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  ASSERT_EQ(settle(look + moved + " --trace " + trace + " --node " + std::to_string(node) + " --out " + m.string()).code, 0);
+  ASSERT_EQ(
+      settle(look + moved + " --trace " + trace + " --node " + std::to_string(node) + " --out " + m.string()).code, 0);
   ASSERT_EQ(settle(look + moved + " --grasps " + grasps + " --grasp 0 --out " + gm.string()).code, 0);
 
   const test::ColourBlob hand_grasp = tanBlob(png(g)), hand_node = tanBlob(png(n)), hand_moved = tanBlob(png(m));
@@ -144,15 +150,17 @@ TEST_F(SnapshotTrace, BadRequestsFailWithOneLineAndNoPicture) {
   expectFailure(settle(look + " --trace " + trace), "--trace and --node go together", out);
   expectFailure(settle(look + " --node 0"), "--trace and --node go together", out);
   expectFailure(settle(look + " --path"), "--path draws the nodes of --trace", out);
-  expectFailure(settle(look + " --trace " + trace + " --node 9"), "trace.json: --node 9: the trace has 2 nodes (0 to 1)", out);
+  expectFailure(settle(look + " --trace " + trace + " --node 9"),
+                "trace.json: --node 9: the trace has 2 nodes (0 to 1)", out);
   expectFailure(settle(look + " --trace " + trace + " --node 0 --pose 1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1"),
                 "--pose: a placement trace's nodes give the object's pose", out);
   expectFailure(settle("snapshot --object " + cube_ + " --trace " + trace + " --node 0 --out " + out.string()),
                 "trace.json: a placement trace is drawn on its area", out);
   expectFailure(settle(look + " --trace " + trace + " --node 0 --grasps " + trace + " --grasp 0"),
                 "--trace draws a node of a trace", out);
-  expectFailure(settle("snapshot --object " + cube_ + " --area " + cube_ + " --trace " + trace + " --node 0 --out " + trace),
-                "is an input of this run", dir_ / "none");
+  expectFailure(
+      settle("snapshot --object " + cube_ + " --area " + cube_ + " --trace " + trace + " --node 0 --out " + trace),
+      "is an input of this run", dir_ / "none");
   EXPECT_NO_THROW(readTrace(trace));  // not overwritten
 
   // a trace whose node is its own parent would walk forever: refused when read
@@ -168,7 +176,8 @@ TEST_F(SnapshotTrace, BadRequestsFailWithOneLineAndNoPicture) {
   grasp.nodes[0].joints = {{"nope", 0.1}};
   const std::string named = (dir_ / "grasp_trace.json").string();
   writeTrace(grasp, named);
-  const CliRun r = settle("snapshot --object " + cube_ + " --trace " + named + " --node 1 --path --out " + (dir_ / "g").string());
+  const CliRun r =
+      settle("snapshot --object " + cube_ + " --trace " + named + " --node 1 --path --out " + (dir_ / "g").string());
   expectFailure(r, "grasp_trace.json: nodes[0].joints: nope is not a joint of", dir_ / "g");
   EXPECT_NE(r.output.find("--gripper"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;

@@ -229,7 +229,8 @@ Trace traceFromJson(const json& j, const std::string& file) {
     n.id = r.integer(r.at(nj, k, "id"), k + ".id");
     n.parent = r.integer(r.at(nj, k, "parent"), k + ".parent");
     // readers walk from a node to its root by parent: ids in order and parents before children keep that finite
-    if (n.id != static_cast<int>(i)) r.fail(k + ".id", "expected " + std::to_string(i) + " (nodes in id order), got " + std::to_string(n.id));
+    if (n.id != static_cast<int>(i))
+      r.fail(k + ".id", "expected " + std::to_string(i) + " (nodes in id order), got " + std::to_string(n.id));
     if (n.parent < -1 || n.parent >= n.id)
       r.fail(k + ".parent", "expected -1 or an earlier node's id, got " + std::to_string(n.parent));
     n.root = r.integer(r.at(nj, k, "root"), k + ".root");

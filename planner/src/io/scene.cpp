@@ -114,7 +114,7 @@ std::string numbersOnOneLine(const std::string& dumped) {
     }
     std::string inner;
     for (size_t k = i + 1; k < close; ++k)
-      if (dumped[k] != ' ' && dumped[k] != '\n') inner += dumped[k] == ',' ? std::string(", ") : std::string(1, dumped[k]);
+      if (dumped[k] != ' ' && dumped[k] != '\n') inner += dumped[k] == ',' ? ", " : std::string(1, dumped[k]);
     text += "[" + inner + "]";
     i = close;
   }
@@ -165,9 +165,9 @@ Scene loadScene(const std::string& path) {
 
 void writeScene(const Scene& scene, const std::string& path) {
   auto meshJson = [&](const SceneMesh& m) {
+    const Eigen::Matrix4d& p = m.pose.matrix();
     json rows = json::array();
-    for (int r = 0; r < 4; ++r)
-      rows.push_back(json::array({m.pose.matrix()(r, 0), m.pose.matrix()(r, 1), m.pose.matrix()(r, 2), m.pose.matrix()(r, 3)}));
+    for (int r = 0; r < 4; ++r) rows.push_back(json::array({p(r, 0), p(r, 1), p(r, 2), p(r, 3)}));
     if (!m.pose.matrix().allFinite()) throw Error(path + ": a pose is not finite");
     return json{{"mesh", fs::absolute(m.resolved).lexically_normal().string()},
                 {"scale", m.load.scale},

@@ -35,8 +35,9 @@ Scene loadScene(const std::string& path);
 /// The same from JSON text; `file` names it in messages and relative paths resolve against its folder.
 Scene parseScene(const std::string& text, const std::string& file);
 
-/// Writes `scene` as a settle.scene/1 file at `path` (through a temporary file): absolute mesh paths, poses, units, up axes, gravity, and the gripper and planner objects as they are (so paths in the gripper
-/// object should be absolute). Throws settle::Error naming `path` when it cannot.
+/// Writes `scene` as a settle.scene/1 file at `path` (through a temporary file): absolute mesh paths, poses, units,
+/// up axes, gravity, and the gripper and planner objects as they are (so paths in the gripper object should be
+/// absolute). Throws settle::Error naming `path` when it cannot.
 void writeScene(const Scene& scene, const std::string& path);
 
 /// Loads a scene mesh with its units and up axis (loadMesh), naming the scene and key in errors.
