@@ -206,6 +206,11 @@ void addPlaceCommand(CLI::App& root) {
     runPlace(o);
     std::printf("\n  grasps of the object with the bundled hand:\n");
     runDemoGrasps(o.scene, d->out_dir);
+    // where to look next: every step of both planners is in the traces
+    const std::string out = d->out_dir;
+    std::printf("\n  to look at any step: settle trace info %s/trace.json (or grasp_trace.json) [--node N], then\n"
+                "  settle snapshot --scene %s --trace %s/trace.json --node N --out DIR\n",
+                out.c_str(), o.scene.c_str(), out.c_str());
   });
 }
 
