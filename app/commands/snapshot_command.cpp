@@ -242,7 +242,7 @@ void addSnapshotCommand(CLI::App& root) {
                 "with --trace: every node from the node's root down to it, OUT/node_ID.png each (--out a folder)");
   cmd->add_option("--gripper", options->gripper,
                   "the gripper URDF of --grasps or a grasp --trace (default: the one the file names)");
-  cmd->add_option("--hand", options->hand, "quick look: the gripper's hand file (default: beside the URDF)");
+  cmd->add_option("--hand", options->hand, "the hand file of that gripper (default: beside the URDF)");
   cmd->add_option("--width", options->width, "image width in pixels")->check(CLI::Range(1, 8192));
   cmd->add_option("--height", options->height, "image height in pixels")->check(CLI::Range(1, 8192));
   cmd->add_option("--camera", options->camera, "iso, front, side, top or fit");
