@@ -87,13 +87,13 @@ Gripper traceGripper(const SnapshotOptions& o, const Trace& trace, const Scene* 
   return loadGripper(urdf.empty() ? defaultGripper() : urdf, hand);
 }
 
-// Node --node of --trace (with --path, each node from its root down to it) drawn in `content`: a grasp trace's hand
-// around the object where `object` puts it, a placement trace's object on the area where `area` puts it. The
-// pictures are `file`, or OUT/node_ID.png when `file` is empty.
-void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content, const Pose& object, const Pose& area,
-                  const Scene* scene, const std::string& file, std::vector<SnapshotJob>& jobs) {
+// Node --node of --trace (with --path, each node from its root down to it) drawn in `content`: a placement trace's
+// object on the area (both in the world, as planned), a grasp trace's hand around the object where `object` puts it.
+// The pictures are `file`, or OUT/node_ID.png when `file` is empty.
+void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content, const Pose& object, const Scene* scene,
+                  const std::string& file, std::vector<SnapshotJob>& jobs) {
   const Trace trace = readTrace(o.trace);
-  TraceStage stage{content, area};
+  TraceStage stage{content};
   std::optional<Gripper> gripper;
   if (trace.planner == "grasp") {
     gripper = traceGripper(o, trace, scene);
@@ -110,8 +110,8 @@ void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content,
 }
 
 // Placement K of a settle.placements/1 file in its scene: the object at its pose, its contacts, support hull and
-// centre of mass (all in the area's file frame, so moved with the scene's area pose). Two pictures: the scene and a
-// close-up of the object with 15% of its size around it.
+// centre of mass (all in the scene's world, where settle place --scene planned them: the area at its scene pose).
+// Two pictures: the scene and a close-up of the object with 15% of its size around it.
 void addPlacementJobs(const SnapshotOptions& o, const Scene& scene, std::vector<SnapshotJob>& jobs) {
   if (!scene.area) throw Error(o.scene + ": area: missing (a placement lies on an area)");
   const PlacementResult r = readPlacements(o.placements);
@@ -120,16 +120,11 @@ void addPlacementJobs(const SnapshotOptions& o, const Scene& scene, std::vector<
                 std::to_string(r.placements.size()) + " placements (0 to " +
                 std::to_string(int(r.placements.size()) - 1) + ")");
   const Placement& p = r.placements[o.placement];
-  const Pose& area = scene.area->pose;
   render::SceneContent content = sceneContent(scene);
-  content.object->pose = area * p.pose;
-  for (Contact c : p.contacts) {
-    c.point = area * c.point;
-    c.normal = area.linear() * c.normal;
-    content.contacts.push_back(c);
-  }
-  for (const Vec3& v : p.support_hull) content.support_polygon.push_back(area * v);
-  content.com = area * p.com;
+  content.object->pose = p.pose;
+  content.contacts = p.contacts;
+  content.support_polygon = p.support_hull;
+  content.com = p.com;
   content.title += "  placement " + std::to_string(p.rank) + "  quality " + std::to_string(p.quality).substr(0, 5) +
                    (p.stable ? "" : "  (not stable)");
   const render::DrawList list = render::buildDrawList(content);
@@ -145,9 +140,7 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
     const Scene scene = loadScene(o.scene);
     // read everything before the folder is made
     if (!o.placements.empty()) addPlacementJobs(o, scene, jobs);
-    if (!o.trace.empty())
-      addTraceJobs(o, sceneContent(scene), scene.object.pose, scene.area ? scene.area->pose : Pose::Identity(), &scene,
-                   "", jobs);
+    if (!o.trace.empty()) addTraceJobs(o, sceneContent(scene), scene.object.pose, &scene, "", jobs);
     requireNotInput(o.out, {o.scene, o.placements, o.trace});
     std::error_code ec;
     fs::create_directories(o.out, ec);
@@ -169,7 +162,7 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
     content.title += " in " + fs::path(o.area).filename().string();
   }
   if (!o.grasps.empty()) addGrasp(o, content);
-  if (!o.trace.empty()) addTraceJobs(o, content, pose, Pose::Identity(), nullptr, o.path ? "" : o.out, jobs);
+  if (!o.trace.empty()) addTraceJobs(o, content, pose, nullptr, o.path ? "" : o.out, jobs);
   requireNotInput(o.out, {o.object, o.area, o.grasps, o.gripper, o.hand, o.trace});
   const fs::path parent = fs::path(o.out).parent_path();
   std::error_code ec;

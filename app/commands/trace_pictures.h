@@ -10,8 +10,9 @@
 namespace settle::app {
 
 /// What a trace is drawn in. `scene` holds the object and the area where the picture shows them (a placement
-/// trace's object is moved to each node's pose); `frame` maps the trace's coordinates into the picture's (the area's
-/// pose for a placement trace, the object's for a grasp trace); `gripper` draws a grasp trace's hand.
+/// trace's object is moved to each node's pose); `frame` maps the trace's coordinates into the picture's (the
+/// object's pose for a grasp trace; a placement trace lies in the world already); `gripper` draws a grasp trace's
+/// hand.
 struct TraceStage {
   render::SceneContent scene;
   Pose frame = Pose::Identity();

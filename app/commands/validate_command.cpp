@@ -134,9 +134,10 @@ void runValidatePlacements(const ValidateOptions& o) {
   requireNotInput(o.out, {o.scene, o.result, scene.object.resolved, scene.area->resolved});
   const PlacementResult result = readPlacements(o.result);
   const Mesh object = loadSceneMesh(scene, scene.object, "object");
-  const Mesh area = loadSceneMesh(scene, *scene.area, "area");
-  // placements map the loaded object into the loaded area's frame; the scene's gravity is in the world
-  const Vec3 gravity = scene.area->pose.linear().transpose() * scene.gravity;
+  // placements map the loaded object into the scene's world, where settle place --scene planned them: the area at its
+  // scene pose, gravity as the scene says
+  const Mesh area = transformed(loadSceneMesh(scene, *scene.area, "area"), scene.area->pose);
+  const Vec3 gravity = scene.gravity;
   if (result.gravity.norm() > 0 && result.gravity.normalized().dot(gravity) < std::cos(1e-3))
     std::fprintf(stderr, "settle: warning: %s was planned with gravity %.3g %.3g %.3g, the scene's is %.3g %.3g %.3g\n",
                  o.result.c_str(), result.gravity.x(), result.gravity.y(), result.gravity.z(), gravity.x(),

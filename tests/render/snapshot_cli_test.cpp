@@ -51,10 +51,10 @@ TEST_F(SnapshotCli, PlacementOfAResult) {
   Placement p;
   p.stable = true;
   p.quality = 0.5;
-  p.pose.translation() = Vec3(0.45, 0.45, 1.0);  // area file frame: the block's top is z = 1 there
-  p.contacts = {{Vec3(0.5, 0.5, 1), Vec3(0, 0, 1), ContactKind::VertexFace}};
-  p.support_hull = {Vec3(0.5, 0.5, 1), Vec3(0.51, 0.5, 1), Vec3(0.51, 0.51, 1)};
-  p.com = Vec3(0.505, 0.505, 1.005);
+  p.pose.translation() = Vec3(-0.05, -0.05, 0);  // the world: the block's top is z = 0 there
+  p.contacts = {{Vec3(0, 0, 0), Vec3(0, 0, 1), ContactKind::VertexFace}};
+  p.support_hull = {Vec3(0, 0, 0), Vec3(0.01, 0, 0), Vec3(0.01, 0.01, 0)};
+  p.com = Vec3(0.005, 0.005, 0.005);
   result.placements = {p};
   const std::string file = (dir_ / "result.json").string();
   writePlacements(result, file);
@@ -79,6 +79,48 @@ TEST_F(SnapshotCli, PlacementOfAResult) {
                 "result.json: --placement 1: the file has 1 placements", out2);
   expectFailure(settle("snapshot --scene " + s + " --placements " + file + " --out " + out2.string()),
                 "--placements and --placement go together", out2);
+}
+
+// What settle place --scene writes lies in the scene's world, the area at its scene pose: settle validate holds it
+// there, and settle snapshot draws it where a scene with the object at that pose draws it.
+TEST_F(SnapshotCli, PlacementsLieInTheScenesWorld) {
+  const std::string s = scene(R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj", "scale": 0.1},
+    "area": {"mesh": "cube.obj", "pose": [[1, 0, 0, -0.3], [0, 1, 0, 0.2], [0, 0, 1, -1], [0, 0, 0, 1]]},
+    "gravity": [0, 0, -1]})");
+  const std::string result = (dir_ / "result.json").string();
+  const CliRun placed = settle("place --scene " + s + " --triangles 0 --spacing 0.3 --top 1 --out " + result);
+  ASSERT_EQ(placed.code, 0) << placed.output;
+  const Pose pose = readPlacements(result).placements.at(0).pose;
+  EXPECT_NEAR(pose.translation().z(), 0.0, 0.06) << "the block's top is at z = 0 in the world";
+  const CliRun held = settle("validate --scene " + s + " --result " + result + " --top 1");
+  EXPECT_NE(held.output.find("held: 1 of 1"), std::string::npos) << held.output;
+
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(settle("snapshot --scene " + s + " --placements " + result + " --placement 0 --camera front --out " +
+                   out.string() + " --width 320 --height 240")
+                .code,
+            0);
+  std::string rows;
+  for (int r = 0; r < 4; ++r) {
+    rows += r ? ", [" : "[";
+    for (int c = 0; c < 4; ++c) rows += (c ? ", " : "") + std::to_string(pose.matrix()(r, c));
+    rows += "]";
+  }
+  const std::string at = (dir_ / "at.json").string();
+  std::ofstream(at) << R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj", "scale": 0.1, "pose": [)" +
+                           rows + R"(]}, "area": {"mesh": "cube.obj", "pose": [[1, 0, 0, -0.3], [0, 1, 0, 0.2],
+                           [0, 0, 1, -1], [0, 0, 0, 1]]}, "gravity": [0, 0, -1]})";
+  const fs::path there = dir_ / "there";
+  ASSERT_EQ(settle("snapshot --scene " + at + " --camera front --out " + there.string() + " --width 320 --height 240")
+                .code,
+            0);
+  const test::ColourBlob drawn = test::greenBlob(render::readPng((out / "placement_0.png").string()));
+  const test::ColourBlob scene_drawn = test::greenBlob(render::readPng((there / "scene.png").string()));
+  ASSERT_GT(scene_drawn.count, 30u);
+  // a few pixels for the contacts and support polygon drawn over the object; the area's pose applied twice would
+  // put it a metre lower, off the block
+  EXPECT_NEAR(drawn.x, scene_drawn.x, 8.0);
+  EXPECT_NEAR(drawn.y, scene_drawn.y, 8.0);
 }
 
 TEST_F(SnapshotCli, MissingMesh) {

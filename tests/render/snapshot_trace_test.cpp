@@ -30,24 +30,24 @@ double apart(const test::ColourBlob& a, const test::ColourBlob& b) { return std:
 
 render::Image png(const fs::path& p) { return render::readPng(p.string()); }
 
-// A placement trace of two nodes in the area's file frame (the block's top at z = 1): a drop, then a turn that moved
+// A placement trace of two nodes in the scene's world (the block's top at z = 0): a drop, then a turn that moved
 // the object half a metre along x and y.
 Trace twoNodes() {
   Trace t;
   t.planner = "placement";
   TraceNode drop;
-  drop.pose.translation() = Vec3(0.2, 0.2, 1.0);
+  drop.pose.translation() = Vec3(-0.3, -0.3, 0);
   drop.motion = TraceMotion::translation(Vec3(0, 0, -1), 0.3, true);
-  drop.contacts = {{Vec3(0.25, 0.25, 1), Vec3(0, 0, 1), ContactKind::VertexFace}};
+  drop.contacts = {{Vec3(-0.25, -0.25, 0), Vec3(0, 0, 1), ContactKind::VertexFace}};
   drop.outcome = TraceOutcome::Expanded;
   TraceNode turn = drop;
   turn.id = 1;
   turn.parent = 0;
   turn.depth = 1;
   turn.step = TraceStep::RotateCw;
-  turn.pose.translation() = Vec3(0.7, 0.7, 1.0);
-  turn.motion = TraceMotion::turn(Vec3(0.7, 0.7, 1), Vec3(1, 0, 0), 0.2, true);
-  turn.contacts = {{Vec3(0.75, 0.75, 1), Vec3(0, 0, 1), ContactKind::VertexFace}};
+  turn.pose.translation() = Vec3(0.2, 0.2, 0);
+  turn.motion = TraceMotion::turn(Vec3(0.2, 0.2, 0), Vec3(1, 0, 0), 0.2, true);
+  turn.contacts = {{Vec3(0.25, 0.25, 0), Vec3(0, 0, 1), ContactKind::VertexFace}};
   turn.outcome = TraceOutcome::Stable;
   t.nodes = {drop, turn};
   return t;
@@ -57,7 +57,7 @@ constexpr const char* kScene = R"({"schema": "settle.scene/1", "object": {"mesh"
     "area": {"mesh": "cube.obj", "pose": [[1, 0, 0, -0.5], [0, 1, 0, -0.5], [0, 0, 1, -1], [0, 0, 0, 1]]},
     "gravity": [0, 0, -1]})";
 
-// A node is drawn where the placement it became is drawn (the scene's area pose applied to both), and --path draws
+// A node is drawn where the placement it became is drawn (both in the scene's world), and --path draws
 // its root too, elsewhere.
 TEST_F(SnapshotTrace, PlacementNodeInItsScene) {
   const std::string s = scene(kScene);
