@@ -68,8 +68,7 @@ std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obst
     jobs.push_back({(fs::path(dir) / ("grasp_" + std::to_string(k) + ".png")).string(), render::buildDrawList(c)});
   }
   if (trace && !result.grasps.empty() && result.grasps[0].trace_node >= 0) {
-    std::vector<int> path;
-    for (int id = result.grasps[0].trace_node; id >= 0; id = trace->nodes.at(id).parent) path.insert(path.begin(), id);
+    const std::vector<int> path = tracePath(*trace, result.grasps[0].trace_node);
     for (size_t d = 0; d < path.size(); ++d) {
       const TraceNode n = movedBy(world, trace->nodes[path[d]]);
       const std::string title = "best, step " + std::to_string(d) + ": " + std::string(traceStepName(n.step)) +

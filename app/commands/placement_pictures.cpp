@@ -75,8 +75,7 @@ std::vector<std::string> writePlacementPictures(const Mesh& object, const Mesh& 
     jobs.push_back({(fs::path(dir) / (name + "_close.png")).string(), list, closeUp(object, p.pose)});
   }
   if (!result.placements.empty()) {
-    std::vector<int> path;
-    for (int id = result.placements[0].trace_node; id >= 0; id = trace.nodes.at(id).parent) path.insert(path.begin(), id);
+    const std::vector<int> path = tracePath(trace, result.placements[0].trace_node);
     for (size_t d = 0; d < path.size(); ++d) {
       const TraceNode& n = trace.nodes[path[d]];
       render::SceneContent c = placementNodeContent(base, n);

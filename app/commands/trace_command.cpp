@@ -23,12 +23,6 @@ struct TraceInfoOptions {
   int node = -1, root = -1, notes = 10;
 };
 
-constexpr TraceStep kSteps[] = {TraceStep::Drop,       TraceStep::Translate,     TraceStep::RotateCw,
-                                TraceStep::RotateCcw,  TraceStep::BaseTranslate, TraceStep::BaseRotate,
-                                TraceStep::FingerClose};
-constexpr TraceOutcome kOutcomes[] = {TraceOutcome::Stable, TraceOutcome::Expanded, TraceOutcome::MaxDepth,
-                                      TraceOutcome::NoContact, TraceOutcome::Rejected};
-
 std::string motionText(const std::optional<TraceMotion>& m) {
   if (!m) return "-";
   char text[64];
@@ -72,14 +66,14 @@ void printSummary(const Trace& t, const std::string& file, int notes) {
   std::printf("nodes     %zu in %d trees from %zu %s, deepest %d\n", t.nodes.size(), trees, roots.size(), tree,
               deepest);
   std::printf("\n  %-15s %7s", "step", "nodes");
-  for (TraceOutcome o : kOutcomes) std::printf(" %10s", std::string(traceOutcomeName(o)).c_str());
+  for (TraceOutcome o : traceOutcomes()) std::printf(" %10s", std::string(traceOutcomeName(o)).c_str());
   std::printf("\n");
-  for (TraceStep s : kSteps) {
+  for (TraceStep s : traceSteps()) {
     int all = 0;
-    for (TraceOutcome o : kOutcomes) all += counts[{s, o}];
+    for (TraceOutcome o : traceOutcomes()) all += counts[{s, o}];
     if (all == 0) continue;
     std::printf("  %-15s %7d", std::string(traceStepName(s)).c_str(), all);
-    for (TraceOutcome o : kOutcomes) std::printf(" %10d", counts[{s, o}]);
+    for (TraceOutcome o : traceOutcomes()) std::printf(" %10d", counts[{s, o}]);
     std::printf("\n");
   }
   if (by_note.empty() || notes == 0) return;
@@ -100,8 +94,7 @@ void runTraceInfo(const TraceInfoOptions& o) {
     if (o.node >= count)
       throw Error(o.file + ": --node " + std::to_string(o.node) + ": the trace has " + std::to_string(count) +
                   " nodes");
-    std::vector<int> path;  // ids in order and parents first (checked when read): the walk ends
-    for (int id = o.node; id >= 0; id = t.nodes[id].parent) path.insert(path.begin(), id);
+    const std::vector<int> path = tracePath(t, o.node);
     std::printf("node %d: %zu steps from the root of %s %d\n", o.node, path.size(),
                 t.planner == "grasp" ? "approach" : "initial position", t.nodes[o.node].root);
     printHeader();

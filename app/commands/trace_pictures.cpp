@@ -28,8 +28,7 @@ std::vector<TracePicture> traceNodePictures(const Trace& trace, const std::strin
   if (!grasp && !stage.scene.area) throw Error(file + ": a placement trace is drawn on its area: give one");
   if (grasp && !stage.gripper) throw Error(file + ": a grasp trace is drawn with its gripper: give one");
 
-  std::vector<int> ids;  // read with ids in order and parents before children: the walk ends
-  for (int id = node; id >= 0 && (path || ids.empty()); id = trace.nodes[id].parent) ids.insert(ids.begin(), id);
+  const std::vector<int> ids = path ? tracePath(trace, node) : std::vector<int>{node};
   std::optional<GraspScene> hand;
   if (grasp) hand.emplace(stage.scene, *stage.gripper);
   std::vector<TracePicture> pictures;

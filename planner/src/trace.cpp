@@ -60,6 +60,24 @@ TraceOutcome parseTraceOutcome(std::string_view name) {
   throw Error("unknown trace outcome '" + std::string(name) + "' (expected one of: " + expected(kOutcomes) + ")");
 }
 
+std::vector<TraceStep> traceSteps() {
+  std::vector<TraceStep> out;
+  for (const auto& [value, name] : kSteps) out.push_back(value);
+  return out;
+}
+
+std::vector<TraceOutcome> traceOutcomes() {
+  std::vector<TraceOutcome> out;
+  for (const auto& [value, name] : kOutcomes) out.push_back(value);
+  return out;
+}
+
+std::vector<int> tracePath(const Trace& trace, int node) {
+  std::vector<int> path;
+  for (int id = node; id >= 0; id = trace.nodes.at(static_cast<size_t>(id)).parent) path.push_back(id);
+  return {path.rbegin(), path.rend()};
+}
+
 TraceNode movedBy(const Pose& world, TraceNode n) {
   const auto point = [&](Vec3& p) { p = world * p; };
   const auto direction = [&](Vec3& d) { d = world.linear() * d; };

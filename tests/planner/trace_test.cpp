@@ -74,5 +74,27 @@ TEST(TraceNode, MovedByAFrameMovesEveryPointAndDirection) {
   }
 }
 
+TEST(Trace, PathRunsFromTheRootDownToTheNode) {
+  Trace t;
+  for (int parent : {-1, 0, -1, 1, 3}) {  // two trees: 0 -> 1 -> 3 -> 4, and 2 alone
+    TraceNode n;
+    n.id = static_cast<int>(t.nodes.size());
+    n.parent = parent;
+    t.nodes.push_back(n);
+  }
+  EXPECT_EQ(tracePath(t, 4), (std::vector<int>{0, 1, 3, 4}));
+  EXPECT_EQ(tracePath(t, 2), (std::vector<int>{2}));
+  EXPECT_EQ(tracePath(t, 0), (std::vector<int>{0}));
+}
+
+TEST(Trace, EveryStepAndOutcomeIsListedAndNamed) {
+  const std::vector<TraceStep> steps = traceSteps();
+  ASSERT_EQ(steps.size(), 7u);
+  for (TraceStep s : steps) EXPECT_EQ(parseTraceStep(traceStepName(s)), s);
+  const std::vector<TraceOutcome> outcomes = traceOutcomes();
+  ASSERT_EQ(outcomes.size(), 5u);
+  for (TraceOutcome o : outcomes) EXPECT_EQ(parseTraceOutcome(traceOutcomeName(o)), o);
+}
+
 }  // namespace
 }  // namespace settle

@@ -18,6 +18,9 @@ std::string_view traceStepName(TraceStep step);
 std::string_view traceOutcomeName(TraceOutcome outcome);
 TraceStep parseTraceStep(std::string_view name);        // throws settle::Error
 TraceOutcome parseTraceOutcome(std::string_view name);  // throws settle::Error
+/// Every step and every outcome, in the order of the enums (for tables over a trace).
+std::vector<TraceStep> traceSteps();
+std::vector<TraceOutcome> traceOutcomes();
 
 /// The motion that led to a node: a translation (direction, distance) or a rotation (axis point, axis, angle).
 struct TraceMotion {
@@ -78,6 +81,10 @@ struct Trace {
   std::string gripper;  // grasp: the gripper's URDF, as the planner was given it (empty when unknown)
   std::vector<TraceNode> nodes;
 };
+
+/// The ids from the root of `node`'s tree down to `node`, root first. Walks by `parent`, so it ends for a trace whose
+/// parents come before their children (as the planners write them, and readTrace checks); `node` must be a node's id.
+std::vector<int> tracePath(const Trace& trace, int node);
 
 /// The node seen from another frame: `world` maps the trace's frame (the area's for placements, the object's for
 /// grasps) into it. Moves the pose, the motion, the contacts and the stability analysis alike.
