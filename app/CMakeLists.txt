@@ -30,6 +30,14 @@ add_executable(settle
   commands/placement_pictures.cpp
   commands/trace_pictures.cpp
   commands/trace_command.cpp
+  commands/view_command.cpp
+  viewer/trace_browser.cpp
+  viewer/orbit_camera.cpp
+  viewer/viewer_document.cpp
+  viewer/planner_session.cpp
+  viewer/planning_jobs.cpp
+  viewer/viewer_panel.cpp
+  viewer/viewer_app.cpp
   bench/bench_base.cpp
   bench/bench_place.cpp
   bench/bench_grasp.cpp
@@ -37,6 +45,10 @@ add_executable(settle
 )
 target_include_directories(settle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(settle PRIVATE settle_core settle_io settle_physics settle_render CLI11::CLI11 nlohmann_json::nlohmann_json fcl)
+# the viewer: Dear ImGui (Debian's libimgui-dev: a static library with its GLFW and OpenGL 3 backends) over GLFW
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glfw3 3.3 REQUIRED)
+target_link_libraries(settle PRIVATE PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 target_compile_definitions(settle PRIVATE SETTLE_VERSION="${PROJECT_VERSION}" SETTLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_compile_options(settle PRIVATE -Wall -Wextra)
 

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   settle::app::addPlanCommand(app);
   settle::app::addGripperCommand(app);
   settle::app::addTraceCommand(app);
+  settle::app::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -70,3 +70,8 @@ target_compile_definitions(placement_rack_test PRIVATE SETTLE_INTEGRATION_RACK)
 settle_add_test(grasp_integration_test SOURCES integration/grasp_integration_test.cpp LIBS settle_physics settle_core settle_io LABELS integration)
 settle_add_test(grasp_sdh_test SOURCES integration/grasp_integration_test.cpp LIBS settle_physics settle_core settle_io LABELS slow)
 target_compile_definitions(grasp_sdh_test PRIVATE SETTLE_INTEGRATION_SDH)
+
+# The viewer: its window-free parts, and settle view itself under Xvfb (label gui; skips where xvfb-run is absent)
+settle_add_test(viewer_test SOURCES app/viewer_test.cpp ../app/viewer/trace_browser.cpp ../app/viewer/orbit_camera.cpp LIBS settle_render_scene LABELS unit)
+target_include_directories(viewer_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
+settle_add_test(view_cli_test SOURCES app/view_cli_test.cpp LIBS settle_render_scene settle_io nlohmann_json::nlohmann_json LABELS gui)

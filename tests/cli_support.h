@@ -1,5 +1,5 @@
 #pragma once
-// Running the settle binary from a test: exit code, standard output and standard error of one command line.
+// Running the settle binary (or any command line) from a test: exit code, standard output and standard error.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,15 +17,15 @@ struct CliOutcome {
   std::string out, err;
 };
 
-/// Runs `settle ARGS` (SETTLE_BINARY); stderr goes through a file unique to this process and call.
-inline CliOutcome runSettle(const std::string& args) {
+/// Runs a command line; stderr goes through a file unique to this process and call.
+inline CliOutcome runCommand(const std::string& line) {
   static std::atomic<int> calls{0};
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("settle_cli_" + std::to_string(::getpid()) + "_" + std::to_string(calls++));
   std::filesystem::create_directories(dir);
   const std::string err_file = (dir / "stderr.txt").string();
   CliOutcome r;
-  FILE* pipe = popen((std::string(SETTLE_BINARY) + " " + args + " 2>" + err_file).c_str(), "r");
+  FILE* pipe = popen((line + " 2>" + err_file).c_str(), "r");
   if (pipe) {
     std::array<char, 4096> buf;
     size_t n;
@@ -38,5 +38,8 @@ inline CliOutcome runSettle(const std::string& args) {
   std::filesystem::remove_all(dir);
   return r;
 }
+
+/// Runs `settle ARGS` (SETTLE_BINARY).
+inline CliOutcome runSettle(const std::string& args) { return runCommand(std::string(SETTLE_BINARY) + " " + args); }
 
 }  // namespace settle::test

@@ -19,6 +19,7 @@ void addGripperCommand(CLI::App& root);
 void addGraspCommand(CLI::App& root);
 void addPlanCommand(CLI::App& root);
 void addTraceCommand(CLI::App& root);
+void addViewCommand(CLI::App& root);
 
 /// What settle place prints when it is done: the run's figures and the ranked placements.
 void printPlacementSummary(const PlacementResult& r);

@@ -12,6 +12,7 @@
 
 #include "commands/cli_checks.h"
 #include "commands/commands.h"
+#include "commands/trace_pictures.h"
 #include "settle/error.h"
 #include "settle/io/results_io.h"
 
@@ -23,16 +24,6 @@ struct TraceInfoOptions {
   int node = -1, root = -1, notes = 10;
 };
 
-std::string motionText(const std::optional<TraceMotion>& m) {
-  if (!m) return "-";
-  char text[64];
-  if (m->rotation)
-    std::snprintf(text, sizeof text, "turned %.3g deg%s", m->angle * 180 / std::numbers::pi, m->hit ? "" : " (limit)");
-  else
-    std::snprintf(text, sizeof text, "moved %.3g cm%s", m->distance * 100, m->hit ? "" : " (limit)");
-  return text;
-}
-
 // One node a line: id, parent, depth, step, outcome, motion, contacts, quality where it has one, note.
 void printNode(const TraceNode& n) {
   char quality[32] = "";
@@ -40,7 +31,7 @@ void printNode(const TraceNode& n) {
   const std::string note = std::string(quality) + (quality[0] && !n.note.empty() ? "; " : "") + n.note;
   std::printf("  %6d %6d %5d  %-15s %-10s %-22s %8zu  %s\n", n.id, n.parent, n.depth,
               std::string(traceStepName(n.step)).c_str(), std::string(traceOutcomeName(n.outcome)).c_str(),
-              motionText(n.motion).c_str(), n.contacts.size(), note.c_str());
+              traceMotionText(n.motion).c_str(), n.contacts.size(), note.c_str());
 }
 
 void printHeader() {

@@ -1,5 +1,7 @@
 #include "commands/trace_pictures.h"
 
+#include <cstdio>
+#include <numbers>
 #include <optional>
 
 #include "commands/common.h"
@@ -8,6 +10,16 @@
 #include "settle/error.h"
 
 namespace settle::app {
+
+std::string traceMotionText(const std::optional<TraceMotion>& m) {
+  if (!m) return "-";
+  char text[64];
+  if (m->rotation)
+    std::snprintf(text, sizeof text, "turned %.3g deg%s", m->angle * 180 / std::numbers::pi, m->hit ? "" : " (limit)");
+  else
+    std::snprintf(text, sizeof text, "moved %.3g cm%s", m->distance * 100, m->hit ? "" : " (limit)");
+  return text;
+}
 
 std::string traceNodeTitle(const Trace& trace, const TraceNode& n) {
   const char* root = trace.planner == "grasp" ? "approach " : "initial position ";

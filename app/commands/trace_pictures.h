@@ -1,5 +1,6 @@
 #pragma once
 // Pictures of trace nodes: any step of any tree of a placement or grasp trace, as settle snapshot --trace draws it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct TracePicture {
 /// trace with no gripper or whose joints the gripper lacks.
 std::vector<TracePicture> traceNodePictures(const Trace& trace, const std::string& file, int node, bool path,
                                             const TraceStage& stage);
+
+/// A node's motion in a few words: "turned 12.5 deg", "moved 3.2 cm (limit)" (the limit ended it, not a contact), "-".
+std::string traceMotionText(const std::optional<TraceMotion>& motion);
 
 /// The title of a node's picture: "node 57, approach 3, depth 4: finger_close -> expanded (NOTE)".
 std::string traceNodeTitle(const Trace& trace, const TraceNode& n);

@@ -533,7 +533,7 @@ struct Renderer::Impl {
       if (samples > 0) attach(fbo[0], rb[0], rb[1], samples);
       fb_width = w, fb_height = h, fb_samples = samples;
     }
-    Image image{w, h, std::vector<uint8_t>(size_t(w) * h * 4)};
+    Image image;
     {
       gl.BindFramebuffer(GL_FRAMEBUFFER, samples > 0 ? fbo[0] : fbo[1]);
       drawList(list, camera, w, h);
@@ -543,14 +543,21 @@ struct Renderer::Impl {
         gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       }
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
-      gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-      std::vector<uint8_t> rows(image.rgba.size());
-      gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-      for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom
-        std::copy_n(rows.data() + size_t(h - 1 - y) * w * 4, size_t(w) * 4, image.rgba.data() + size_t(y) * w * 4);
-      for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+      image = readBack(w, h);
     }
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    return image;
+  }
+
+  // the framebuffer bound for reading, opaque, row 0 at the top
+  Image readBack(int w, int h) {
+    Image image{w, h, std::vector<uint8_t>(size_t(w) * h * 4)};
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    std::vector<uint8_t> rows(image.rgba.size());
+    gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom
+      std::copy_n(rows.data() + size_t(h - 1 - y) * w * 4, size_t(w) * 4, image.rgba.data() + size_t(y) * w * 4);
+    for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
     return image;
   }
 
@@ -582,6 +589,11 @@ Image Renderer::render(const DrawList& list, const Camera& camera, const RenderO
 
 void Renderer::draw(const DrawList& list, const Camera& camera, int width, int height) {
   impl_->drawList(list, camera, width, height);
+}
+
+Image Renderer::readWindow(int width, int height) {
+  impl_->gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  return impl_->readBack(width, height);
 }
 
 std::string Renderer::description() const {

@@ -28,6 +28,9 @@ class Renderer {
   Image render(const DrawList& list, const Camera& camera, const RenderOptions& options);
   /// Renders into the framebuffer bound now (the window's, for the viewer), of the given size in pixels.
   void draw(const DrawList& list, const Camera& camera, int width, int height);
+  /// Reads the window's back buffer (what draw and anything drawn after it made, before the buffers swap), of the
+  /// given size in pixels, row 0 at the top: the viewer's screenshots.
+  Image readWindow(int width, int height);
   /// GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6".
   std::string description() const;
 

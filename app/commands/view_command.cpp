@@ -1,0 +1,55 @@
+// settle view: the interactive viewer. Opens a scene or meshes, a trace of either planner (or plans one in the
+// background), and steps through its trees node by node; --screenshot writes the window and quits.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands/cli_checks.h"
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "viewer/viewer_app.h"
+#include "viewer/viewer_document.h"
+
+namespace settle::app {
+
+void addViewCommand(CLI::App& root) {
+  struct Options {
+    viewer::ViewerInputs inputs;
+    viewer::ViewerOptions view;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = root.add_subcommand(
+      "view", "The interactive viewer: step through a trace's trees node by node, or plan in the background");
+  cmd->add_option("files", o->inputs.files, "a scene (S.json), or the object's mesh and the area it lies on")
+      ->required();
+  cmd->add_option("--trace", o->inputs.trace, "a trace (settle.trace/1) of either planner to step through");
+  cmd->add_option("--node", o->view.node, "the node shown first (default: the first tree's root)")
+      ->check(nonNegativeNumber());
+  cmd->add_option("--plan", o->view.plan, "plan at once, in the background: placements or grasps");
+  cmd->add_option("--gripper", o->inputs.gripper,
+                  "the gripper URDF of grasps (default: the trace's, else the scene's, else the bundled hand)");
+  cmd->add_option("--hand", o->inputs.hand, "its hand file (default: NAME.hand.json beside the URDF)");
+  cmd->add_option("--pose", o->inputs.pose, "meshes: the object's pose, 16 numbers row-major");
+  cmd->add_option("--scale", o->inputs.scale, "meshes: scale to metres (0.01 for centimetres)")
+      ->check(positiveNumber());
+  cmd->add_option("--up", o->inputs.up, "meshes: the up axis of the files: x, y or z");
+  cmd->add_option("--width", o->view.width, "window width in pixels")->check(CLI::Range(320, 8192));
+  cmd->add_option("--height", o->view.height, "window height in pixels")->check(CLI::Range(240, 8192));
+  cmd->add_option("--screenshot", o->view.screenshot,
+                  "write the window to this PNG and quit (after --keys, and after --plan finishes)");
+  cmd->add_option("--keys", o->view.keys,
+                  "with --screenshot: keys to press first, comma-separated (right, left, up, down, pagedown, "
+                  "pageup, home, b, f)")
+      ->delimiter(',');
+  cmd->add_option("--timeout", o->view.timeout, "with --screenshot: most seconds to wait for --plan")
+      ->check(positiveNumber());
+  cmd->callback([o] {
+    std::vector<std::string> inputs = o->inputs.files;
+    inputs.insert(inputs.end(), {o->inputs.trace, o->inputs.gripper, o->inputs.hand});
+    requireOutputs(o->view.screenshot, "", "", inputs);
+    viewer::ViewerDocument doc(o->inputs);  // everything read and checked before a window opens
+    viewer::runViewer(doc, o->view);
+  });
+}
+
+}  // namespace settle::app

@@ -1,0 +1,63 @@
+#include "viewer/planner_session.h"
+
+#include <chrono>
+#include <exception>
+
+#include "settle/error.h"
+
+namespace settle::viewer {
+namespace {
+
+struct Cancelled {};  // thrown through the planner from its progress callback; never leaves the worker
+
+}  // namespace
+
+PlannerSession::~PlannerSession() {
+  cancel_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+bool PlannerSession::start(std::string what, Job job) {
+  {
+    std::lock_guard lock(mutex_);
+    if (status_.running) return false;
+    status_ = {true, what, 0, 0};
+  }
+  if (worker_.joinable()) worker_.join();  // the last run's thread, finished already
+  cancel_ = false;
+  worker_ = std::thread([this, what, job = std::move(job)] {
+    Finished f{what, std::nullopt, "", 0};
+    const auto start = std::chrono::steady_clock::now();
+    const Progress progress = [this](int done, int all) {
+      if (cancel_) throw Cancelled{};
+      std::lock_guard lock(mutex_);
+      status_.done = done, status_.all = all;
+    };
+    try {
+      f.trace = job(progress);
+    } catch (const Cancelled&) {
+      f.error = "cancelled";
+    } catch (const std::exception& e) {
+      f.error = e.what();
+    }
+    f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::lock_guard lock(mutex_);
+    status_.running = false;
+    finished_ = std::move(f);
+  });
+  return true;
+}
+
+PlannerSession::Status PlannerSession::status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+std::optional<PlannerSession::Finished> PlannerSession::sync() {
+  std::lock_guard lock(mutex_);
+  std::optional<Finished> f = std::move(finished_);
+  finished_.reset();
+  return f;
+}
+
+}  // namespace settle::viewer

@@ -1,0 +1,221 @@
+#include "viewer/viewer_app.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <thread>
+
+#include "settle/error.h"
+#include "settle/render/gl/context.h"
+#include "settle/render/gl/renderer.h"
+#include "settle/render/image.h"
+#include "viewer/orbit_camera.h"
+#include "viewer/planning_jobs.h"
+#include "viewer/viewer_panel.h"
+#include "viewer/viewer_state.h"
+
+namespace settle::viewer {
+namespace {
+
+const std::map<std::string, int>& scriptKeys() {
+  static const std::map<std::string, int> keys{{"right", GLFW_KEY_RIGHT},
+                                               {"left", GLFW_KEY_LEFT},
+                                               {"up", GLFW_KEY_UP},
+                                               {"down", GLFW_KEY_DOWN},
+                                               {"pagedown", GLFW_KEY_PAGE_DOWN},
+                                               {"pageup", GLFW_KEY_PAGE_UP},
+                                               {"home", GLFW_KEY_HOME},
+                                               {"b", GLFW_KEY_B},
+                                               {"f", GLFW_KEY_F}};
+  return keys;
+}
+
+// Dear ImGui over the window, for as long as the window lives.
+class ImGuiLayer {
+ public:
+  explicit ImGuiLayer(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
+    ImGui::StyleColorsLight();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~ImGuiLayer() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  ImGuiLayer(const ImGuiLayer&) = delete;
+  ImGuiLayer& operator=(const ImGuiLayer&) = delete;
+};
+
+bool pressed(int key) { return ImGui::IsKeyPressed(key, true); }
+
+// The keys and the mouse over the picture (the panel takes what is over it).
+void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int height) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureKeyboard) {
+    TraceBrowser& b = s.browser;
+    const int before = b.selected();
+    if (pressed(GLFW_KEY_RIGHT)) b.next();
+    if (pressed(GLFW_KEY_LEFT)) b.previous();
+    if (pressed(GLFW_KEY_UP)) b.parent();
+    if (pressed(GLFW_KEY_DOWN)) b.firstChild();
+    if (pressed(GLFW_KEY_PAGE_DOWN)) b.nextTree();
+    if (pressed(GLFW_KEY_PAGE_UP)) b.previousTree();
+    if (pressed(GLFW_KEY_HOME) && b.selected() >= 0) b.select(b.roots()[size_t(b.treeOf(b.selected()))]);
+    if (pressed(GLFW_KEY_B) && b.bestNode() >= 0) b.select(b.bestNode());
+    if (b.selected() != before) s.reveal_selected = true;
+    if (pressed(GLFW_KEY_F)) s.reframe = true;
+    if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  }
+  if (io.WantCaptureMouse) return;
+  const bool pan = io.MouseDown[1] || (io.MouseDown[0] && io.KeyShift);
+  if (pan)
+    camera.pan(io.MouseDelta.x, io.MouseDelta.y, height);
+  else if (io.MouseDown[0])
+    camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (io.MouseWheel != 0) camera.zoom(io.MouseWheel);
+}
+
+// A finished background run: its trace shown from its best node, or why there is none.
+void takeFinished(ViewerState& s) {
+  std::optional<PlannerSession::Finished> f = s.planner.sync();
+  if (!f) return;
+  char took[32];
+  std::snprintf(took, sizeof took, "%.1f s", f->seconds);
+  if (!f->trace) {
+    s.message = f->what + ": " + f->error;
+    return;
+  }
+  const size_t nodes = f->trace->nodes.size();
+  try {
+    s.doc.setTrace(std::move(*f->trace), f->what + " planned here");
+  } catch (const std::exception& e) {
+    s.message = e.what();
+    return;
+  }
+  s.browser.reset(&s.doc.trace());
+  const int best = s.browser.bestNode();
+  if (best >= 0) s.browser.select(best);
+  s.reveal_selected = true;
+  s.message = "planned " + f->what + " in " + took + ": " + std::to_string(nodes) + " nodes, " +
+              (best >= 0 ? "best node " + std::to_string(best) : std::string("none succeeded"));
+}
+
+bool operator!=(const DisplayOptions& a, const DisplayOptions& b) {
+  return a.area != b.area || a.gripper != b.gripper || a.contacts != b.contacts || a.support != b.support ||
+         a.centre_of_mass != b.centre_of_mass || a.motion != b.motion || a.grid != b.grid || a.legend != b.legend;
+}
+
+}  // namespace
+
+void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
+  for (const std::string& k : o.keys)
+    if (!scriptKeys().count(k))
+      throw Error("--keys: unknown key '" + k +
+                  "' (expected right, left, up, down, "
+                  "pagedown, pageup, home, b or f)");
+  if (!o.keys.empty() && o.screenshot.empty()) throw Error("--keys: only with --screenshot (a scripted run)");
+  ViewerState s(doc);
+  if (o.node >= 0) {
+    if (!doc.hasTrace()) throw Error("--node: give --trace too");
+    if (o.node >= int(doc.trace().nodes.size()))
+      throw Error(doc.traceName() + ": --node " + std::to_string(o.node) + ": the trace has " +
+                  std::to_string(doc.trace().nodes.size()) + " nodes");
+    s.browser.select(o.node);
+  }
+  if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")
+    throw Error("--plan: expected placements or grasps, got '" + o.plan + "'");
+  const PlannerSession::Job job = o.plan.empty()       ? PlannerSession::Job{}
+                                  : o.plan == "grasps" ? graspJob(doc)
+                                                       : placementJob(doc);
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+    throw Error(
+        "view: no display to open a window on (DISPLAY is not set); settle snapshot draws the same "
+        "pictures headless, and xvfb-run gives the viewer a display of its own");
+  if (job) {
+    s.planner.start(o.plan, job);
+    s.message = "planning " + o.plan + "...";
+  }
+
+  const bool scripted = !o.screenshot.empty();
+  const auto context = render::createContext("glfw", {o.width, o.height, !scripted, "settle view: " + doc.title()});
+  GLFWwindow* window = static_cast<GLFWwindow*>(context->window());
+  render::Renderer renderer(*context);
+  ImGuiLayer imgui(window);
+  OrbitCamera camera;
+  render::DrawList list;
+  int shown = -2;  // the node the draw list is of (-1: the scene alone)
+  DisplayOptions shown_with;
+  bool framed = false;
+  size_t key = 0;  // scripted: the next key; each is pressed in one frame and released in the next
+  bool key_down = false;
+  const auto started = std::chrono::steady_clock::now();
+
+  while (!glfwWindowShouldClose(window)) {
+    const bool planning = s.planner.status().running;
+    if (scripted) {
+      glfwPollEvents();
+      if (planning) std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the cores are the planner's
+    } else {
+      glfwWaitEventsTimeout(planning ? 0.1 : 0.5);
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    if (scripted && !planning && key < o.keys.size()) {
+      io.KeysDown[scriptKeys().at(o.keys[key])] = !key_down;
+      if (key_down) ++key;
+      key_down = !key_down;
+    }
+    ImGui::NewFrame();
+    int fb_width = 0, fb_height = 0;
+    glfwGetFramebufferSize(window, &fb_width, &fb_height);
+    const float scale = io.DisplaySize.x > 0 ? float(fb_width) / io.DisplaySize.x : 1.0f;
+    const int view_width = std::max(1, fb_width - int(kPanelWidth * scale));
+    handleInput(s, camera, window, fb_height);
+    takeFinished(s);
+    drawPanel(s, io.DisplaySize.x, io.DisplaySize.y);
+    ImGui::Render();
+
+    const int node = s.browser.empty() ? -1 : s.browser.selected();
+    if (node != shown || s.show != shown_with) {
+      try {
+        list = render::buildDrawList(doc.content(node, s.show));
+      } catch (const std::exception& e) {  // a node that cannot be drawn: say so, keep the last picture
+        s.message = e.what();
+      }
+      shown = node, shown_with = s.show;
+    }
+    if (!framed || s.reframe) camera.frame(list.bounds(), double(view_width) / std::max(fb_height, 1));
+    framed = true, s.reframe = false;
+    if (fb_width > 0 && fb_height > 0) renderer.draw(list, camera.camera(), view_width, fb_height);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    if (scripted) {
+      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (planning && waited > o.timeout)
+        throw Error("view: the planning took longer than --timeout " + std::to_string(int(o.timeout)) + " s");
+      // written a frame after the last key, so the panel shows what the key did
+      if (!planning && key >= o.keys.size() && !s.planner.status().running && shown == node &&
+          ImGui::GetFrameCount() > 2) {
+        render::writePng(renderer.readWindow(fb_width, fb_height), o.screenshot);
+        std::printf("  wrote %s (node %d)\n", o.screenshot.c_str(), node);
+        if (!s.message.empty()) std::printf("  %s\n", s.message.c_str());
+        return;
+      }
+    }
+    context->swapBuffers();
+  }
+}
+
+}  // namespace settle::viewer

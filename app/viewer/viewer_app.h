@@ -1,0 +1,25 @@
+#pragma once
+// settle view's window: GLFW, the renderer drawing the selected node, the panel over it, the mouse and the keys.
+// Scripted runs (--screenshot) press their keys one a frame, wait for a background run to finish, and write the
+// window to a PNG: what a test, or a pipeline without a person, sees.
+#include <string>
+#include <vector>
+
+#include "viewer/viewer_document.h"
+
+namespace settle::viewer {
+
+struct ViewerOptions {
+  int width = 1600, height = 900;
+  int node = -1;                  // the node shown first (default: the trace's first root)
+  std::string plan;               // "placements" or "grasps": start planning at once
+  std::string screenshot;         // write the window here and quit, after the keys (and the planning)
+  std::vector<std::string> keys;  // with screenshot: keys pressed one a frame (right, left, up, down, ...)
+  double timeout = 600;           // with screenshot: most seconds to wait for the planning
+};
+
+/// Opens the window and runs until it is closed (or, with a screenshot, until it is written). Throws settle::Error
+/// when no window can be made (no display) or the screenshot cannot be written.
+void runViewer(ViewerDocument& doc, const ViewerOptions& options);
+
+}  // namespace settle::viewer

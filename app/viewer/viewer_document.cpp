@@ -1,0 +1,101 @@
+#include "viewer/viewer_document.h"
+
+#include <filesystem>
+
+#include "commands/common.h"
+#include "settle/error.h"
+#include "settle/io/gripper_io.h"
+#include "settle/io/mesh_io.h"
+#include "settle/io/results_io.h"
+
+namespace settle::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::shared_ptr<const Mesh> shareMesh(Mesh mesh) { return std::make_shared<const Mesh>(std::move(mesh)); }
+
+bool isScene(const std::string& file) { return fs::path(file).extension() == ".json"; }
+
+}  // namespace
+
+ViewerDocument::ViewerDocument(const ViewerInputs& inputs) : inputs_(inputs) {
+  const std::vector<std::string>& files = inputs.files;
+  if (files.empty()) throw Error("view: give a scene (S.json) or an object mesh (and the area it lies on)");
+  if (isScene(files.front())) {
+    if (files.size() > 1) throw Error("view: a scene names its own meshes; give it alone");
+    if (!inputs.pose.empty()) throw Error("view: --pose goes with meshes; a scene file names its own poses");
+    scene_ = loadScene(files.front());
+    base_.title = fs::path(scene_->file).filename().string();
+    base_.object = render::PlacedMesh{shareMesh(loadSceneMesh(*scene_, scene_->object, "object")), scene_->object.pose};
+    if (scene_->area)
+      base_.area = render::PlacedMesh{shareMesh(loadSceneMesh(*scene_, *scene_->area, "area")), scene_->area->pose};
+    base_.gravity = scene_->gravity;
+  } else {
+    if (files.size() > 2) throw Error("view: give the object's mesh and at most one area mesh");
+    if (inputs.up.size() != 1 || inputs.up.find_first_of("xyz") != 0)
+      throw Error("--up: expected x, y or z, got '" + inputs.up + "'");
+    if (!(inputs.scale > 0)) throw Error("--scale: must be positive");
+    const MeshLoadOptions load{inputs.scale, inputs.up[0]};
+    const Pose pose = inputs.pose.empty() ? Pose::Identity() : app::parsePose(inputs.pose, "--pose");
+    base_.title = fs::path(files[0]).filename().string();
+    base_.object = render::PlacedMesh{shareMesh(loadMesh(files[0], load)), pose};
+    if (files.size() == 2) {
+      base_.area = render::PlacedMesh{shareMesh(loadMesh(files[1], load)), Pose::Identity()};
+      base_.title += " in " + fs::path(files[1]).filename().string();
+    }
+  }
+  if (!inputs.trace.empty()) setTrace(readTrace(inputs.trace), inputs.trace);
+}
+
+const Gripper& ViewerDocument::gripper() {
+  if (!gripper_) {
+    std::string urdf = inputs_.gripper, hand = inputs_.hand;
+    if (scene_) app::gripperFromScene(*scene_, urdf, hand);
+    gripper_file_ = urdf.empty() ? app::defaultGripper() : urdf;
+    gripper_ = std::make_unique<Gripper>(loadGripper(gripper_file_, hand));
+  }
+  return *gripper_;
+}
+
+void ViewerDocument::setTrace(Trace trace, std::string name) {
+  if (trace.planner != "placement" && trace.planner != "grasp")
+    throw Error(name + ": planner: expected placement or grasp, got '" + trace.planner + "'");
+  if (trace.planner == "placement") {
+    if (!base_.area) throw Error(name + ": a placement trace is drawn on its area: give one");
+    if (!inputs_.pose.empty()) throw Error("view: --pose: a placement trace's nodes give the object's pose");
+  } else {
+    if (!gripper_) {
+      if (inputs_.gripper.empty()) inputs_.gripper = trace.gripper;
+      gripper();
+    }
+    for (const TraceNode& n : trace.nodes)
+      app::requireJoints(name + ": nodes[" + std::to_string(n.id) + "].joints", n.joints, *gripper_, gripper_->source,
+                         trace.gripper);
+  }
+  trace_ = std::move(trace);
+  trace_name_ = std::move(name);
+}
+
+render::SceneContent ViewerDocument::content(int node, const DisplayOptions& show) {
+  render::SceneContent c = base_;
+  if (node >= 0 && trace_) {
+    app::TraceStage stage{base_};
+    if (trace_->planner == "grasp") {
+      stage.gripper = &gripper();
+      stage.frame = base_.object->pose;  // a grasp trace lies in the object's frame
+    }
+    c = app::traceNodePictures(*trace_, trace_name_, node, false, stage).front().content;
+  }
+  if (!show.area) c.area.reset();
+  if (!show.gripper) c.gripper.clear();
+  if (!show.contacts) c.contacts.clear();
+  if (!show.support) c.support_polygon.clear();
+  if (!show.centre_of_mass) c.com.reset(), c.com_projection.reset();
+  if (!show.motion) c.failure_direction.reset(), c.translation_direction.reset(), c.rotation_axis.reset();
+  c.show_grid = show.grid;
+  c.show_legend = show.legend;
+  return c;
+}
+
+}  // namespace settle::viewer

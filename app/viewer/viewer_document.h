@@ -1,0 +1,68 @@
+#pragma once
+// What the viewer shows: the object and the area where the scene puts them, a trace of either planner (read from a
+// file or planned in the viewer), and the gripper a grasp trace's hand is drawn with. Everything is read and checked
+// before a window opens, so bad input is one error line, as for every other command.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands/trace_pictures.h"
+#include "settle/gripper.h"
+#include "settle/io/scene.h"
+#include "settle/mesh.h"
+#include "settle/render/scene_builder.h"
+#include "settle/trace.h"
+
+namespace settle::viewer {
+
+struct ViewerInputs {
+  std::vector<std::string> files;  // a scene (.json), or meshes: the object, then the area it lies on
+  std::string trace, gripper, hand, pose;
+  double scale = 1.0;
+  std::string up = "z";
+};
+
+/// What the picture shows of a node, switched in the viewer's panel.
+struct DisplayOptions {
+  bool area = true, gripper = true, contacts = true, support = true, centre_of_mass = true, motion = true;
+  bool grid = true, legend = true;
+};
+
+class ViewerDocument {
+ public:
+  /// Reads the inputs (and the trace, when named). Throws settle::Error naming the file and the problem.
+  explicit ViewerDocument(const ViewerInputs& inputs);
+
+  /// "MustardBottle.obj in busbin.stl" or the scene file's name.
+  const std::string& title() const { return base_.title; }
+  const render::SceneContent& base() const { return base_; }
+  /// The scene file, when one was given.
+  const std::optional<Scene>& scene() const { return scene_; }
+
+  bool hasTrace() const { return trace_.has_value(); }
+  const Trace& trace() const { return *trace_; }
+  /// Where the trace came from: its file, or "placement planned here".
+  const std::string& traceName() const { return trace_name_; }
+  /// Shows `trace` from now on. Throws settle::Error (naming `name`) when it cannot be drawn here: a placement trace
+  /// without an area, a grasp trace whose joints the gripper lacks.
+  void setTrace(Trace trace, std::string name);
+  /// The gripper a grasp is drawn and planned with: --gripper, else the trace's, else the scene's, else the bundled
+  /// one.
+  const Gripper& gripper();
+  const std::string& gripperFile() const { return gripper_file_; }
+
+  /// The picture of trace node `node` (the scene as loaded for -1), with what `show` leaves out taken away.
+  render::SceneContent content(int node, const DisplayOptions& show);
+
+ private:
+  ViewerInputs inputs_;
+  std::optional<Scene> scene_;
+  render::SceneContent base_;
+  std::optional<Trace> trace_;
+  std::string trace_name_;
+  std::unique_ptr<Gripper> gripper_;  // a fixed address: the trace's stage points at it
+  std::string gripper_file_;
+};
+
+}  // namespace settle::viewer

@@ -1,0 +1,180 @@
+#include "viewer/viewer_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+#include "commands/trace_pictures.h"
+#include "viewer/planning_jobs.h"
+
+namespace settle::viewer {
+namespace {
+
+std::string nodeLabel(const TraceNode& n) {
+  return std::to_string(n.id) + "  " + std::string(traceStepName(n.step)) + " -> " +
+         std::string(traceOutcomeName(n.outcome));
+}
+
+std::string meshLine(const char* what, const std::optional<render::PlacedMesh>& m) {
+  if (!m) return std::string(what) + ": none";
+  const Mesh& mesh = *m->mesh;
+  return std::string(what) + ": " + std::filesystem::path(mesh.name).filename().string() + " (" +
+         std::to_string(mesh.triangles.size()) + " triangles" + (mesh.stats.watertight ? "" : ", open") + ")";
+}
+
+void sceneSection(ViewerState& s) {
+  ImGui::TextUnformatted(s.doc.title().c_str());
+  ImGui::TextUnformatted(meshLine("object", s.doc.base().object).c_str());
+  ImGui::TextUnformatted(meshLine("area", s.doc.base().area).c_str());
+}
+
+void startRun(ViewerState& s, const char* what, bool grasp) {
+  try {
+    s.planner.start(what, grasp ? graspJob(s.doc) : placementJob(s.doc));
+    s.message = std::string("planning ") + what + "...";
+  } catch (const std::exception& e) {
+    s.message = e.what();
+  }
+}
+
+void planSection(ViewerState& s) {
+  const PlannerSession::Status st = s.planner.status();
+  if (st.running) {
+    const float share = st.all > 0 ? float(st.done) / float(st.all) : 0.0f;
+    const std::string text = st.what + " " + std::to_string(st.done) + "/" + std::to_string(st.all);
+    ImGui::ProgressBar(share, ImVec2(-90, 0), text.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) s.planner.cancel();
+  } else {
+    ImGui::BeginDisabled(!s.doc.base().area);
+    if (ImGui::Button("Plan placements")) startRun(s, "placements", false);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Plan grasps")) startRun(s, "grasps", true);
+  }
+  if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
+}
+
+// One tree's nodes, as a tree; the path to the selected node opens when the selection moved by key or planner.
+void nodeTree(ViewerState& s, int id, const std::vector<int>& path) {
+  const TraceNode& n = s.browser.trace()->nodes[size_t(id)];
+  const std::vector<int>& children = s.browser.children(id);
+  ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
+  if (children.empty()) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
+  if (id == s.browser.selected()) flags |= ImGuiTreeNodeFlags_Selected;
+  if (s.reveal_selected && std::find(path.begin(), path.end(), id) != path.end()) ImGui::SetNextItemOpen(true);
+  const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(intptr_t(id)), flags, "%s", nodeLabel(n).c_str());
+  if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) s.browser.select(id);
+  if (s.reveal_selected && id == s.browser.selected()) ImGui::SetScrollHereY();
+  if (open && !children.empty()) {
+    for (int c : children) nodeTree(s, c, path);
+    ImGui::TreePop();
+  }
+}
+
+void traceSection(ViewerState& s) {
+  if (!s.doc.hasTrace()) {
+    ImGui::TextWrapped("No trace: open one with --trace T.json, or plan above.");
+    return;
+  }
+  const Trace& t = s.doc.trace();
+  ImGui::TextWrapped("%s: %s planner, %zu nodes in %zu trees", s.doc.traceName().c_str(), t.planner.c_str(),
+                     t.nodes.size(), s.browser.roots().size());
+  const int selected = s.browser.selected();
+  const int tree = selected >= 0 ? s.browser.treeOf(selected) : 0;
+  const char* root_word = t.planner == "grasp" ? "approach" : "position";
+  auto treeLabel = [&](int k) {
+    const TraceNode& r = t.nodes[size_t(s.browser.roots()[size_t(k)])];
+    return "tree " + std::to_string(k) + ", " + root_word + " " + std::to_string(r.root) + ": " +
+           s.browser.treeSummary(k);
+  };
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##tree", treeLabel(tree).c_str())) {
+    ImGuiListClipper clipper;
+    clipper.Begin(int(s.browser.roots().size()));
+    while (clipper.Step())
+      for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k)
+        if (ImGui::Selectable(treeLabel(k).c_str(), k == tree)) {
+          s.browser.select(s.browser.roots()[size_t(k)]);
+          s.reveal_selected = true;
+        }
+    ImGui::EndCombo();
+  }
+  if (ImGui::Button("Best node")) {
+    s.browser.select(s.browser.bestNode());
+    s.reveal_selected = true;
+  }
+  ImGui::BeginChild("nodes", ImVec2(0, 220), true);
+  if (selected >= 0) nodeTree(s, s.browser.roots()[size_t(tree)], tracePath(t, selected));
+  ImGui::EndChild();
+  s.reveal_selected = false;
+}
+
+void nodeSection(ViewerState& s) {
+  const int id = s.browser.selected();
+  if (!s.doc.hasTrace() || id < 0) return;
+  const TraceNode& n = s.doc.trace().nodes[size_t(id)];
+  ImGui::Text("node %d  parent %d  depth %d", n.id, n.parent, n.depth);
+  ImGui::Text("%s -> %s", std::string(traceStepName(n.step)).c_str(), std::string(traceOutcomeName(n.outcome)).c_str());
+  ImGui::Text("motion: %s", app::traceMotionText(n.motion).c_str());
+  ImGui::Text("contacts: %zu", n.contacts.size());
+  if (n.quality > 0) ImGui::Text("quality: %.4g", n.quality);
+  if (n.stability) {
+    const Stability& st = *n.stability;
+    ImGui::Text("stable: %s%s%s%s", st.stable ? "yes" : "no", st.leaning ? ", leaning" : "",
+                st.sliding ? ", sliding" : "", st.cradled ? ", cradled" : "");
+    if (!st.reason.empty()) ImGui::TextWrapped("why: %s", st.reason.c_str());
+  }
+  for (const auto& [joint, angle] : n.joints)
+    ImGui::Text("  %s  %.1f deg", joint.c_str(), angle * 180 / std::numbers::pi);
+  if (!n.note.empty()) ImGui::TextWrapped("note: %s", n.note.c_str());
+}
+
+void showSection(ViewerState& s) {
+  DisplayOptions& d = s.show;
+  ImGui::Checkbox("area", &d.area);
+  ImGui::SameLine();
+  ImGui::Checkbox("gripper", &d.gripper);
+  ImGui::SameLine();
+  ImGui::Checkbox("contacts", &d.contacts);
+  ImGui::Checkbox("support hull", &d.support);
+  ImGui::SameLine();
+  ImGui::Checkbox("centre of mass", &d.centre_of_mass);
+  ImGui::Checkbox("motion", &d.motion);
+  ImGui::SameLine();
+  ImGui::Checkbox("grid", &d.grid);
+  ImGui::SameLine();
+  ImGui::Checkbox("legend", &d.legend);
+}
+
+void keysSection() {
+  ImGui::TextWrapped(
+      "Right / Left: next / previous node of the tree (depth first)\n"
+      "Up / Down: parent / first child\n"
+      "Page Down / Up: next / previous tree\n"
+      "Home: the tree's root   B: the best node\n"
+      "F: frame the picture   Esc: quit\n"
+      "Mouse: left drag turns, right drag (or Shift) pans, wheel zooms");
+}
+
+}  // namespace
+
+void drawPanel(ViewerState& s, float window_width, float window_height) {
+  ImGui::SetNextWindowPos(ImVec2(window_width - kPanelWidth, 0));
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, window_height));
+  ImGui::Begin("settle", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(s);
+  if (ImGui::CollapsingHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) planSection(s);
+  if (ImGui::CollapsingHeader("Trace", ImGuiTreeNodeFlags_DefaultOpen)) traceSection(s);
+  if (ImGui::CollapsingHeader("Node", ImGuiTreeNodeFlags_DefaultOpen)) nodeSection(s);
+  if (ImGui::CollapsingHeader("Show", ImGuiTreeNodeFlags_DefaultOpen)) showSection(s);
+  if (ImGui::CollapsingHeader("Keys")) keysSection();
+  ImGui::End();
+}
+
+}  // namespace settle::viewer

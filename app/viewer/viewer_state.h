@@ -1,0 +1,26 @@
+#pragma once
+// What the viewer's window and panel share: the document, where the person stands in its trace, what the picture
+// shows, the background planner, and the last thing to tell. Immediate mode: the panel edits this, the window draws
+// from it, each frame.
+#include <string>
+
+#include "viewer/planner_session.h"
+#include "viewer/trace_browser.h"
+#include "viewer/viewer_document.h"
+
+namespace settle::viewer {
+
+struct ViewerState {
+  explicit ViewerState(ViewerDocument& d) : doc(d) {
+    if (doc.hasTrace()) browser.reset(&doc.trace());
+  }
+  ViewerDocument& doc;
+  TraceBrowser browser;
+  DisplayOptions show;
+  PlannerSession planner;       // declared after doc, so a run still going ends before the document does
+  std::string message;          // the last run's outcome or error, one line
+  bool reveal_selected = true;  // the panel opens the tree down to the selected node (after a move by key)
+  bool reframe = false;         // the camera frames the picture again
+};
+
+}  // namespace settle::viewer

@@ -1,0 +1,197 @@
+// settle view, the interactive viewer, driven as a test drives it: under Xvfb (xvfb-run), keys pressed by --keys,
+// the window written by --screenshot. Bad input must fail before any window opens, so those tests run without a
+// display at all.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "cli_support.h"
+#include "settle/io/results_io.h"
+#include "settle/render/image.h"
+#include "test_support.h"
+
+namespace settle::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kAssets = std::string(SETTLE_SOURCE_DIR) + "/assets/";
+const std::string kScene = kAssets + "scenes/default.json";
+const std::string kMug = kAssets + "objects/mug.obj";
+const std::string kBin = kAssets + "areas/bin.obj";
+constexpr int kPanel = 420;  // viewer::kPanelWidth at a scale of 1 (Xvfb)
+
+bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+// settle view ARGS in a display of its own
+CliOutcome runViewer(const std::string& args) {
+  return runCommand("xvfb-run -a -s '-screen 0 1920x1080x24' " + std::string(SETTLE_BINARY) + " view " + args);
+}
+// without any display: what every check before the window must answer
+CliOutcome runHeadless(const std::string& args) {
+  return runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SETTLE_BINARY) + " view " + args);
+}
+
+int shownNode(const CliOutcome& r) {
+  std::smatch m;
+  return std::regex_search(r.out, m, std::regex(R"(\(node (-?\d+)\))")) ? std::stoi(m[1]) : -99;
+}
+
+Pose lifted(double x, double y) {
+  Pose p = Pose::Identity();
+  p.translation() = Vec3(x, y, 0.06);
+  return p;
+}
+
+// Two trees of a placement trace whose nodes put the mug in different places: 0 -> 1 (0.1 m along +x), 2 (along -x);
+// 3 (along +y).
+Trace placesTrace() {
+  Trace t;
+  t.planner = "placement";
+  const int parents[] = {-1, 0, 0, -1};
+  const Pose poses[] = {lifted(0, 0), lifted(0.1, 0), lifted(-0.1, 0), lifted(0, 0.1)};
+  for (int i = 0; i < 4; ++i) {
+    TraceNode n;
+    n.id = i, n.parent = parents[i], n.root = i == 3 ? 1 : 0, n.depth = parents[i] < 0 ? 0 : 1;
+    n.step = parents[i] < 0 ? TraceStep::Drop : TraceStep::RotateCw;
+    n.pose = poses[i];
+    t.nodes.push_back(n);
+  }
+  return t;
+}
+
+struct Shares {
+  double panel_bg = 0, view_bg = 0;  // ImGui's light window colour in the panel; the renderer's background left of it
+  double green_x = -1;               // mean column of the object's green pixels
+};
+
+Shares shares(const render::Image& im) {
+  Shares s;
+  auto near = [](const uint8_t* p, int r, int g, int b) {
+    return std::abs(p[0] - r) <= 3 && std::abs(p[1] - g) <= 3 && std::abs(p[2] - b) <= 3;
+  };
+  size_t panel = 0, view = 0, green = 0;
+  double green_sum = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const uint8_t* p = im.pixel(x, y);
+      if (x >= im.width - kPanel) {
+        panel += near(p, 240, 240, 240);
+      } else {
+        view += near(p, 247, 247, 250);
+        if (p[1] > p[0] + 40 && p[1] > p[2] + 40) ++green, green_sum += x;
+      }
+    }
+  s.panel_bg = double(panel) / (double(kPanel) * im.height);
+  s.view_bg = double(view) / (double(im.width - kPanel) * im.height);
+  if (green > 500) s.green_x = green_sum / double(green);
+  return s;
+}
+
+class ViewCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("settle_view_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void needXvfb() {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is absent (Debian's xvfb package): the viewer needs a display";
+  }
+  fs::path dir_;
+};
+
+TEST_F(ViewCli, StepsThroughATraceByKeys) {
+  needXvfb();
+  writeTrace(placesTrace(), path("t.json"));
+  const std::string base = kMug + " " + kBin + " --trace " + path("t.json") + " --screenshot ";
+  const CliOutcome plus_x = runViewer(base + path("a.png") + " --keys right");
+  ASSERT_EQ(plus_x.code, 0) << plus_x.err;
+  EXPECT_EQ(shownNode(plus_x), 1);
+  const CliOutcome minus_x = runViewer(base + path("b.png") + " --keys right,right");
+  ASSERT_EQ(minus_x.code, 0) << minus_x.err;
+  EXPECT_EQ(shownNode(minus_x), 2);
+  // the tree's last node stays; Up goes to its parent; Page Down to the next tree's root
+  EXPECT_EQ(shownNode(runViewer(base + path("c.png") + " --keys right,right,right,right")), 2);
+  EXPECT_EQ(shownNode(runViewer(base + path("c.png") + " --keys right,up")), 0);
+  EXPECT_EQ(shownNode(runViewer(base + path("c.png") + " --keys pagedown")), 3);
+  EXPECT_EQ(shownNode(runViewer(base + path("c.png") + " --node 3 --keys pageup,down")), 1);
+
+  const render::Image a = render::readPng(path("a.png")), b = render::readPng(path("b.png"));
+  EXPECT_EQ(a.width, 1600);
+  EXPECT_EQ(a.height, 900);
+  const Shares sa = shares(a), sb = shares(b);
+  EXPECT_GT(sa.panel_bg, 0.4) << "the panel is missing";
+  EXPECT_GT(sa.view_bg, 0.3) << "the picture is missing";
+  ASSERT_GT(sa.green_x, 0) << "no object in the picture";
+  ASSERT_GT(sb.green_x, 0) << "no object in the picture";
+  // the mug 0.2 m further along +x, which the iso view shows to the right
+  EXPECT_GT(sa.green_x, sb.green_x + 40);
+}
+
+TEST_F(ViewCli, PlansInTheBackgroundAndShowsTheBestGrasp) {
+  needXvfb();
+  // the same defaults as settle grasp: the viewer's best node is the top grasp's
+  const CliOutcome grasp = runSettle("grasp --object " + kMug + " --out " + path("g.json"));
+  ASSERT_EQ(grasp.code, 0) << grasp.err;
+  std::ifstream in(path("g.json"));
+  const int top = nlohmann::json::parse(in)["grasps"][0]["trace_node"].get<int>();
+  const CliOutcome r = runViewer(kMug + " --plan grasps --screenshot " + path("v.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("planned grasps in"), std::string::npos) << r.out;
+  EXPECT_EQ(shownNode(r), top) << r.out;
+  const Shares s = shares(render::readPng(path("v.png")));
+  EXPECT_GT(s.green_x, 0) << "no object in the picture";
+}
+
+TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
+  writeTrace(placesTrace(), path("t.json"));
+  const std::string shot = " --screenshot " + path("v.png");
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {path("missing.obj"), "missing.obj"},
+      {kMug + " --trace " + path("none.json"), "none.json"},
+      {kMug + " --trace " + path("t.json"), "a placement trace is drawn on its area"},
+      {kMug + " " + kBin + " --trace " + path("t.json") + " --node 9" + shot, "--node 9: the trace has 4 nodes"},
+      {kMug + " " + kBin + " --trace " + path("t.json") + " --keys right,sideways" + shot, "unknown key 'sideways'"},
+      {kMug + " --keys right", "--keys: only with --screenshot"},
+      {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},
+      {kMug + " --plan placements" + shot, "placements need an area"},
+      {kMug + " --screenshot " + kMug, "mug.obj"},
+      {kScene + " " + kMug, "give it alone"},
+      {"", "files is required"},
+  };
+  const auto mug_size = fs::file_size(kMug);
+  const auto mug_time = fs::last_write_time(kMug);
+  for (const Case& c : cases) {
+    const CliOutcome r = runHeadless(c.args);
+    EXPECT_NE(r.code, 0) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("no display"), std::string::npos) << c.args << ": checked only after the display";
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(path("v.png")));
+  }
+  // a screenshot over an input leaves it as it was
+  EXPECT_EQ(fs::file_size(kMug), mug_size);
+  EXPECT_EQ(fs::last_write_time(kMug), mug_time);
+}
+
+TEST_F(ViewCli, NoDisplayIsOneLine) {
+  const CliOutcome r = runHeadless(kScene);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+}  // namespace
+}  // namespace settle::test

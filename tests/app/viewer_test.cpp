@@ -1,0 +1,140 @@
+// The viewer's parts that need no window: stepping through a trace's trees (TraceBrowser) and the orbiting camera.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "settle/render/camera.h"
+#include "viewer/orbit_camera.h"
+#include "viewer/trace_browser.h"
+
+namespace settle::test {
+namespace {
+
+using viewer::OrbitCamera;
+using viewer::TraceBrowser;
+
+// Two trees, written in the planners' order (a wave at a time, so a tree's nodes interleave with the other's):
+//   0 (drop) -> 2, 3;  2 -> 5;   1 (drop) -> 4
+Trace twoTrees() {
+  Trace t;
+  t.planner = "placement";
+  const int parents[] = {-1, -1, 0, 0, 1, 2};
+  const TraceOutcome outcomes[] = {TraceOutcome::Expanded, TraceOutcome::Expanded, TraceOutcome::Expanded,
+                                   TraceOutcome::Rejected, TraceOutcome::Stable,   TraceOutcome::Stable};
+  for (int i = 0; i < 6; ++i) {
+    TraceNode n;
+    n.id = i, n.parent = parents[i], n.outcome = outcomes[i];
+    n.root = parents[i] < 0 ? i : t.nodes[size_t(parents[i])].root;
+    t.nodes.push_back(n);
+  }
+  t.nodes[4].quality = 0.4;
+  t.nodes[5].quality = 0.7;
+  return t;
+}
+
+TEST(TraceBrowser, TreesAndTheirNodesDepthFirst) {
+  const Trace t = twoTrees();
+  TraceBrowser b(&t);
+  EXPECT_EQ(b.roots(), (std::vector<int>{0, 1}));
+  EXPECT_EQ(b.treeNodes(0), (std::vector<int>{0, 2, 5, 3}));
+  EXPECT_EQ(b.treeNodes(1), (std::vector<int>{1, 4}));
+  EXPECT_EQ(b.treeOf(5), 0);
+  EXPECT_EQ(b.treeOf(4), 1);
+  EXPECT_EQ(b.treeSummary(0), "1 stable, 1 rejected");  // equal counts in the outcomes' order
+  EXPECT_EQ(b.treeSummary(1), "1 stable");
+  EXPECT_EQ(b.selected(), 0);  // the first tree's root
+}
+
+TEST(TraceBrowser, MovesStayWithinTheTree) {
+  const Trace t = twoTrees();
+  TraceBrowser b(&t);
+  std::vector<int> seen;
+  for (int i = 0; i < 5; ++i) seen.push_back((b.next(), b.selected()));
+  EXPECT_EQ(seen, (std::vector<int>{2, 5, 3, 3, 3}));  // stops at the tree's last node, not the next tree's root
+  b.previous();
+  EXPECT_EQ(b.selected(), 5);
+  b.parent();
+  EXPECT_EQ(b.selected(), 2);
+  b.parent(), b.parent();
+  EXPECT_EQ(b.selected(), 0);
+  b.firstChild();
+  EXPECT_EQ(b.selected(), 2);
+  b.nextTree();
+  EXPECT_EQ(b.selected(), 1);
+  b.nextTree();
+  EXPECT_EQ(b.selected(), 1);
+  b.firstChild(), b.firstChild();
+  EXPECT_EQ(b.selected(), 4);  // a leaf has no child to go to
+  b.previousTree();
+  EXPECT_EQ(b.selected(), 0);
+  b.select(99);  // no such node: nothing moves
+  EXPECT_EQ(b.selected(), 0);
+}
+
+TEST(TraceBrowser, BestNodeIsTheStableOneOfHighestQuality) {
+  Trace t = twoTrees();
+  EXPECT_EQ(TraceBrowser(&t).bestNode(), 5);
+  t.nodes[5].outcome = TraceOutcome::Rejected;  // a rejected grasp (too weak, say) is no best, whatever its quality
+  EXPECT_EQ(TraceBrowser(&t).bestNode(), 4);
+  t.nodes[4].outcome = TraceOutcome::MaxDepth;
+  EXPECT_EQ(TraceBrowser(&t).bestNode(), -1);
+}
+
+TEST(TraceBrowser, AnEmptyTraceSelectsNothing) {
+  const Trace t;
+  TraceBrowser b(&t);
+  EXPECT_TRUE(b.empty());
+  EXPECT_EQ(b.selected(), -1);
+  b.next(), b.parent(), b.nextTree();
+  EXPECT_EQ(b.selected(), -1);
+  EXPECT_TRUE(TraceBrowser(nullptr).empty());
+}
+
+const Eigen::AlignedBox3d kBox(Vec3(-0.1, -0.2, 0.0), Vec3(0.3, 0.2, 0.25));
+
+TEST(OrbitCamera, FramesAsTheIsoSnapshotDoes) {
+  OrbitCamera c;
+  c.frame(kBox, 16.0 / 9.0);
+  const render::Camera expected = render::frameCamera(kBox, render::CameraView::Iso, 16.0 / 9.0);
+  EXPECT_LT((c.camera().eye - expected.eye).norm(), 1e-9);
+  EXPECT_LT((c.camera().target - expected.target).norm(), 1e-12);
+}
+
+TEST(OrbitCamera, OrbitKeepsTheTargetAndDistance) {
+  OrbitCamera c;
+  c.frame(kBox, 1.5);
+  const render::Camera before = c.camera();
+  c.orbit(120, -40);
+  const render::Camera after = c.camera();
+  EXPECT_LT((after.target - before.target).norm(), 1e-12);
+  EXPECT_NEAR((after.eye - after.target).norm(), (before.eye - before.target).norm(), 1e-9);
+  EXPECT_GT((after.eye - before.eye).norm(), 0.1 * c.distance());
+  c.orbit(0, 1e6);  // pitched to the limit, short of straight down, where the up vector would be undefined
+  const Vec3 d = (c.camera().eye - c.camera().target).normalized();
+  EXPECT_GT(d.z(), 0.99);
+  EXPECT_LT(d.z(), 1.0);
+}
+
+TEST(OrbitCamera, PanMovesAcrossTheViewAndZoomIsBounded) {
+  OrbitCamera c;
+  c.frame(kBox, 1.5);
+  const render::Camera before = c.camera();
+  c.pan(100, 0, 720);
+  const Vec3 moved = c.camera().target - before.target;
+  EXPECT_GT(moved.norm(), 0);
+  EXPECT_NEAR(moved.dot((before.target - before.eye).normalized()), 0, 1e-12);  // across the view, not into it
+  // the point under the cursor follows it: 100 of 720 pixels at the target's depth
+  const double per_pixel = 2 * c.distance() * std::tan(0.5 * before.fov_y) / 720;
+  EXPECT_NEAR(moved.norm(), 100 * per_pixel, 1e-9);
+  const double framed = c.distance();
+  c.zoom(1);
+  EXPECT_NEAR(c.distance(), 0.85 * framed, 1e-12);
+  c.zoom(1e4);
+  EXPECT_NEAR(c.distance(), framed / 100, 1e-12);
+  c.zoom(-1e4);
+  EXPECT_NEAR(c.distance(), framed * 100, 1e-9);
+  EXPECT_LT(c.camera().near_plane, c.camera().far_plane);
+}
+
+}  // namespace
+}  // namespace settle::test
