@@ -60,7 +60,10 @@ void runAssets(const std::string& out) {
   const nlohmann::ordered_json scene = {{"schema", kSceneSchema},
                                         {"object", {{"mesh", "../objects/mug.obj"}}},
                                         {"area", {{"mesh", "../areas/bin.obj"}}},
-                                        {"gravity", {0, 0, -1}}};
+                                        {"gravity", {0, 0, -1}},
+                                        // the mug is a closed solid, and its handle's dense vertices would pull a
+                                        // vertex mean off its centre of mass; six faces down find its poses
+                                        {"planner", {{"spacing", 0.06}, {"orientations", 6}, {"com", "volume"}}}};
   writeFileAtomically(scene.dump(2) + "\n", scene_path.string());
   loadScene(scene_path.string());  // what we wrote must load
   report(mug, mug_path);

@@ -113,6 +113,18 @@ void requireOutputs(const std::string& out, const std::string& trace, const std:
   if (!snapshot_dir.empty()) requireCreatableFolder(snapshot_dir);
 }
 
+std::set<std::string> givenOptions(const CLI::App& command) {
+  std::set<std::string> given;
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->count() == 0) continue;
+    std::string name = option->get_name();
+    name.erase(0, name.find_first_not_of('-'));
+    for (char& c : name) c = c == '-' ? '_' : c;
+    given.insert(name);
+  }
+  return given;
+}
+
 CentreOfMass parseCentreOfMass(const std::string& s) {
   if (s == "vertex") return CentreOfMass::VertexMean;
   if (s == "surface") return CentreOfMass::SurfaceCentroid;

@@ -1,9 +1,11 @@
 #pragma once
 // Parsing and printing shared by the commands.
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "settle/contact.h"
@@ -28,6 +30,10 @@ void requireOutputs(const std::string& out, const std::string& trace, const std:
 /// Throws settle::Error when `output` is one of `inputs` (the same file by any path: a result written over the
 /// object's mesh would lose it). Empty paths and inputs that do not exist are passed over.
 void requireNotInput(const std::string& output, const std::vector<std::string>& inputs);
+
+/// The options given on `command`'s command line, named as a scene's "planner" object names them ("--tipping-angle"
+/// as tipping_angle): what a scene's values must not replace.
+std::set<std::string> givenOptions(const CLI::App& command);
 
 /// --com: vertex, surface or volume; throws settle::Error otherwise.
 CentreOfMass parseCentreOfMass(const std::string& text);

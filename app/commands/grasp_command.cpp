@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -140,6 +141,7 @@ void runGrasp(GraspOptions o) {
 struct PlanOptions {
   std::string scene, out_dir = "settle-out", backend = "auto";
   int orientations = 6;
+  std::set<std::string> given;  // options given on the command line: a scene's "planner" values do not replace them
 };
 
 // The scene with the object where it was placed: `pose` maps the loaded object into the world. The gripper's paths
@@ -171,6 +173,7 @@ void runPlan(const PlanOptions& o) {
   pp.gravity = scene.gravity;
   pp.orientations = o.orientations;
   pp.com = CentreOfMass::VolumeCentroid;
+  pp = scene.placement.over(pp, o.given);
   BackendOptions bo;
   bo.tolerance = defaultTolerance(object, area);
   auto backend = makeBackend(o.backend, bo);
@@ -258,7 +261,10 @@ void addPlanCommand(CLI::App& root) {
   cmd->add_option("--out-dir", o->out_dir, "where results and pictures go");
   cmd->add_option("--orientations", o->orientations, "extra initial orientations of the placement planner");
   cmd->add_option("--backend", o->backend, "auto, cpu or cuda");
-  cmd->callback([o] { runPlan(*o); });
+  cmd->callback([o, cmd] {
+    o->given = givenOptions(*cmd);
+    runPlan(*o);
+  });
 }
 
 void addGraspCommand(CLI::App& root) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 
 #include "commands/backend_choice.h"
 #include "commands/cli_checks.h"
@@ -32,6 +33,7 @@ struct PlaceOptions {
   int triangles = 1000, area_triangles = 0;
   double scale = 1.0;
   std::string up = "z";
+  std::set<std::string> given;  // options given on the command line, by the scene's "planner" names: they win
 };
 
 std::unique_ptr<QueryBackend> makeBackend(const std::string& name, const Mesh& a, const Mesh& b) {
@@ -70,6 +72,7 @@ void runPlace(PlaceOptions o) {
   Mesh object, area;
   Pose object_pose = Pose::Identity();
   PlacementParams p;
+  ScenePlacement scene_placement;  // what a scene's "planner" object sets
   if (!o.scene.empty()) {
     if (!o.object.empty() || !o.area.empty()) throw Error("place: give --scene or --object/--area, not both");
     const Scene scene = loadScene(o.scene);
@@ -78,6 +81,7 @@ void runPlace(PlaceOptions o) {
     area = transformed(loadSceneMesh(scene, *scene.area, "area"), scene.area->pose);
     object_pose = scene.object.pose;
     p.gravity = scene.gravity;
+    scene_placement = scene.placement;
     o.object = scene.object.resolved;
     o.area = scene.area->resolved;
   } else {
@@ -101,6 +105,7 @@ void runPlace(PlaceOptions o) {
   p.support = o.support;
   p.balance = o.balance;
   p.com = parseCentreOfMass(o.com);
+  p = scene_placement.over(p, o.given);
   requireOutputs(o.out, o.trace, o.snapshot, {o.scene, o.object, o.area});
   auto backend = makeBackend(o.backend, object, area);
   Trace trace;
@@ -183,7 +188,10 @@ void addPlaceCommand(CLI::App& root) {
   cmd->add_option("--scale", o->scale, "units of both mesh files (0.01 for cm)")->check(positiveNumber());
   cmd->add_option("--up", o->up, "up axis of both mesh files")->check(CLI::IsMember({"x", "y", "z"}));
   addPlaceOptions(cmd, *o);
-  cmd->callback([o] { runPlace(*o); });
+  cmd->callback([o, cmd] {
+    o->given = givenOptions(*cmd);
+    runPlace(*o);
+  });
 
   auto d = std::make_shared<DemoOptions>();
   auto* demo = root.add_subcommand(
@@ -193,9 +201,7 @@ void addPlaceCommand(CLI::App& root) {
   demo->callback([d] {
     PlaceOptions o;
     o.scene = d->scene.empty() ? std::string(SETTLE_ASSETS_DIR) + "/scenes/default.json" : d->scene;
-    o.orientations = 6;
-    o.spacing = 0.06;
-    o.com = "volume";  // the generated mug is a closed solid; its handle's dense vertices would pull a vertex mean
+    // the bundled scene's "planner" object sets what it needs (spacing, orientations, centre of mass)
     std::error_code ec;
     fs::create_directories(d->out_dir, ec);
     if (!fs::is_directory(d->out_dir)) throw Error(d->out_dir + ": cannot create the output folder");

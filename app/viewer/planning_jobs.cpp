@@ -21,11 +21,12 @@ Mesh simplified(const Mesh& mesh) {
 PlannerSession::Job placementJob(const ViewerDocument& doc) {
   const render::SceneContent& base = doc.base();
   if (!base.area) throw Error("view: placements need an area to lie on");
+  PlacementParams p;
+  p.gravity = base.gravity;
+  if (doc.scene()) p = doc.scene()->placement.over(p);  // what the scene's "planner" object sets
   return [object = base.object->mesh, object_pose = base.object->pose, area = base.area->mesh,
-          area_pose = base.area->pose, gravity = base.gravity](const PlannerSession::Progress& progress) {
+          area_pose = base.area->pose, p](const PlannerSession::Progress& progress) {
     const Mesh o = simplified(*object), a = transformed(*area, area_pose);
-    PlacementParams p;
-    p.gravity = gravity;
     BackendOptions options;
     options.tolerance = defaultTolerance(o, a);
     auto backend = app::makeBackend("auto", options);

@@ -1,7 +1,8 @@
 #pragma once
 // The runs the viewer plans in the background (PlannerSession), on what the document shows and with the defaults
-// of settle place --scene and settle grasp --scene: the object simplified to 1000 triangles, the area where the scene
-// puts it (a grasp's obstacle), the CUDA backend where there is a device.
+// of settle place --scene (with what the scene's "planner" object sets) and settle grasp --scene: the object
+// simplified to 1000 triangles, the area where the scene puts it (a grasp's obstacle), the CUDA backend where there
+// is a device.
 #include "viewer/planner_session.h"
 #include "viewer/viewer_document.h"
 

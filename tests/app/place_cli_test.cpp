@@ -77,6 +77,30 @@ TEST_F(PlaceCli, BalanceAsksForEquilibriumUnderTheTippingAngle) {
   EXPECT_TRUE(readPlacements(path("heuristic.json")).placements[0].stable);
 }
 
+// A scene's "planner" object sets the planner's parameters; an option given on the command line wins over it.
+TEST_F(PlaceCli, TheScenesPlannerValuesGiveWayToTheCommandLine) {
+  Pose tilt = Pose::Identity();
+  tilt.linear() = Eigen::AngleAxisd(25 * M_PI / 180, Vec3::UnitX()).toRotationMatrix();
+  saveMesh(transformed(makePlane(0.3), tilt), path("slope25.obj"));
+  std::ofstream(path("s.json")) << R"({"schema": "settle.scene/1", "object": {"mesh": "cube.obj"},
+    "area": {"mesh": "slope25.obj"}, "planner": {"balance": false, "spacing": 0.15, "friction": 0.5, "top": 1}})";
+  const std::string scene = "place --scene " + path("s.json") + " --triangles 0 ";
+  const CliOutcome heuristic = runSettle(scene + "--out " + path("h.json"));
+  ASSERT_EQ(heuristic.code, 0) << heuristic.err;  // held by the heuristic alone, as the scene asks
+  EXPECT_EQ(readPlacements(path("h.json")).placements.size(), 1u);  // "top": 1
+  const CliOutcome balanced = runSettle(scene + "--balance --out " + path("b.json"));
+  EXPECT_NE(balanced.code, 0);
+  EXPECT_NE(balanced.err.find("no stable placement"), std::string::npos) << balanced.err;
+  const CliOutcome more = runSettle(scene + "--top 3 --out " + path("m.json"));
+  ASSERT_EQ(more.code, 0) << more.err;
+  EXPECT_GT(readPlacements(path("m.json")).placements.size(), 1u);
+  // the bundled scene plans as it is: its planner object holds what the mug needs
+  const CliOutcome bundled =
+      runSettle("place --scene " + std::string(SETTLE_SOURCE_DIR) + "/assets/scenes/default.json --out " + path("d.json"));
+  ASSERT_EQ(bundled.code, 0) << bundled.err;
+  EXPECT_GE(readPlacements(path("d.json")).placements.size(), 5u);
+}
+
 TEST_F(PlaceCli, AnOutputNamingAnInputIsRefusedBeforePlanning) {
   // --out or --trace over the object or the area, by any path to it, would lose the mesh
   const auto size = fs::file_size(cube_);

@@ -150,6 +150,16 @@ TEST_F(ViewCli, PlansInTheBackgroundAndShowsTheBestGrasp) {
   EXPECT_EQ(shownNode(r), top) << r.out;
   const Shares s = shares(render::readPng(path("v.png")));
   EXPECT_GT(s.green_x, 0) << "no object in the picture";
+
+  // placements on the bundled scene, with what its planner object sets: the best node is settle place's best
+  const CliOutcome place = runSettle("place --scene " + kScene + " --out " + path("p.json"));
+  ASSERT_EQ(place.code, 0) << place.err;
+  std::ifstream placed(path("p.json"));
+  const int best = nlohmann::json::parse(placed)["placements"][0]["trace_node"].get<int>();
+  const CliOutcome v = runViewer(kScene + " --plan placements --screenshot " + path("p.png"));
+  ASSERT_EQ(v.code, 0) << v.err;
+  EXPECT_NE(v.out.find("planned placements in"), std::string::npos) << v.out;
+  EXPECT_EQ(shownNode(v), best) << v.out;
 }
 
 TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {

@@ -54,7 +54,7 @@ TEST_F(SceneFileTest, WrittenScenesReadBackTheSame) {
     "area": {"mesh": "meshes/tri.obj", "pose": [1,0,0,0, 0,1,0,0, 0,0,1,-0.5, 0,0,0,1]},
     "gravity": [0, 0, -9.81],
     "gripper": {"urdf": "/abs/g [2].urdf", "hand": "/abs/g.hand.json"},
-    "planner": {"spacing": 0.09, "list": [1, 2]}
+    "planner": {"spacing": 0.09, "com": "volume", "balance": false}
   })"));
   Scene changed = a;
   changed.object.pose.linear() = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
@@ -89,7 +89,8 @@ TEST_F(SceneFileTest, ReadsEveryKey) {
     "area": {"mesh": "meshes/tri.obj", "pose": [1,0,0,0, 0,1,0,0, 0,0,1,-0.5, 0,0,0,1]},
     "gravity": [0, 0, -9.81],
     "gripper": {"urdf": "g.urdf"},
-    "planner": {"spacing": 0.09}
+    "planner": {"spacing": 0.09, "depth": 4, "orientations": 6, "top": 3, "friction": 0.3, "tipping_angle": 0,
+                "support": 0.002, "balance": false, "com": "surface"}
   })");
   const Scene s = loadScene(path);
   EXPECT_EQ(s.file, path);
@@ -105,6 +106,38 @@ TEST_F(SceneFileTest, ReadsEveryKey) {
   test::expectNear(s.gravity, Vec3(0, 0, -1), 1e-15);
   EXPECT_NE(s.gripper_json.find("g.urdf"), std::string::npos);
   EXPECT_NE(s.planner_json.find("spacing"), std::string::npos);
+  const ScenePlacement& p = s.placement;
+  EXPECT_EQ(p.spacing, 0.09);
+  EXPECT_EQ(p.depth, 4);
+  EXPECT_EQ(p.orientations, 6);
+  EXPECT_EQ(p.top, 3);
+  EXPECT_EQ(p.friction, 0.3);
+  EXPECT_EQ(p.tipping_angle, 0.0);
+  EXPECT_EQ(p.support, 0.002);
+  EXPECT_EQ(p.balance, false);
+  EXPECT_EQ(p.com, CentreOfMass::SurfaceCentroid);
+}
+
+// The scene's planner values replace a command's defaults, but not the options given on its command line.
+TEST_F(SceneFileTest, PlannerValuesGiveWayToTheCommandLine) {
+  const Scene s = loadScene(write(R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"},
+    "planner": {"spacing": 0.06, "orientations": 6, "com": "volume"}})"));
+  PlacementParams defaults;
+  defaults.depth = 7;
+  const PlacementParams p = s.placement.over(defaults);
+  EXPECT_EQ(p.spacing, 0.06);
+  EXPECT_EQ(p.orientations, 6);
+  EXPECT_EQ(p.com, CentreOfMass::VolumeCentroid);
+  EXPECT_EQ(p.depth, 7);  // not set by the scene
+  EXPECT_EQ(p.friction, defaults.friction);
+  const PlacementParams kept = s.placement.over(defaults, {"spacing", "com"});
+  EXPECT_EQ(kept.spacing, defaults.spacing);
+  EXPECT_EQ(kept.com, defaults.com);
+  EXPECT_EQ(kept.orientations, 6);
+  // a scene without a planner object changes nothing
+  const Scene bare = loadScene(write(R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}})"));
+  EXPECT_EQ(bare.placement.over(defaults).spacing, defaults.spacing);
+  EXPECT_EQ(bare.placement.over(defaults).orientations, defaults.orientations);
 }
 
 TEST_F(SceneFileTest, Defaults) {
@@ -159,6 +192,20 @@ TEST_F(SceneFileTest, ErrorsNameTheFileAndTheKey) {
        "zero"},
       {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "gripper": 5})", "gripper",
        "expected an object"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "planner": {"spaceing": 1}})",
+       "planner.spaceing", "unknown key"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "planner": {"spacing": -1}})",
+       "planner.spacing", "positive"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "planner": {"depth": 2.5}})",
+       "planner.depth", "whole number"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "planner": {"top": 0}})",
+       "planner.top", "at least 1"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "planner": {"balance": 1}})",
+       "planner.balance", "true or false"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "planner": {"com": "middle"}})",
+       "planner.com", "vertex"},
+      {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"}, "planner": {"friction": "lots"}})",
+       "planner.friction", "expected a number"},
       {R"({"object": {"mesh": "meshes/tri.obj"}})", "schema", "missing"},
       {R"({"schema": "settle.result/1", "object": {"mesh": "meshes/tri.obj"}})", "schema", "expected"},
       {R"({"schema": "settle.scene/1", "object": {"mesh": "meshes/tri.obj"})", "malformed JSON", "line"},

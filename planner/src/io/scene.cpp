@@ -97,6 +97,47 @@ SceneMesh sceneMesh(const Context& ctx, const json& j, const std::string& key) {
   return m;
 }
 
+// The "planner" object: placement parameters under settle place's option names, each checked as the option is.
+ScenePlacement placement(const Context& ctx, const json& j) {
+  checkKeys(ctx, j, "planner",
+            {"spacing", "depth", "orientations", "top", "friction", "tipping_angle", "support", "balance", "com"});
+  ScenePlacement p;
+  auto real = [&](const char* key, std::optional<double>& to, bool zero_allowed) {
+    if (!j.contains(key)) return;
+    const std::string where = std::string("planner.") + key;
+    to = number(ctx, j[key], where);
+    if (*to < 0 || (*to == 0 && !zero_allowed))
+      ctx.fail(where, zero_allowed ? "must be zero or positive" : "must be positive");
+  };
+  auto whole = [&](const char* key, std::optional<int>& to, int least) {
+    if (!j.contains(key)) return;
+    const std::string where = std::string("planner.") + key;
+    const double v = number(ctx, j[key], where);
+    if (v != std::floor(v) || v < least || v > 1e6)
+      ctx.fail(where, "expected a whole number of at least " + std::to_string(least));
+    to = int(v);
+  };
+  real("spacing", p.spacing, false);
+  real("friction", p.friction, true);
+  real("tipping_angle", p.tipping_angle, true);
+  real("support", p.support, false);
+  whole("depth", p.depth, 1);
+  whole("orientations", p.orientations, 0);
+  whole("top", p.top, 1);
+  if (j.contains("balance")) {
+    if (!j["balance"].is_boolean()) ctx.fail("planner.balance", "expected true or false");
+    p.balance = j["balance"].get<bool>();
+  }
+  if (j.contains("com")) {
+    const json& c = j["com"];
+    if (c == "vertex") p.com = CentreOfMass::VertexMean;
+    else if (c == "surface") p.com = CentreOfMass::SurfaceCentroid;
+    else if (c == "volume") p.com = CentreOfMass::VolumeCentroid;
+    else ctx.fail("planner.com", "expected \"vertex\", \"surface\" or \"volume\", got " + c.dump());
+  }
+  return p;
+}
+
 // JSON text with each array of numbers alone (a pose's row, a vector) on one line.
 std::string numbersOnOneLine(const std::string& dumped) {
   std::string text;
@@ -151,7 +192,24 @@ Scene parseScene(const std::string& text, const std::string& file) {
     if (!j[key].is_object()) ctx.fail(key, "expected an object, got " + typeName(j[key]));
     (std::string(key) == "gripper" ? scene.gripper_json : scene.planner_json) = j[key].dump();
   }
+  if (j.contains("planner")) scene.placement = placement(ctx, j["planner"]);
   return scene;
+}
+
+PlacementParams ScenePlacement::over(PlacementParams p, const std::set<std::string>& keep) const {
+  auto set = [&](const char* key, const auto& value, auto& to) {
+    if (value && !keep.count(key)) to = *value;
+  };
+  set("spacing", spacing, p.spacing);
+  set("depth", depth, p.depth);
+  set("orientations", orientations, p.orientations);
+  set("top", top, p.top);
+  set("friction", friction, p.friction);
+  set("tipping_angle", tipping_angle, p.tipping_angle);
+  set("support", support, p.support);
+  set("balance", balance, p.balance);
+  set("com", com, p.com);
+  return p;
 }
 
 Scene loadScene(const std::string& path) {

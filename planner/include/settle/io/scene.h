@@ -2,10 +2,12 @@
 // Scene files (schema "settle.scene/1", JSON): which object and area, where they stand, their units and up axis,
 // gravity, the gripper and planner parameters. Every error names the file and the key.
 #include <optional>
+#include <set>
 #include <string>
 
 #include "settle/io/mesh_io.h"
 #include "settle/mesh.h"
+#include "settle/placement.h"
 #include "settle/types.h"
 
 namespace settle {
@@ -20,6 +22,20 @@ struct SceneMesh {
   Pose pose = Pose::Identity();  // maps the loaded mesh (metres, Z up) into the world
 };
 
+/// The placement planner's parameters a scene sets in its "planner" object, named as settle place's options are
+/// (spacing, depth, orientations, top, friction, tipping_angle, support, balance, com: vertex, surface or volume):
+/// what the scene needs to be planned well (the bundled mug's handle pulls a vertex mean off its centre of mass).
+/// Those it does not set are empty.
+struct ScenePlacement {
+  std::optional<double> spacing, friction, tipping_angle, support;
+  std::optional<int> depth, orientations, top;
+  std::optional<bool> balance;
+  std::optional<CentreOfMass> com;
+
+  /// `params` with the values set here, but for the names in `keep` (options given on the command line win).
+  PlacementParams over(PlacementParams params, const std::set<std::string>& keep = {}) const;
+};
+
 struct Scene {
   std::string file;  // the scene file, for messages
   SceneMesh object;
@@ -27,6 +43,7 @@ struct Scene {
   Vec3 gravity{0, 0, -1};      // unit
   std::string gripper_json;    // the "gripper" object as JSON text; empty when absent (defined by a later issue)
   std::string planner_json;    // the "planner" object as JSON text; empty when absent
+  ScenePlacement placement;    // what the "planner" object sets, checked
 };
 
 /// Parses and checks a scene file: schema, known keys only, types, rigid poses, mesh files that exist.
