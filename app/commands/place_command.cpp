@@ -214,9 +214,12 @@ void addPlaceCommand(CLI::App& root) {
     runDemoGrasps(o.scene, d->out_dir);
     // where to look next: every step of both planners is in the traces
     const std::string out = d->out_dir;
-    std::printf("\n  to look at any step: settle trace info %s/trace.json (or grasp_trace.json) [--node N], then\n"
+    const std::string object = loadScene(o.scene).object.resolved;  // the grasps were planned with it alone
+    std::printf("\n  to look at any step, in a window: settle view %s --trace %s/trace.json\n"
+                "                                  settle view %s --trace %s/grasp_trace.json\n"
+                "  as text: settle trace info %s/trace.json [--node N]; a picture:\n"
                 "  settle snapshot --scene %s --trace %s/trace.json --node N --out DIR\n",
-                out.c_str(), o.scene.c_str(), out.c_str());
+                o.scene.c_str(), out.c_str(), object.c_str(), out.c_str(), out.c_str(), o.scene.c_str(), out.c_str());
   });
 }
 

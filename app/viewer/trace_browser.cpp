@@ -84,11 +84,23 @@ void TraceBrowser::previousTree() {
 }
 
 int TraceBrowser::bestNode() const {
-  if (!trace_) return -1;
-  int best = -1;
+  const std::vector<int> best = rankedNodes(1);
+  return best.empty() ? -1 : best.front();
+}
+
+std::vector<int> TraceBrowser::rankedNodes(size_t limit) const {
+  std::vector<int> stable;
+  if (!trace_) return stable;
   for (const TraceNode& n : trace_->nodes)
-    if (n.outcome == TraceOutcome::Stable && (best < 0 || n.quality > trace_->nodes[size_t(best)].quality)) best = n.id;
-  return best;
+    if (n.outcome == TraceOutcome::Stable) stable.push_back(n.id);
+  const auto better = [&](int a, int b) {
+    const double qa = trace_->nodes[size_t(a)].quality, qb = trace_->nodes[size_t(b)].quality;
+    return qa != qb ? qa > qb : a < b;
+  };
+  const size_t keep = std::min(limit, stable.size());
+  std::partial_sort(stable.begin(), stable.begin() + long(keep), stable.end(), better);
+  stable.resize(keep);
+  return stable;
 }
 
 }  // namespace settle::viewer

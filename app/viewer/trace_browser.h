@@ -41,6 +41,8 @@ class TraceBrowser {
   /// The stable node of highest quality (the best placement, or the best grasp's closed hand; the first of equals);
   /// -1 when no node is stable.
   int bestNode() const;
+  /// The stable nodes, the highest quality first (equals by id), at most `limit` of them.
+  std::vector<int> rankedNodes(size_t limit) const;
 
  private:
   void moveInTree(int step);

@@ -57,7 +57,28 @@ class ImGuiLayer {
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 };
 
+constexpr double kPlayStep = 0.6;  // seconds a node of a played path is shown
+
 bool pressed(int key) { return ImGui::IsKeyPressed(key, true); }
+
+// Space: starts playing the path down to the selected node from its root, or stops a path playing.
+void togglePlay(ViewerState& s) {
+  if (!s.playing.empty() || s.browser.selected() < 0) {
+    s.playing.clear();
+    return;
+  }
+  s.playing = tracePath(s.doc.trace(), s.browser.selected());
+  s.next_step = glfwGetTime();
+}
+
+// The next node of a played path, when it is due.
+void stepPlay(ViewerState& s) {
+  if (s.playing.empty() || glfwGetTime() < s.next_step) return;
+  s.browser.select(s.playing.front());
+  s.playing.erase(s.playing.begin());
+  s.next_step += kPlayStep;
+  s.reveal_selected = true;
+}
 
 // The keys and the mouse over the picture (the panel takes what is over it).
 void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int height) {
@@ -73,7 +94,8 @@ void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int he
     if (pressed(GLFW_KEY_PAGE_UP)) b.previousTree();
     if (pressed(GLFW_KEY_HOME) && b.selected() >= 0) b.select(b.roots()[size_t(b.treeOf(b.selected()))]);
     if (pressed(GLFW_KEY_B) && b.bestNode() >= 0) b.select(b.bestNode());
-    if (b.selected() != before) s.reveal_selected = true;
+    if (b.selected() != before) s.reveal_selected = true, s.playing.clear();
+    if (pressed(GLFW_KEY_SPACE)) togglePlay(s);
     if (pressed(GLFW_KEY_F)) s.reframe = true;
     if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
   }
@@ -104,6 +126,7 @@ void takeFinished(ViewerState& s) {
     return;
   }
   s.browser.reset(&s.doc.trace());
+  s.playing.clear();
   const int best = s.browser.bestNode();
   if (best >= 0) s.browser.select(best);
   s.reveal_selected = true;
@@ -167,7 +190,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
       glfwPollEvents();
       if (planning) std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the cores are the planner's
     } else {
-      glfwWaitEventsTimeout(planning ? 0.1 : 0.5);
+      glfwWaitEventsTimeout(!s.playing.empty() ? 0.05 : planning ? 0.1 : 0.5);
     }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -183,6 +206,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     const float scale = io.DisplaySize.x > 0 ? float(fb_width) / io.DisplaySize.x : 1.0f;
     const int view_width = std::max(1, fb_width - int(kPanelWidth * scale));
     handleInput(s, camera, window, fb_height);
+    stepPlay(s);
     takeFinished(s);
     drawPanel(s, io.DisplaySize.x, io.DisplaySize.y);
     ImGui::Render();

@@ -15,6 +15,8 @@
 namespace settle::viewer {
 namespace {
 
+constexpr size_t kRankedShown = 50;
+
 std::string nodeLabel(const TraceNode& n) {
   return std::to_string(n.id) + "  " + std::string(traceStepName(n.step)) + " -> " +
          std::string(traceOutcomeName(n.outcome));
@@ -105,14 +107,31 @@ void traceSection(ViewerState& s) {
         }
     ImGui::EndCombo();
   }
-  if (ImGui::Button("Best node")) {
-    s.browser.select(s.browser.bestNode());
-    s.reveal_selected = true;
-  }
   ImGui::BeginChild("nodes", ImVec2(0, 220), true);
   if (selected >= 0) nodeTree(s, s.browser.roots()[size_t(tree)], tracePath(t, selected));
   ImGui::EndChild();
   s.reveal_selected = false;
+}
+
+// The stable nodes, best first: the placements (every tree's, before the planner drops poses alike) or grasps.
+void rankedSection(ViewerState& s) {
+  if (!s.doc.hasTrace()) return;
+  const std::vector<int> ranked = s.browser.rankedNodes(kRankedShown);
+  if (ranked.empty()) {
+    ImGui::TextUnformatted("no stable node");
+    return;
+  }
+  ImGui::BeginChild("ranked", ImVec2(0, 110), true);
+  for (size_t k = 0; k < ranked.size(); ++k) {
+    const TraceNode& n = s.doc.trace().nodes[size_t(ranked[k])];
+    const std::string row = std::to_string(k) + ".  node " + std::to_string(n.id) + "  quality " +
+                            std::to_string(n.quality).substr(0, 6) + "  tree " + std::to_string(s.browser.treeOf(n.id));
+    if (ImGui::Selectable(row.c_str(), n.id == s.browser.selected())) {
+      s.browser.select(n.id);
+      s.reveal_selected = true;
+    }
+  }
+  ImGui::EndChild();
 }
 
 void nodeSection(ViewerState& s) {
@@ -158,6 +177,7 @@ void keysSection() {
       "Up / Down: parent / first child\n"
       "Page Down / Up: next / previous tree\n"
       "Home: the tree's root   B: the best node\n"
+      "Space: play the path from the root to the node\n"
       "F: frame the picture   Esc: quit\n"
       "Mouse: left drag turns, right drag (or Shift) pans, wheel zooms");
 }
@@ -171,6 +191,7 @@ void drawPanel(ViewerState& s, float window_width, float window_height) {
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(s);
   if (ImGui::CollapsingHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) planSection(s);
   if (ImGui::CollapsingHeader("Trace", ImGuiTreeNodeFlags_DefaultOpen)) traceSection(s);
+  if (ImGui::CollapsingHeader("Best stable nodes", ImGuiTreeNodeFlags_DefaultOpen)) rankedSection(s);
   if (ImGui::CollapsingHeader("Node", ImGuiTreeNodeFlags_DefaultOpen)) nodeSection(s);
   if (ImGui::CollapsingHeader("Show", ImGuiTreeNodeFlags_DefaultOpen)) showSection(s);
   if (ImGui::CollapsingHeader("Keys")) keysSection();

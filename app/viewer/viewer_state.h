@@ -3,6 +3,7 @@
 // shows, the background planner, and the last thing to tell. Immediate mode: the panel edits this, the window draws
 // from it, each frame.
 #include <string>
+#include <vector>
 
 #include "viewer/planner_session.h"
 #include "viewer/trace_browser.h"
@@ -21,6 +22,10 @@ struct ViewerState {
   std::string message;          // the last run's outcome or error, one line
   bool reveal_selected = true;  // the panel opens the tree down to the selected node (after a move by key)
   bool reframe = false;         // the camera frames the picture again
+  // Space plays the path from the tree's root down to the node selected then: the nodes still to show, and when the
+  // next one is due (seconds, the window's clock)
+  std::vector<int> playing;
+  double next_step = 0;
 };
 
 }  // namespace settle::viewer

@@ -74,6 +74,11 @@ TEST(TraceBrowser, MovesStayWithinTheTree) {
 TEST(TraceBrowser, BestNodeIsTheStableOneOfHighestQuality) {
   Trace t = twoTrees();
   EXPECT_EQ(TraceBrowser(&t).bestNode(), 5);
+  EXPECT_EQ(TraceBrowser(&t).rankedNodes(10), (std::vector<int>{5, 4}));
+  EXPECT_EQ(TraceBrowser(&t).rankedNodes(1), (std::vector<int>{5}));
+  t.nodes[4].quality = 0.7;  // equals rank by id
+  EXPECT_EQ(TraceBrowser(&t).rankedNodes(10), (std::vector<int>{4, 5}));
+  t.nodes[4].quality = 0.4;
   t.nodes[5].outcome = TraceOutcome::Rejected;  // a rejected grasp (too weak, say) is no best, whatever its quality
   EXPECT_EQ(TraceBrowser(&t).bestNode(), 4);
   t.nodes[4].outcome = TraceOutcome::MaxDepth;
