@@ -124,9 +124,9 @@ void rankedSection(ViewerState& s) {
   ImGui::BeginChild("ranked", ImVec2(0, 110), true);
   for (size_t k = 0; k < ranked.size(); ++k) {
     const TraceNode& n = s.doc.trace().nodes[size_t(ranked[k])];
-    const std::string row = std::to_string(k) + ".  node " + std::to_string(n.id) + "  quality " +
-                            std::to_string(n.quality).substr(0, 6) + "  tree " + std::to_string(s.browser.treeOf(n.id));
-    if (ImGui::Selectable(row.c_str(), n.id == s.browser.selected())) {
+    char row[96];
+    std::snprintf(row, sizeof row, "%zu.  node %d  quality %.4g  tree %d", k, n.id, n.quality, s.browser.treeOf(n.id));
+    if (ImGui::Selectable(row, n.id == s.browser.selected())) {
       s.browser.select(n.id);
       s.reveal_selected = true;
     }
