@@ -26,6 +26,7 @@ void addViewCommand(CLI::App& root) {
   cmd->add_option("--node", o->view.node, "the node shown first (default: the first tree's root)")
       ->check(nonNegativeNumber());
   cmd->add_option("--plan", o->view.plan, "plan at once, in the background: placements or grasps");
+  cmd->add_option("--save-trace", o->view.save_trace, "with --plan: write the planned trace here when it is done");
   cmd->add_option("--gripper", o->inputs.gripper,
                   "the gripper URDF of grasps (default: the trace's, else the scene's, else the bundled hand)");
   cmd->add_option("--hand", o->inputs.hand, "its hand file (default: NAME.hand.json beside the URDF)");
@@ -46,7 +47,7 @@ void addViewCommand(CLI::App& root) {
   cmd->callback([o] {
     std::vector<std::string> inputs = o->inputs.files;
     inputs.insert(inputs.end(), {o->inputs.trace, o->inputs.gripper, o->inputs.hand});
-    requireOutputs(o->view.screenshot, "", "", inputs);
+    requireOutputs(o->view.screenshot, o->view.save_trace, "", inputs);
     viewer::ViewerDocument doc(o->inputs);  // everything read and checked before a window opens
     viewer::runViewer(doc, o->view);
   });

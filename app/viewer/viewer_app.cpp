@@ -108,8 +108,9 @@ void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int he
   if (io.MouseWheel != 0) camera.zoom(io.MouseWheel);
 }
 
-// A finished background run: its trace shown from its best node, or why there is none.
-void takeFinished(ViewerState& s) {
+// A finished background run: its trace shown from its best node (and written to `save`, when named), or why there is
+// none.
+void takeFinished(ViewerState& s, const std::string& save) {
   std::optional<PlannerSession::Finished> f = s.planner.sync();
   if (!f) return;
   char took[32];
@@ -120,13 +121,14 @@ void takeFinished(ViewerState& s) {
   }
   const size_t nodes = f->trace->nodes.size();
   try {
-    s.doc.setTrace(std::move(*f->trace), f->what + " planned here");
+    s.doc.setTrace(std::move(*f->trace), f->what + " planned here", true);
   } catch (const std::exception& e) {
     s.message = e.what();
     return;
   }
   s.browser.reset(&s.doc.trace());
   s.playing.clear();
+  if (!save.empty()) s.doc.saveTrace(save);  // checked before the planning began
   const int best = s.browser.bestNode();
   if (best >= 0) s.browser.select(best);
   s.reveal_selected = true;
@@ -156,6 +158,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
                   std::to_string(doc.trace().nodes.size()) + " nodes");
     s.browser.select(o.node);
   }
+  if (!o.save_trace.empty() && o.plan.empty()) throw Error("--save-trace: only with --plan (what it plans)");
   if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")
     throw Error("--plan: expected placements or grasps, got '" + o.plan + "'");
   const PlannerSession::Job job = o.plan.empty()       ? PlannerSession::Job{}
@@ -207,7 +210,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     const int view_width = std::max(1, fb_width - int(kPanelWidth * scale));
     handleInput(s, camera, window, fb_height);
     stepPlay(s);
-    takeFinished(s);
+    takeFinished(s, o.save_trace);
     drawPanel(s, io.DisplaySize.x, io.DisplaySize.y);
     ImGui::Render();
 

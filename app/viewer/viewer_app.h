@@ -13,6 +13,7 @@ struct ViewerOptions {
   int width = 1600, height = 900;
   int node = -1;                  // the node shown first (default: the trace's first root)
   std::string plan;               // "placements" or "grasps": start planning at once
+  std::string save_trace;         // with plan: write the planned trace here when it is done
   std::string screenshot;         // write the window here and quit, after the keys (and the planning)
   std::vector<std::string> keys;  // with screenshot: keys pressed one a frame (right, left, up, down, ...)
   double timeout = 600;           // with screenshot: most seconds to wait for the planning

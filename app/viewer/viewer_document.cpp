@@ -58,7 +58,7 @@ const Gripper& ViewerDocument::gripper() {
   return *gripper_;
 }
 
-void ViewerDocument::setTrace(Trace trace, std::string name) {
+void ViewerDocument::setTrace(Trace trace, std::string name, bool planned) {
   if (trace.planner != "placement" && trace.planner != "grasp")
     throw Error(name + ": planner: expected placement or grasp, got '" + trace.planner + "'");
   if (trace.planner == "placement") {
@@ -75,6 +75,18 @@ void ViewerDocument::setTrace(Trace trace, std::string name) {
   }
   trace_ = std::move(trace);
   trace_name_ = std::move(name);
+  planned_ = planned;
+}
+
+void ViewerDocument::saveTrace(const std::string& path) {
+  if (!trace_) throw Error("view: no trace to save");
+  if (path.empty()) throw Error("view: name the file to save the trace in");
+  std::vector<std::string> inputs = inputs_.files;
+  inputs.insert(inputs.end(), {inputs_.trace, inputs_.gripper, inputs_.hand});
+  app::requireOutputs(path, "", "", inputs);
+  writeTrace(*trace_, path);
+  trace_name_ = path;
+  planned_ = false;
 }
 
 render::SceneContent ViewerDocument::content(int node, const DisplayOptions& show) {

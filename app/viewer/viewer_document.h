@@ -46,7 +46,12 @@ class ViewerDocument {
   const std::string& traceName() const { return trace_name_; }
   /// Shows `trace` from now on. Throws settle::Error (naming `name`) when it cannot be drawn here: a placement trace
   /// without an area, a grasp trace whose joints the gripper lacks.
-  void setTrace(Trace trace, std::string name);
+  void setTrace(Trace trace, std::string name, bool planned = false);
+  /// Whether the trace was planned here (and is in no file yet).
+  bool tracePlannedHere() const { return trace_ && planned_; }
+  /// Writes the trace to `path` and names it so from then on. Throws settle::Error naming the path when it cannot be
+  /// written or is one of the viewer's inputs.
+  void saveTrace(const std::string& path);
   /// The gripper a grasp is drawn and planned with: --gripper, else the trace's, else the scene's, else the bundled
   /// one.
   const Gripper& gripper();
@@ -61,6 +66,7 @@ class ViewerDocument {
   render::SceneContent base_;
   std::optional<Trace> trace_;
   std::string trace_name_;
+  bool planned_ = false;
   std::unique_ptr<Gripper> gripper_;  // a fixed address: the trace's stage points at it
   std::string gripper_file_;
 };

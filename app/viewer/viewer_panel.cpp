@@ -87,6 +87,19 @@ void traceSection(ViewerState& s) {
   const Trace& t = s.doc.trace();
   ImGui::TextWrapped("%s: %s planner, %zu nodes in %zu trees", s.doc.traceName().c_str(), t.planner.c_str(),
                      t.nodes.size(), s.browser.roots().size());
+  if (s.doc.tracePlannedHere()) {  // in no file yet
+    ImGui::SetNextItemWidth(-60);
+    ImGui::InputText("##save", s.save_path.data(), s.save_path.size());
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) {
+      try {
+        s.doc.saveTrace(s.save_path.data());
+        s.message = "wrote " + s.doc.traceName();
+      } catch (const std::exception& e) {
+        s.message = e.what();
+      }
+    }
+  }
   const int selected = s.browser.selected();
   const int tree = selected >= 0 ? s.browser.treeOf(selected) : 0;
   const char* root_word = t.planner == "grasp" ? "approach" : "position";

@@ -2,6 +2,7 @@
 // What the viewer's window and panel share: the document, where the person stands in its trace, what the picture
 // shows, the background planner, and the last thing to tell. Immediate mode: the panel edits this, the window draws
 // from it, each frame.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct ViewerState {
   // next one is due (seconds, the window's clock)
   std::vector<int> playing;
   double next_step = 0;
+  std::array<char, 1024> save_path{"trace.json"};  // where Save writes a trace planned here
 };
 
 }  // namespace settle::viewer

@@ -137,29 +137,36 @@ TEST_F(ViewCli, StepsThroughATraceByKeys) {
   EXPECT_GT(sa.green_x, sb.green_x + 40);
 }
 
-TEST_F(ViewCli, PlansInTheBackgroundAndShowsTheBestGrasp) {
+TEST_F(ViewCli, PlansInTheBackgroundAndShowsTheBestNode) {
   needXvfb();
-  // the same defaults as settle grasp: the viewer's best node is the top grasp's
-  const CliOutcome grasp = runSettle("grasp --object " + kMug + " --out " + path("g.json"));
-  ASSERT_EQ(grasp.code, 0) << grasp.err;
-  std::ifstream in(path("g.json"));
-  const int top = nlohmann::json::parse(in)["grasps"][0]["trace_node"].get<int>();
-  const CliOutcome r = runViewer(kMug + " --plan grasps --screenshot " + path("v.png"));
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("planned grasps in"), std::string::npos) << r.out;
-  EXPECT_EQ(shownNode(r), top) << r.out;
-  const Shares s = shares(render::readPng(path("v.png")));
-  EXPECT_GT(s.green_x, 0) << "no object in the picture";
-
-  // placements on the bundled scene, with what its planner object sets: the best node is settle place's best
-  const CliOutcome place = runSettle("place --scene " + kScene + " --out " + path("p.json"));
-  ASSERT_EQ(place.code, 0) << place.err;
-  std::ifstream placed(path("p.json"));
-  const int best = nlohmann::json::parse(placed)["placements"][0]["trace_node"].get<int>();
-  const CliOutcome v = runViewer(kScene + " --plan placements --screenshot " + path("p.png"));
-  ASSERT_EQ(v.code, 0) << v.err;
-  EXPECT_NE(v.out.find("planned placements in"), std::string::npos) << v.out;
-  EXPECT_EQ(shownNode(v), best) << v.out;
+  // `settle CLI --out R.json` ranks first what the viewer, planning `what` with the same defaults, shows first
+  auto expectSameBest = [&](const std::string& cli, const char* results, const std::string& view, const char* what) {
+    const CliOutcome ranked = runSettle(cli + " --out " + path("r.json"));
+    ASSERT_EQ(ranked.code, 0) << ranked.err;
+    std::ifstream in(path("r.json"));
+    const int best = nlohmann::json::parse(in)[results][0]["trace_node"].get<int>();
+    const CliOutcome r = runViewer(view + " --plan " + what + " --screenshot " + path("v.png"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find(std::string("planned ") + what + " in"), std::string::npos) << r.out;
+    EXPECT_EQ(shownNode(r), best) << r.out;
+    EXPECT_GT(shares(render::readPng(path("v.png"))).green_x, 0) << "no object in the picture";
+  };
+  expectSameBest("grasp --object " + kMug, "grasps", kMug, "grasps");
+  // the trace planned there, saved, is the one settle grasp writes
+  ASSERT_EQ(runSettle("grasp --object " + kMug + " --trace " + path("cli.json")).code, 0);
+  const CliOutcome saved = runViewer(kMug + " --plan grasps --save-trace " + path("saved.json") + " --screenshot " +
+                                     path("v.png"));
+  ASSERT_EQ(saved.code, 0) << saved.err;
+  const Trace cli = readTrace(path("cli.json")), here = readTrace(path("saved.json"));
+  ASSERT_EQ(here.nodes.size(), cli.nodes.size());
+  EXPECT_EQ(here.gripper, cli.gripper);
+  for (size_t i = 0; i < cli.nodes.size(); ++i) {
+    EXPECT_EQ(here.nodes[i].outcome, cli.nodes[i].outcome) << i;
+    EXPECT_EQ(here.nodes[i].pose.matrix(), cli.nodes[i].pose.matrix()) << i;
+    EXPECT_EQ(here.nodes[i].joints, cli.nodes[i].joints) << i;
+  }
+  // the bundled scene, with what its planner object sets
+  expectSameBest("place --scene " + kScene, "placements", kScene, "placements");
 }
 
 TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
@@ -176,6 +183,8 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " " + kBin + " --trace " + path("t.json") + " --keys right,sideways" + shot, "unknown key 'sideways'"},
       {kMug + " --keys right", "--keys: only with --screenshot"},
       {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},
+      {kMug + " --save-trace " + path("s.json") + shot, "--save-trace: only with --plan"},
+      {kMug + " --plan grasps --save-trace " + kMug + shot, "mug.obj"},
       {kMug + " --plan placements" + shot, "placements need an area"},
       {kMug + " --screenshot " + kMug, "mug.obj"},
       {kScene + " " + kMug, "give it alone"},
