@@ -28,10 +28,12 @@ bool PlannerSession::start(std::string what, Job job) {
   worker_ = std::thread([this, what, job = std::move(job)] {
     Finished f{what, std::nullopt, "", 0};
     const auto start = std::chrono::steady_clock::now();
-    const Progress progress = [this](int done, int all) {
+    const Progress progress = [this](int done, int all, const Trace& so_far) {
       if (cancel_) throw Cancelled{};
+      Trace copy = so_far;  // copied outside the lock: the GUI never waits for a copy
       std::lock_guard lock(mutex_);
       status_.done = done, status_.all = all;
+      partial_ = std::move(copy);
     };
     try {
       f.trace = job(progress);
@@ -43,6 +45,7 @@ bool PlannerSession::start(std::string what, Job job) {
     f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::lock_guard lock(mutex_);
     status_.running = false;
+    partial_.reset();
     finished_ = std::move(f);
   });
   return true;
@@ -51,6 +54,13 @@ bool PlannerSession::start(std::string what, Job job) {
 PlannerSession::Status PlannerSession::status() const {
   std::lock_guard lock(mutex_);
   return status_;
+}
+
+std::optional<Trace> PlannerSession::partial() {
+  std::lock_guard lock(mutex_);
+  std::optional<Trace> t = std::move(partial_);
+  partial_.reset();
+  return t;
 }
 
 std::optional<PlannerSession::Finished> PlannerSession::sync() {

@@ -1,7 +1,7 @@
 #pragma once
 // A planner run in the background, as DESIGN.md's "threads in the viewer" has it: the planner works on a thread of
-// its own; the GUI asks, once a frame, how far it got and whether it finished, and never waits for it. The progress
-// and the finished run are the only state the two threads share, under one mutex.
+// its own; the GUI asks, once a frame, how far it got, for the trace so far, and whether it finished, and never waits
+// for it. Those are the only state the two threads share, under one mutex.
 #include <atomic>
 #include <functional>
 #include <mutex>
@@ -15,8 +15,9 @@ namespace settle::viewer {
 
 class PlannerSession {
  public:
-  /// (done, all): the planner's own progress callback, which also ends a cancelled run (it throws from there).
-  using Progress = std::function<void(int, int)>;
+  /// (done, all, the trace so far): a job calls it where the planner reports progress. It also ends a cancelled run
+  /// (it throws from there).
+  using Progress = std::function<void(int, int, const Trace&)>;
   /// A run: plans and returns its trace; throws settle::Error when it cannot.
   using Job = std::function<Trace(const Progress&)>;
 
@@ -45,11 +46,14 @@ class PlannerSession {
   Status status() const;
   /// The run that finished since the last call, once; the GUI's one look at the planner's results.
   std::optional<Finished> sync();
+  /// The trace as the running planner last reported it, when it reported since the last call.
+  std::optional<Trace> partial();
 
  private:
   mutable std::mutex mutex_;
   Status status_;
   std::optional<Finished> finished_;
+  std::optional<Trace> partial_;
   std::atomic<bool> cancel_{false};
   std::thread worker_;
 };

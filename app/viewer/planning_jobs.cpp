@@ -31,7 +31,7 @@ PlannerSession::Job placementJob(const ViewerDocument& doc) {
     options.tolerance = defaultTolerance(o, a);
     auto backend = app::makeBackend("auto", options);
     Trace trace;
-    planPlacements(o, a, p, *backend, &trace, object_pose, progress);
+    planPlacements(o, a, p, *backend, &trace, object_pose, [&](int done, int all) { progress(done, all, trace); });
     return trace;
   };
 }
@@ -50,8 +50,9 @@ PlannerSession::Job graspJob(ViewerDocument& doc) {
     options.tolerance = defaultTolerance(o, o);
     auto backend = app::makeBackend("auto", options);
     Trace trace;
-    planGrasps(o, *gripper, GraspParams{}, *backend, &trace, {obstacle ? &*obstacle : nullptr}, progress);
     trace.gripper = file;
+    planGrasps(o, *gripper, GraspParams{}, *backend, &trace, {obstacle ? &*obstacle : nullptr},
+               [&](int done, int all) { progress(done, all, trace); });
     return trace;
   };
 }

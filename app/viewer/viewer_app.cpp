@@ -108,9 +108,26 @@ void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int he
   if (io.MouseWheel != 0) camera.zoom(io.MouseWheel);
 }
 
+// The trace of the run going on, as far as it got: shown as it grows, the node selected in it kept.
+void takePartial(ViewerState& s) {
+  std::optional<Trace> t = s.planner.partial();
+  if (!t) return;
+  const std::string name = s.planner.status().what + " (planning)";
+  const int keep = s.doc.hasTrace() && s.doc.traceName() == name ? s.browser.selected() : -1;
+  try {
+    s.doc.setTrace(std::move(*t), name, true);
+  } catch (const std::exception& e) {
+    s.message = e.what();
+    return;
+  }
+  s.browser.reset(&s.doc.trace());
+  s.browser.select(keep);
+}
+
 // A finished background run: its trace shown from its best node (and written to `save`, when named), or why there is
 // none.
 void takeFinished(ViewerState& s, const std::string& save) {
+  takePartial(s);
   std::optional<PlannerSession::Finished> f = s.planner.sync();
   if (!f) return;
   char took[32];

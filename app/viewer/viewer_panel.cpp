@@ -87,7 +87,7 @@ void traceSection(ViewerState& s) {
   const Trace& t = s.doc.trace();
   ImGui::TextWrapped("%s: %s planner, %zu nodes in %zu trees", s.doc.traceName().c_str(), t.planner.c_str(),
                      t.nodes.size(), s.browser.roots().size());
-  if (s.doc.tracePlannedHere()) {  // in no file yet
+  if (s.doc.tracePlannedHere() && !s.planner.status().running) {  // in no file yet
     ImGui::SetNextItemWidth(-60);
     ImGui::InputText("##save", s.save_path.data(), s.save_path.size());
     ImGui::SameLine();

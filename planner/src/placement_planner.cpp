@@ -112,7 +112,11 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
   }
   const int roots = static_cast<int>(steps.size());
 
-  std::vector<TraceNode> nodes;
+  // the nodes live in the trace as they are made, so that a progress callback can look at the trees growing
+  std::vector<TraceNode> own;
+  std::vector<TraceNode>& nodes = trace ? trace->nodes : own;
+  nodes.clear();
+  if (trace) trace->planner = "placement";
   std::vector<int> open(roots, 1);  // pending steps per tree
   int finished = 0;
   while (!steps.empty()) {
@@ -301,10 +305,6 @@ PlacementResult planPlacements(const Mesh& object, const Mesh& area, const Place
   }
   result.timing.nodes = nodes.size();
   result.timing.total_ms = msSince(start);
-  if (trace) {
-    trace->planner = "placement";
-    trace->nodes = std::move(nodes);
-  }
   return result;
 }
 

@@ -154,8 +154,8 @@ TEST_F(ViewCli, PlansInTheBackgroundAndShowsTheBestNode) {
   expectSameBest("grasp --object " + kMug, "grasps", kMug, "grasps");
   // the trace planned there, saved, is the one settle grasp writes
   ASSERT_EQ(runSettle("grasp --object " + kMug + " --trace " + path("cli.json")).code, 0);
-  const CliOutcome saved = runViewer(kMug + " --plan grasps --save-trace " + path("saved.json") + " --screenshot " +
-                                     path("v.png"));
+  const CliOutcome saved =
+      runViewer(kMug + " --plan grasps --save-trace " + path("saved.json") + " --screenshot " + path("v.png"));
   ASSERT_EQ(saved.code, 0) << saved.err;
   const Trace cli = readTrace(path("cli.json")), here = readTrace(path("saved.json"));
   ASSERT_EQ(here.nodes.size(), cli.nodes.size());

@@ -1,16 +1,22 @@
 // The viewer's parts that need no window: stepping through a trace's trees (TraceBrowser) and the orbiting camera.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
+#include "settle/error.h"
 #include "settle/render/camera.h"
 #include "viewer/orbit_camera.h"
+#include "viewer/planner_session.h"
 #include "viewer/trace_browser.h"
 
 namespace settle::test {
 namespace {
 
 using viewer::OrbitCamera;
+using viewer::PlannerSession;
 using viewer::TraceBrowser;
 
 // Two trees, written in the planners' order (a wave at a time, so a tree's nodes interleave with the other's):
@@ -139,6 +145,102 @@ TEST(OrbitCamera, PanMovesAcrossTheViewAndZoomIsBounded) {
   c.zoom(-1e4);
   EXPECT_NEAR(c.distance(), framed * 100, 1e-9);
   EXPECT_LT(c.camera().near_plane, c.camera().far_plane);
+}
+
+// Waits (up to 10 s) until `ready` says so, asking it once a turn (it may take what it asks for); the session's
+// thread runs meanwhile.
+template <class Ready>
+bool waitFor(Ready ready) {
+  for (int i = 0; i < 1000; ++i) {
+    if (ready()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+TEST(PlannerSession, ShowsTheTraceAsItGrowsThenTheFinishedRun) {
+  std::atomic<bool> go_on{false};
+  PlannerSession session;
+  struct Release {  // a failed assertion returns early: let the job end, or the session's destructor waits forever
+    std::atomic<bool>& go_on;
+    ~Release() { go_on = true; }
+  } release{go_on};
+  const bool started = session.start("placements", [&](const PlannerSession::Progress& progress) {
+    Trace t = twoTrees();
+    t.nodes.resize(2);
+    progress(1, 2, t);  // half way: two roots
+    while (!go_on) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return twoTrees();
+  });
+  ASSERT_TRUE(started);
+  std::optional<Trace> partial;
+  ASSERT_TRUE(waitFor([&] { return bool(partial = session.partial()); }));
+  EXPECT_EQ(partial->nodes.size(), 2u);
+  const PlannerSession::Status running = session.status();
+  EXPECT_TRUE(running.running);
+  EXPECT_EQ(running.what, "placements");
+  EXPECT_EQ(running.done, 1);
+  EXPECT_EQ(running.all, 2);
+  EXPECT_FALSE(session.partial());  // each report is handed over once
+  EXPECT_FALSE(session.sync());     // not finished yet
+  EXPECT_FALSE(session.start("grasps", [](const PlannerSession::Progress&) { return Trace{}; }));  // one at a time
+  go_on = true;
+  std::optional<PlannerSession::Finished> f;
+  ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
+  ASSERT_TRUE(f->trace);
+  EXPECT_EQ(f->trace->nodes.size(), 6u);
+  EXPECT_EQ(f->what, "placements");
+  EXPECT_TRUE(f->error.empty());
+  EXPECT_FALSE(session.status().running);
+  EXPECT_FALSE(session.sync());  // handed over once
+}
+
+TEST(PlannerSession, CancelEndsTheRunAtItsNextReport) {
+  PlannerSession session;
+  std::atomic<int> reports{0};
+  session.start("grasps", [&](const PlannerSession::Progress& progress) {
+    for (;;) {  // a planner that would never end
+      progress(++reports, 1000000, Trace{});
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return Trace{};
+  });
+  ASSERT_TRUE(waitFor([&] { return reports > 3; }));
+  session.cancel();
+  std::optional<PlannerSession::Finished> f;
+  ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
+  EXPECT_FALSE(f->trace);
+  EXPECT_EQ(f->error, "cancelled");
+  // and a new run starts after it
+  EXPECT_TRUE(session.start("grasps", [](const PlannerSession::Progress&) { return twoTrees(); }));
+  ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
+  EXPECT_TRUE(f->trace);
+}
+
+TEST(PlannerSession, AFailedRunSaysWhy) {
+  PlannerSession session;
+  session.start("placements", [](const PlannerSession::Progress&) -> Trace {
+    throw Error("bin.obj: the area has no point visible from above");
+  });
+  std::optional<PlannerSession::Finished> f;
+  ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
+  EXPECT_FALSE(f->trace);
+  EXPECT_EQ(f->error, "bin.obj: the area has no point visible from above");
+}
+
+TEST(PlannerSession, EndingTheSessionEndsItsRun) {
+  std::atomic<int> reports{0};
+  std::chrono::steady_clock::time_point ending;
+  {
+    PlannerSession session;
+    session.start("grasps", [&](const PlannerSession::Progress& progress) {
+      for (;;) progress(++reports, 1000000, Trace{});  // a planner that would never end
+      return Trace{};
+    });
+    ASSERT_TRUE(waitFor([&] { return reports > 0; }));
+    ending = std::chrono::steady_clock::now();
+  }  // the destructor cancels the run and waits for its thread
+  EXPECT_LT(std::chrono::steady_clock::now() - ending, std::chrono::seconds(5));
 }
 
 }  // namespace

@@ -68,7 +68,8 @@ struct PlacementResult {
 /// Progress: (trees finished, trees in all).
 using Progress = std::function<void(int, int)>;
 
-/// Plans placements of `object` on `area` (both in their own frames; the area frame is the world).
+/// Plans placements of `object` on `area` (both in their own frames; the area frame is the world). `trace` (when given)
+/// is filled as the planner goes: when `progress` reports, it holds every node made so far.
 /// object_pose: the object's orientation as given (its translation is ignored). Throws settle::Error for bad
 /// parameters (zero gravity, depth < 1, spacing <= 0) or an area with no point visible from above.
 PlacementResult planPlacements(const Mesh& object, const Mesh& area, const PlacementParams& params,
