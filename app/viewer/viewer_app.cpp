@@ -163,9 +163,7 @@ bool operator!=(const DisplayOptions& a, const DisplayOptions& b) {
 void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   for (const std::string& k : o.keys)
     if (!scriptKeys().count(k))
-      throw Error("--keys: unknown key '" + k +
-                  "' (expected right, left, up, down, "
-                  "pagedown, pageup, home, b or f)");
+      throw Error("--keys: unknown key '" + k + "' (expected right, left, up, down, pagedown, pageup, home, b or f)");
   if (!o.keys.empty() && o.screenshot.empty()) throw Error("--keys: only with --screenshot (a scripted run)");
   ViewerState s(doc);
   if (o.node >= 0) {
@@ -249,9 +247,9 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
       const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (planning && waited > o.timeout)
         throw Error("view: the planning took longer than --timeout " + std::to_string(int(o.timeout)) + " s");
-      // written a frame after the last key, so the panel shows what the key did
-      if (!planning && key >= o.keys.size() && !s.planner.status().running && shown == node &&
-          ImGui::GetFrameCount() > 2) {
+      // written after the last key and a finished run (its end and its result are handed over under one lock, so a
+      // run not running at the frame's start was taken in by this frame), the picture being of the node selected
+      if (!planning && key >= o.keys.size() && shown == node && ImGui::GetFrameCount() > 2) {
         render::writePng(renderer.readWindow(fb_width, fb_height), o.screenshot);
         std::printf("  wrote %s (node %d)\n", o.screenshot.c_str(), node);
         if (!s.message.empty()) std::printf("  %s\n", s.message.c_str());
