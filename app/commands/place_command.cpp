@@ -15,6 +15,8 @@
 #include "settle/io/results_io.h"
 #include "settle/io/scene.h"
 #include "settle/simplify.h"
+#include "viewer/viewer_app.h"
+#include "viewer/viewer_document.h"
 
 namespace settle::app {
 namespace {
@@ -125,6 +127,7 @@ void runPlace(PlaceOptions o) {
 
 struct DemoOptions {
   std::string scene, out_dir = "settle-out";
+  bool view = false;
 };
 
 void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
@@ -198,7 +201,9 @@ void addPlaceCommand(CLI::App& root) {
       "demo", "plan placements and grasps on the bundled default scene; results and pictures go to ./settle-out/");
   demo->add_option("--out-dir", d->out_dir, "where results and pictures go");
   demo->add_option("--scene", d->scene, "scene to plan (default: the bundled one)");
+  demo->add_flag("--view", d->view, "then open the placement trace in the viewer (settle view; needs a display)");
   demo->callback([d] {
+    if (d->view) viewer::requireDisplay();  // before the planning, not after it
     PlaceOptions o;
     o.scene = d->scene.empty() ? std::string(SETTLE_ASSETS_DIR) + "/scenes/default.json" : d->scene;
     // the bundled scene's "planner" object sets what it needs (spacing, orientations, centre of mass)
@@ -220,6 +225,15 @@ void addPlaceCommand(CLI::App& root) {
                 "  as text: settle trace info %s/trace.json [--node N]; a picture:\n"
                 "  settle snapshot --scene %s --trace %s/trace.json --node N --out DIR\n",
                 o.scene.c_str(), out.c_str(), object.c_str(), out.c_str(), out.c_str(), o.scene.c_str(), out.c_str());
+    if (d->view) {
+      viewer::ViewerInputs inputs;
+      inputs.files = {o.scene};
+      inputs.trace = o.trace;
+      viewer::ViewerDocument doc(inputs);
+      viewer::ViewerOptions view;
+      view.node = readPlacements(o.out).placements.front().trace_node;  // the best placement (plan found one)
+      viewer::runViewer(doc, view);
+    }
   });
 }
 

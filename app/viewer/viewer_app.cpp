@@ -160,6 +160,13 @@ bool operator!=(const DisplayOptions& a, const DisplayOptions& b) {
 
 }  // namespace
 
+void requireDisplay() {
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+    throw Error(
+        "view: no display to open a window on (DISPLAY is not set); settle snapshot draws the same "
+        "pictures headless, and xvfb-run gives the viewer a display of its own");
+}
+
 void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   for (const std::string& k : o.keys)
     if (!scriptKeys().count(k))
@@ -179,10 +186,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   const PlannerSession::Job job = o.plan.empty()       ? PlannerSession::Job{}
                                   : o.plan == "grasps" ? graspJob(doc)
                                                        : placementJob(doc);
-  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
-    throw Error(
-        "view: no display to open a window on (DISPLAY is not set); settle snapshot draws the same "
-        "pictures headless, and xvfb-run gives the viewer a display of its own");
+  requireDisplay();
   if (job) {
     s.planner.start(o.plan, job);
     s.message = "planning " + o.plan + "...";

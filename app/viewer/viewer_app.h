@@ -19,6 +19,9 @@ struct ViewerOptions {
   double timeout = 600;           // with screenshot: most seconds to wait for the planning
 };
 
+/// Throws settle::Error when there is no display to open a window on (DISPLAY and WAYLAND_DISPLAY unset).
+void requireDisplay();
+
 /// Opens the window and runs until it is closed (or, with a screenshot, until it is written). Throws settle::Error
 /// when no window can be made (no display) or the screenshot cannot be written.
 void runViewer(ViewerDocument& doc, const ViewerOptions& options);

@@ -205,6 +205,23 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
   EXPECT_EQ(fs::last_write_time(kMug), mug_time);
 }
 
+// settle demo --view plans, writes its files, then keeps the viewer open until a person closes it: here the window is
+// still open when `timeout` ends it (exit 124), the files written before; without a display it fails before planning.
+TEST_F(ViewCli, DemoOpensTheViewerAfterPlanning) {
+  needXvfb();
+  const CliOutcome r = runCommand("xvfb-run -a -s '-screen 0 1920x1080x24' timeout 30 " + std::string(SETTLE_BINARY) +
+                                  " demo --view --out-dir " + path("out"));
+  EXPECT_EQ(r.code, 124) << r.out << r.err;
+  EXPECT_TRUE(fs::exists(path("out/trace.json")));
+  EXPECT_TRUE(fs::exists(path("out/grasps.json")));
+  const CliOutcome headless =
+      runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SETTLE_BINARY) + " demo --view --out-dir " +
+                 path("headless"));
+  EXPECT_EQ(headless.code, 1);
+  EXPECT_NE(headless.err.find("no display"), std::string::npos) << headless.err;
+  EXPECT_FALSE(fs::exists(path("headless")));
+}
+
 TEST_F(ViewCli, NoDisplayIsOneLine) {
   const CliOutcome r = runHeadless(kScene);
   EXPECT_EQ(r.code, 1);
