@@ -25,6 +25,8 @@ void addViewCommand(CLI::App& root) {
   cmd->add_option("--trace", o->inputs.trace, "a trace (settle.trace/1) of either planner to step through");
   cmd->add_option("--node", o->view.node, "the node shown first (default: the first tree's root)")
       ->check(nonNegativeNumber());
+  cmd->add_option("--contact", o->view.contact, "with --node: mark this contact of the node in the picture")
+      ->check(nonNegativeNumber());
   cmd->add_option("--plan", o->view.plan, "plan at once, in the background: placements or grasps");
   cmd->add_option("--save-trace", o->view.save_trace, "with --plan: write the planned trace here when it is done");
   cmd->add_option("--gripper", o->inputs.gripper,

@@ -180,6 +180,14 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
                   std::to_string(doc.trace().nodes.size()) + " nodes");
     s.browser.select(o.node);
   }
+  if (o.contact >= 0) {
+    if (o.node < 0) throw Error("--contact: give --node too (whose contact to mark)");
+    const size_t count = doc.trace().nodes[size_t(o.node)].contacts.size();
+    if (size_t(o.contact) >= count)
+      throw Error(doc.traceName() + ": --contact " + std::to_string(o.contact) + ": node " + std::to_string(o.node) +
+                  " has " + std::to_string(count) + " contacts");
+    s.contact = o.contact, s.contact_node = o.node;
+  }
   if (!o.save_trace.empty() && o.plan.empty()) throw Error("--save-trace: only with --plan (what it plans)");
   if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")
     throw Error("--plan: expected placements or grasps, got '" + o.plan + "'");
@@ -201,6 +209,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   render::DrawList list;
   int shown = -2;  // the node the draw list is of (-1: the scene alone)
   DisplayOptions shown_with;
+  int shown_contact = -1;
   bool framed = false;
   size_t key = 0;  // scripted: the next key; each is pressed in one frame and released in the next
   bool key_down = false;
@@ -234,13 +243,18 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     ImGui::Render();
 
     const int node = s.browser.empty() ? -1 : s.browser.selected();
-    if (node != shown || s.show != shown_with) {
+    const int contact = s.contact_node == node ? s.contact : -1;
+    if (node != shown || s.show != shown_with || contact != shown_contact) {
       try {
-        list = render::buildDrawList(doc.content(node, s.show));
+        const render::SceneContent content = doc.content(node, s.show);
+        list = render::buildDrawList(content);
+        if (contact >= 0 && contact < int(content.contacts.size()))
+          render::addHighlight(list, content.contacts[size_t(contact)].point, "contact " + std::to_string(contact),
+                               render::markerSize(content));
       } catch (const std::exception& e) {  // a node that cannot be drawn: say so, keep the last picture
         s.message = e.what();
       }
-      shown = node, shown_with = s.show;
+      shown = node, shown_with = s.show, shown_contact = contact;
     }
     if (!framed || s.reframe) camera.frame(list.bounds(), double(view_width) / std::max(fb_height, 1));
     framed = true, s.reframe = false;

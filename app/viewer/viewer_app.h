@@ -12,6 +12,7 @@ namespace settle::viewer {
 struct ViewerOptions {
   int width = 1600, height = 900;
   int node = -1;                  // the node shown first (default: the trace's first root)
+  int contact = -1;               // with node: its contact marked in the picture
   std::string plan;               // "placements" or "grasps": start planning at once
   std::string save_trace;         // with plan: write the planned trace here when it is done
   std::string screenshot;         // write the window here and quit, after the keys (and the planning)

@@ -155,12 +155,32 @@ void nodeSection(ViewerState& s) {
   ImGui::Text("%s -> %s", std::string(traceStepName(n.step)).c_str(), std::string(traceOutcomeName(n.outcome)).c_str());
   ImGui::Text("motion: %s", app::traceMotionText(n.motion).c_str());
   ImGui::Text("contacts: %zu", n.contacts.size());
+  if (s.contact_node == n.id && s.contact >= 0) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!n.contacts.empty() && ImGui::TreeNode("contact points (click one to mark it)")) {
+    ImGui::BeginChild("contacts", ImVec2(0, std::min(22.0f * float(n.contacts.size()) + 8, 150.0f)), true);
+    for (size_t k = 0; k < n.contacts.size(); ++k) {
+      const Contact& c = n.contacts[k];
+      char row[160];
+      std::snprintf(row, sizeof row, "%zu  %-11s at %.4f %.4f %.4f  n %.2f %.2f %.2f", k,
+                    std::string(contactKindName(c.kind)).c_str(), c.point.x(), c.point.y(), c.point.z(), c.normal.x(),
+                    c.normal.y(), c.normal.z());
+      const bool marked = s.contact_node == n.id && int(k) == s.contact;
+      if (ImGui::Selectable(row, marked)) s.contact = marked ? -1 : int(k), s.contact_node = n.id;
+    }
+    ImGui::EndChild();
+    ImGui::TreePop();
+  }
   if (n.quality > 0) ImGui::Text("quality: %.4g", n.quality);
   if (n.stability) {
     const Stability& st = *n.stability;
     ImGui::Text("stable: %s%s%s%s", st.stable ? "yes" : "no", st.leaning ? ", leaning" : "",
                 st.sliding ? ", sliding" : "", st.cradled ? ", cradled" : "");
     if (!st.reason.empty()) ImGui::TextWrapped("why: %s", st.reason.c_str());
+    ImGui::Text("support hull: %zu corners", st.hull.size());
+    ImGui::Text("com %.4f %.4f %.4f", st.com.x(), st.com.y(), st.com.z());
+    if (!st.stable)
+      ImGui::Text("fails toward %.2f %.2f %.2f", st.failure_direction.x(), st.failure_direction.y(),
+                  st.failure_direction.z());
   }
   for (const auto& [joint, angle] : n.joints)
     ImGui::Text("  %s  %.1f deg", joint.c_str(), angle * 180 / std::numbers::pi);

@@ -19,10 +19,11 @@ struct ViewerState {
   ViewerDocument& doc;
   TraceBrowser browser;
   DisplayOptions show;
-  PlannerSession planner;       // declared after doc, so a run still going ends before the document does
-  std::string message;          // the last run's outcome or error, one line
-  bool reveal_selected = true;  // the panel opens the tree down to the selected node (after a move by key)
-  bool reframe = false;         // the camera frames the picture again
+  PlannerSession planner;               // declared after doc, so a run still going ends before the document does
+  std::string message;                  // the last run's outcome or error, one line
+  int contact = -1, contact_node = -1;  // the contact singled out in the picture, and whose it is (-1: none)
+  bool reveal_selected = true;          // the panel opens the tree down to the selected node (after a move by key)
+  bool reframe = false;                 // the camera frames the picture again
   // Space plays the path from the tree's root down to the node selected then: the nodes still to show, and when the
   // next one is due (seconds, the window's clock)
   std::vector<int> playing;

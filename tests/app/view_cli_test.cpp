@@ -68,6 +68,7 @@ Trace placesTrace() {
 struct Shares {
   double panel_bg = 0, view_bg = 0;  // ImGui's light window colour in the panel; the renderer's background left of it
   double green_x = -1;               // mean column of the object's green pixels
+  size_t cyan = 0;                   // pixels of the highlight's cyan (a marked contact) in the picture
 };
 
 Shares shares(const render::Image& im) {
@@ -85,6 +86,7 @@ Shares shares(const render::Image& im) {
       } else {
         view += near(p, 247, 247, 250);
         if (p[1] > p[0] + 40 && p[1] > p[2] + 40) ++green, green_sum += x;
+        s.cyan += p[0] < 90 && p[1] > 150 && p[2] > 180 && p[2] > p[1];
       }
     }
   s.panel_bg = double(panel) / (double(kPanel) * im.height);
@@ -137,6 +139,20 @@ TEST_F(ViewCli, StepsThroughATraceByKeys) {
   EXPECT_GT(sa.green_x, sb.green_x + 40);
 }
 
+// --contact K marks contact K of --node N: a cyan sphere in the picture, absent without it.
+TEST_F(ViewCli, MarksAContactOfTheNode) {
+  needXvfb();
+  Trace t = placesTrace();
+  t.nodes[1].contacts = {{Vec3(0.1, 0, 0.06), Vec3::UnitZ(), ContactKind::VertexFace},
+                         {Vec3(0.12, 0.02, 0.06), Vec3::UnitZ(), ContactKind::VertexFace}};
+  writeTrace(t, path("t.json"));
+  const std::string base = kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --screenshot ";
+  ASSERT_EQ(runViewer(base + path("marked.png") + " --contact 1").code, 0);
+  ASSERT_EQ(runViewer(base + path("plain.png")).code, 0);
+  EXPECT_GT(shares(render::readPng(path("marked.png"))).cyan, 100u);
+  EXPECT_EQ(shares(render::readPng(path("plain.png"))).cyan, 0u);
+}
+
 TEST_F(ViewCli, PlansInTheBackgroundAndShowsTheBestNode) {
   needXvfb();
   // `settle CLI --out R.json` ranks first what the viewer, planning `what` with the same defaults, shows first
@@ -182,6 +198,8 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " " + kBin + " --trace " + path("t.json") + " --node 9" + shot, "--node 9: the trace has 4 nodes"},
       {kMug + " " + kBin + " --trace " + path("t.json") + " --keys right,sideways" + shot, "unknown key 'sideways'"},
       {kMug + " --keys right", "--keys: only with --screenshot"},
+      {kMug + " " + kBin + " --trace " + path("t.json") + " --contact 0" + shot, "--contact: give --node too"},
+      {kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --contact 0" + shot, "node 1 has 0 contacts"},
       {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},
       {kMug + " --save-trace " + path("s.json") + shot, "--save-trace: only with --plan"},
       {kMug + " --plan grasps --save-trace " + kMug + shot, "mug.obj"},
@@ -214,9 +232,8 @@ TEST_F(ViewCli, DemoOpensTheViewerAfterPlanning) {
   EXPECT_EQ(r.code, 124) << r.out << r.err;
   EXPECT_TRUE(fs::exists(path("out/trace.json")));
   EXPECT_TRUE(fs::exists(path("out/grasps.json")));
-  const CliOutcome headless =
-      runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SETTLE_BINARY) + " demo --view --out-dir " +
-                 path("headless"));
+  const CliOutcome headless = runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SETTLE_BINARY) +
+                                         " demo --view --out-dir " + path("headless"));
   EXPECT_EQ(headless.code, 1);
   EXPECT_NE(headless.err.find("no display"), std::string::npos) << headless.err;
   EXPECT_FALSE(fs::exists(path("headless")));

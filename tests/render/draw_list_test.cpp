@@ -78,6 +78,21 @@ TEST(DrawList, ContactKindsHaveDistinctColoursAndLegendEntries) {
   EXPECT_EQ(contact_entries, 3);
 }
 
+TEST(DrawList, AHighlightIsALargerSphereInItsOwnColourWithItsLabel) {
+  DrawList list;
+  addContacts(list, {{Vec3(0, 0, 0), Vec3::UnitZ(), ContactKind::VertexFace}}, 0.1);
+  addHighlight(list, Vec3(0.01, 0.02, 0.03), "contact 0", 0.1);
+  ASSERT_EQ(list.points.size(), 2u);
+  const PointItem& h = list.points.back();
+  EXPECT_EQ(h.position, Vec3(0.01, 0.02, 0.03));
+  EXPECT_DOUBLE_EQ(h.radius, 2 * list.points.front().radius);  // twice a contact's, so it rings the one it marks
+  EXPECT_EQ(h.color, palette::kHighlight);
+  EXPECT_TRUE(h.xray);
+  ASSERT_EQ(list.labels.size(), 1u);
+  EXPECT_EQ(list.labels.front().text, "contact 0");
+  EXPECT_GT(list.labels.front().anchor.z(), h.position.z());  // above the sphere, not hidden in it
+}
+
 TEST(DrawList, MotionMarkers) {
   SceneContent c = test::cubeOnPlane();
   c.failure_direction = DirectionMarker{Vec3(0, 0, 0), Vec3(2, 0, 0)};

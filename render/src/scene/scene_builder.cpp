@@ -100,6 +100,11 @@ void addContacts(DrawList& list, const Contacts& contacts, double size) {
   }
 }
 
+void addHighlight(DrawList& list, const Vec3& point, const std::string& label, double size) {
+  list.points.push_back({point, 2.0 * kContactRadius * size, palette::kHighlight, true});
+  list.labels.push_back({point + Vec3(0, 0, 2.5 * kContactRadius * size), label, palette::kText});
+}
+
 void addSupportPolygon(DrawList& list, const std::vector<Vec3>& polygon) {
   if (polygon.empty()) return;
   list.polygons.push_back({polygon, palette::kSupport, true});

@@ -60,6 +60,9 @@ void addCentreOfMass(DrawList& list, const Vec3& com, const std::optional<Vec3>&
 void addFailureDirection(DrawList& list, const DirectionMarker& marker, double size);
 void addTranslationDirection(DrawList& list, const DirectionMarker& marker, double size);
 void addRotationAxis(DrawList& list, const DirectionMarker& axis, double size);
+/// A point singled out (the contact the viewer's panel selected): a sphere twice a contact's size in the highlight
+/// colour, seen through what hides it, and `label` beside it.
+void addHighlight(DrawList& list, const Vec3& point, const std::string& label, double size);
 /// An arrow along gravity beside the scene's current bounds, labelled "g".
 void addGravityArrow(DrawList& list, const Vec3& gravity);
 /// A grid perpendicular to gravity through the lowest point of the current bounds, spaced at a round number.
