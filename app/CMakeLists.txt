@@ -20,6 +20,7 @@ add_executable(settle
   commands/query_command.cpp
   commands/bench_command.cpp
   commands/snapshot_command.cpp
+  commands/scene_content.cpp
   commands/bench_render.cpp
   commands/assets_command.cpp
   commands/validate_command.cpp

@@ -17,6 +17,7 @@
 #include "commands/common.h"
 #include "commands/grasp_pictures.h"
 #include "commands/placement_pictures.h"
+#include "commands/scene_content.h"
 #include "commands/trace_pictures.h"
 #include "settle/error.h"
 #include "settle/io/grasps_io.h"
@@ -47,17 +48,6 @@ struct SnapshotJob {
   render::DrawList list;
   std::optional<Eigen::AlignedBox3d> frame;  // what the camera frames; the whole picture when empty
 };
-
-std::shared_ptr<const Mesh> shareMesh(Mesh mesh) { return std::make_shared<const Mesh>(std::move(mesh)); }
-
-render::SceneContent sceneContent(const Scene& scene) {
-  render::SceneContent content;
-  content.title = fs::path(scene.file).filename().string();
-  content.object = render::PlacedMesh{shareMesh(loadSceneMesh(scene, scene.object, "object")), scene.object.pose};
-  if (scene.area) content.area = render::PlacedMesh{shareMesh(loadSceneMesh(scene, *scene.area, "area")), scene.area->pose};
-  content.gravity = scene.gravity;
-  return content;
-}
 
 // Grasp K of a settle.grasps/1 file: the gripper (the result's, unless --gripper names one) posed around the object
 // where --pose puts it.
@@ -150,17 +140,8 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
     return jobs;
   }
   // quick look: meshes straight from the command line
-  if (o.up.size() != 1 || o.up.find_first_of("xyz") != 0) throw Error("--up: expected x, y or z, got '" + o.up + "'");
-  if (!(o.scale > 0)) throw Error("--scale: must be positive");
-  const MeshLoadOptions load{o.scale, o.up[0]};
-  render::SceneContent content;
-  content.title = fs::path(o.object).filename().string();
   const Pose pose = o.pose.empty() ? Pose::Identity() : parsePose(o.pose, "--pose");
-  content.object = render::PlacedMesh{shareMesh(loadMesh(o.object, load)), pose};
-  if (!o.area.empty()) {
-    content.area = render::PlacedMesh{shareMesh(loadMesh(o.area, load)), Pose::Identity()};
-    content.title += " in " + fs::path(o.area).filename().string();
-  }
+  render::SceneContent content = meshesContent(o.object, o.area, o.up, o.scale, pose);
   if (!o.grasps.empty()) addGrasp(o, content);
   if (!o.trace.empty()) addTraceJobs(o, content, pose, nullptr, o.path ? "" : o.out, jobs);
   requireNotInput(o.out, {o.object, o.area, o.grasps, o.gripper, o.hand, o.trace});

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "commands/common.h"
+#include "commands/scene_content.h"
 #include "settle/error.h"
 #include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
@@ -12,8 +13,6 @@ namespace settle::viewer {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::shared_ptr<const Mesh> shareMesh(Mesh mesh) { return std::make_shared<const Mesh>(std::move(mesh)); }
 
 bool isScene(const std::string& file) { return fs::path(file).extension() == ".json"; }
 
@@ -26,24 +25,11 @@ ViewerDocument::ViewerDocument(const ViewerInputs& inputs) : inputs_(inputs) {
     if (files.size() > 1) throw Error("view: a scene names its own meshes; give it alone");
     if (!inputs.pose.empty()) throw Error("view: --pose goes with meshes; a scene file names its own poses");
     scene_ = loadScene(files.front());
-    base_.title = fs::path(scene_->file).filename().string();
-    base_.object = render::PlacedMesh{shareMesh(loadSceneMesh(*scene_, scene_->object, "object")), scene_->object.pose};
-    if (scene_->area)
-      base_.area = render::PlacedMesh{shareMesh(loadSceneMesh(*scene_, *scene_->area, "area")), scene_->area->pose};
-    base_.gravity = scene_->gravity;
+    base_ = app::sceneContent(*scene_);
   } else {
     if (files.size() > 2) throw Error("view: give the object's mesh and at most one area mesh");
-    if (inputs.up.size() != 1 || inputs.up.find_first_of("xyz") != 0)
-      throw Error("--up: expected x, y or z, got '" + inputs.up + "'");
-    if (!(inputs.scale > 0)) throw Error("--scale: must be positive");
-    const MeshLoadOptions load{inputs.scale, inputs.up[0]};
     const Pose pose = inputs.pose.empty() ? Pose::Identity() : app::parsePose(inputs.pose, "--pose");
-    base_.title = fs::path(files[0]).filename().string();
-    base_.object = render::PlacedMesh{shareMesh(loadMesh(files[0], load)), pose};
-    if (files.size() == 2) {
-      base_.area = render::PlacedMesh{shareMesh(loadMesh(files[1], load)), Pose::Identity()};
-      base_.title += " in " + fs::path(files[1]).filename().string();
-    }
+    base_ = app::meshesContent(files[0], files.size() == 2 ? files[1] : "", inputs.up, inputs.scale, pose);
   }
   if (!inputs.trace.empty()) setTrace(readTrace(inputs.trace), inputs.trace);
 }
