@@ -1,14 +1,16 @@
 // settle view, the interactive viewer, driven as a test drives it: under Xvfb (xvfb-run), keys pressed by --keys,
 // the window written by --screenshot. Bad input must fail before any window opens, so those tests run without a
 // display at all.
-#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli_support.h"
 #include "settle/io/results_io.h"
@@ -28,9 +30,18 @@ constexpr int kPanel = 420;  // viewer::kPanelWidth at a scale of 1 (Xvfb)
 
 bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
+// xvfb-run's command line for a display of its own. `-a` takes the first free display number from `-n` up, but two
+// runs starting at once (ctest -j) can both find the same one free, and one X server then fails: so each test process
+// starts its search somewhere else, and each call of it further on.
+std::string xvfbRun() {
+  static int calls = 0;
+  const int start = 100 + int(::getpid() % 1000) * 8 + (calls++ % 8);
+  return "xvfb-run -a -n " + std::to_string(start) + " -s '-screen 0 1920x1080x24' ";
+}
+
 // settle view ARGS in a display of its own
 CliOutcome runViewer(const std::string& args) {
-  return runCommand("xvfb-run -a -s '-screen 0 1920x1080x24' " + std::string(SETTLE_BINARY) + " view " + args);
+  return runCommand(xvfbRun() + std::string(SETTLE_BINARY) + " view " + args);
 }
 // without any display: what every check before the window must answer
 CliOutcome runHeadless(const std::string& args) {
@@ -227,8 +238,8 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
 // still open when `timeout` ends it (exit 124), the files written before; without a display it fails before planning.
 TEST_F(ViewCli, DemoOpensTheViewerAfterPlanning) {
   needXvfb();
-  const CliOutcome r = runCommand("xvfb-run -a -s '-screen 0 1920x1080x24' timeout 30 " + std::string(SETTLE_BINARY) +
-                                  " demo --view --out-dir " + path("out"));
+  const CliOutcome r =
+      runCommand(xvfbRun() + "timeout 30 " + std::string(SETTLE_BINARY) + " demo --view --out-dir " + path("out"));
   EXPECT_EQ(r.code, 124) << r.out << r.err;
   EXPECT_TRUE(fs::exists(path("out/trace.json")));
   EXPECT_TRUE(fs::exists(path("out/grasps.json")));
