@@ -34,6 +34,7 @@ add_library(settle_render
   src/gl/osmesa_context.cpp
   src/gl/glfw_context.cpp
   src/gl/renderer.cpp
+  src/gl/offscreen.cpp
   src/gl/overlay.cpp
   src/gl/primitives.cpp
   ${SETTLE_SHADERS_CPP}

@@ -12,6 +12,7 @@
 
 #include "settle/error.h"
 #include "settle/io/atomic_write.h"
+#include "settle/io/gripper_io.h"
 
 namespace settle::app {
 namespace {
@@ -138,6 +139,15 @@ void progressBar(const char* label, const char* unit, int done, int all) {
   std::fprintf(stderr, "\r  %s [%s%s] %d/%d %s", label, std::string(filled, '#').c_str(),
                std::string(width - filled, '.').c_str(), done, all, unit);
   if (done == all) std::fprintf(stderr, "\n");
+}
+
+Gripper chooseGripper(std::string urdf, std::string hand, const std::string& trace_gripper, const Scene* scene,
+                      std::string* chosen) {
+  if (urdf.empty()) urdf = trace_gripper;
+  if (scene) gripperFromScene(*scene, urdf, hand);
+  if (urdf.empty()) urdf = defaultGripper();
+  if (chosen) *chosen = urdf;
+  return loadGripper(urdf, hand);
 }
 
 void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand) {

@@ -47,6 +47,12 @@ void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand);
 /// The bundled gripper's URDF (settle_hand): what grasp plans with when no gripper is named.
 std::string defaultGripper();
 
+/// The gripper grasps (and grasp traces) are drawn and planned with: `urdf` and `hand` as given on the command line,
+/// else the URDF `trace_gripper` names (a grasp trace's; may be empty), else the scene's (when given), else the
+/// bundled hand. `chosen` (when given) receives the URDF's path. Throws settle::Error when it does not load.
+Gripper chooseGripper(std::string urdf, std::string hand, const std::string& trace_gripper, const Scene* scene,
+                      std::string* chosen = nullptr);
+
 /// Throws settle::Error "KEY: NAME is not a joint of GRIPPER_NAME ..." for a joint `gripper` lacks, saying which
 /// gripper the file was `planned` with (its URDF; empty when the file names none) and to give it with --gripper.
 void requireJoints(const std::string& key, const std::map<std::string, double>& joints, const Gripper& gripper,

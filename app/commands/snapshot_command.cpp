@@ -69,14 +69,6 @@ void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
   content = GraspScene(content, gripper).at(world * g.base_pose, g.joints, contacts, {}, title);
 }
 
-// The gripper a grasp trace is drawn with: --gripper, else the one the trace names, else the scene's, else the
-// bundled hand (what settle grasp plans with when it names none).
-Gripper traceGripper(const SnapshotOptions& o, const Trace& trace, const Scene* scene) {
-  std::string urdf = o.gripper.empty() ? trace.gripper : o.gripper, hand = o.hand;
-  if (scene) gripperFromScene(*scene, urdf, hand);
-  return loadGripper(urdf.empty() ? defaultGripper() : urdf, hand);
-}
-
 // Node --node of --trace (with --path, each node from its root down to it) drawn in `content`: a placement trace's
 // object on the area (both in the world, as planned), a grasp trace's hand around the object where `object` puts it.
 // The pictures are `file`, or OUT/node_ID.png when `file` is empty.
@@ -86,7 +78,7 @@ void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content,
   TraceStage stage{content};
   std::optional<Gripper> gripper;
   if (trace.planner == "grasp") {
-    gripper = traceGripper(o, trace, scene);
+    gripper = chooseGripper(o.gripper, o.hand, trace.gripper, scene);
     stage.gripper = &*gripper;
     stage.frame = object;
   } else if (!o.pose.empty()) {

@@ -153,11 +153,6 @@ void takeFinished(ViewerState& s, const std::string& save) {
               (best >= 0 ? "best node " + std::to_string(best) : std::string("none succeeded"));
 }
 
-bool operator!=(const DisplayOptions& a, const DisplayOptions& b) {
-  return a.area != b.area || a.gripper != b.gripper || a.contacts != b.contacts || a.support != b.support ||
-         a.centre_of_mass != b.centre_of_mass || a.motion != b.motion || a.grid != b.grid || a.legend != b.legend;
-}
-
 }  // namespace
 
 void requireDisplay() {

@@ -35,12 +35,9 @@ ViewerDocument::ViewerDocument(const ViewerInputs& inputs) : inputs_(inputs) {
 }
 
 const Gripper& ViewerDocument::gripper() {
-  if (!gripper_) {
-    std::string urdf = inputs_.gripper, hand = inputs_.hand;
-    if (scene_) app::gripperFromScene(*scene_, urdf, hand);
-    gripper_file_ = urdf.empty() ? app::defaultGripper() : urdf;
-    gripper_ = std::make_unique<Gripper>(loadGripper(gripper_file_, hand));
-  }
+  if (!gripper_)
+    gripper_ = std::make_unique<Gripper>(app::chooseGripper(inputs_.gripper, inputs_.hand, trace_gripper_,
+                                                            scene_ ? &*scene_ : nullptr, &gripper_file_));
   return *gripper_;
 }
 
@@ -51,13 +48,11 @@ void ViewerDocument::setTrace(Trace trace, std::string name, bool planned) {
     if (!base_.area) throw Error(name + ": a placement trace is drawn on its area: give one");
     if (!inputs_.pose.empty()) throw Error("view: --pose: a placement trace's nodes give the object's pose");
   } else {
-    if (!gripper_) {
-      if (inputs_.gripper.empty()) inputs_.gripper = trace.gripper;
-      gripper();
-    }
-    for (const TraceNode& n : trace.nodes)
-      app::requireJoints(name + ": nodes[" + std::to_string(n.id) + "].joints", n.joints, *gripper_, gripper_->source,
-                         trace.gripper);
+    if (!gripper_) trace_gripper_ = trace.gripper, gripper();
+    if (!planned)  // one planned here was planned with this very gripper
+      for (const TraceNode& n : trace.nodes)
+        app::requireJoints(name + ": nodes[" + std::to_string(n.id) + "].joints", n.joints, *gripper_,
+                           gripper_->source, trace.gripper);
   }
   trace_ = std::move(trace);
   trace_name_ = std::move(name);
@@ -68,7 +63,7 @@ void ViewerDocument::saveTrace(const std::string& path) {
   if (!trace_) throw Error("view: no trace to save");
   if (path.empty()) throw Error("view: name the file to save the trace in");
   std::vector<std::string> inputs = inputs_.files;
-  inputs.insert(inputs.end(), {inputs_.trace, inputs_.gripper, inputs_.hand});
+  inputs.insert(inputs.end(), {inputs_.trace, inputs_.gripper, inputs_.hand, gripper_file_});
   app::requireOutputs(path, "", "", inputs);
   writeTrace(*trace_, path);
   trace_name_ = path;

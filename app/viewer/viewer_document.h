@@ -27,6 +27,7 @@ struct ViewerInputs {
 struct DisplayOptions {
   bool area = true, gripper = true, contacts = true, support = true, centre_of_mass = true, motion = true;
   bool grid = true, legend = true;
+  bool operator==(const DisplayOptions&) const = default;
 };
 
 class ViewerDocument {
@@ -69,6 +70,7 @@ class ViewerDocument {
   bool planned_ = false;
   std::unique_ptr<Gripper> gripper_;  // a fixed address: the trace's stage points at it
   std::string gripper_file_;
+  std::string trace_gripper_;  // the gripper the first grasp trace named: it is loaded with that trace
 };
 
 }  // namespace settle::viewer

@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "gl_api.h"
+#include "offscreen.h"
 #include "overlay.h"
 #include "primitives.h"
 #include "settle/error.h"
@@ -199,7 +200,7 @@ struct Renderer::Impl {
   }
 
   void release() {
-    freeFramebuffers();
+    offscreen.release();
     for (auto& [key, m] : meshes) freeMesh(m);
     meshes.clear();
     for (GpuPrimitive* p : {&sphere, &cylinder, &cone}) {
@@ -502,75 +503,12 @@ struct Renderer::Impl {
   }
 
   Image render(const DrawList& list, const Camera& camera, const RenderOptions& options) {
-    const int w = options.width, h = options.height;
-    GLint max_size = 0;
-    gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
-    if (w <= 0 || h <= 0 || w > max_size || h > max_size)
-      throw Error("render: image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range (1.." +
-                  std::to_string(max_size) + ")");
-    GLint max_samples = 0;
-    gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    const int samples = std::min(options.samples > 1 ? options.samples : 0, int(max_samples));
-    if (w != fb_width || h != fb_height || samples != fb_samples) {
-      freeFramebuffers();
-      gl.GenFramebuffers(2, fbo);
-      gl.GenRenderbuffers(4, rb);
-      auto attach = [&](GLuint f, GLuint color, GLuint depth, int s) {
-        gl.BindFramebuffer(GL_FRAMEBUFFER, f);
-        gl.BindRenderbuffer(GL_RENDERBUFFER, color);
-        gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_RGBA8, w, h);
-        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-        gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
-        gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH24_STENCIL8, w, h);
-        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
-        if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-          gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-          freeFramebuffers();
-          throw Error("render: cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
-        }
-      };
-      attach(fbo[1], rb[2], rb[3], 0);  // resolved, read back
-      if (samples > 0) attach(fbo[0], rb[0], rb[1], samples);
-      fb_width = w, fb_height = h, fb_samples = samples;
-    }
-    Image image;
-    {
-      gl.BindFramebuffer(GL_FRAMEBUFFER, samples > 0 ? fbo[0] : fbo[1]);
-      drawList(list, camera, w, h);
-      if (samples > 0) {
-        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
-        gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      }
-      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
-      image = readBack(w, h);
-    }
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    return image;
+    offscreen.bind(options.width, options.height, options.samples);
+    drawList(list, camera, options.width, options.height);
+    return offscreen.read();
   }
 
-  // the framebuffer bound for reading, opaque, row 0 at the top
-  Image readBack(int w, int h) {
-    Image image{w, h, std::vector<uint8_t>(size_t(w) * h * 4)};
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<uint8_t> rows(image.rgba.size());
-    gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-    for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom
-      std::copy_n(rows.data() + size_t(h - 1 - y) * w * 4, size_t(w) * 4, image.rgba.data() + size_t(y) * w * 4);
-    for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
-    return image;
-  }
-
-  // offscreen framebuffers, kept while the size stays the same
-  GLuint fbo[2] = {0, 0}, rb[4] = {0, 0, 0, 0};
-  int fb_width = 0, fb_height = 0, fb_samples = -1;
-  void freeFramebuffers() {
-    if (fbo[0] || fbo[1]) gl.DeleteFramebuffers(2, fbo);
-    if (rb[0] || rb[2]) gl.DeleteRenderbuffers(4, rb);
-    fbo[0] = fbo[1] = 0;
-    rb[0] = rb[1] = rb[2] = rb[3] = 0;
-    fb_width = fb_height = 0, fb_samples = -1;
-  }
+  OffscreenTarget offscreen{gl};  // kept while the size stays the same
 };
 
 Renderer::Renderer(GlContext& context) : impl_(std::make_unique<Impl>()) { impl_->init(context); }
@@ -593,7 +531,7 @@ void Renderer::draw(const DrawList& list, const Camera& camera, int width, int h
 
 Image Renderer::readWindow(int width, int height) {
   impl_->gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  return impl_->readBack(width, height);
+  return readFramebuffer(impl_->gl, width, height);
 }
 
 std::string Renderer::description() const {
