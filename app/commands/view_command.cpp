@@ -28,6 +28,10 @@ void addViewCommand(CLI::App& root) {
   cmd->add_option("--contact", o->view.contact, "with --node: mark this contact of the node in the picture")
       ->check(nonNegativeNumber());
   cmd->add_option("--plan", o->view.plan, "plan at once, in the background: placements or grasps");
+  cmd->add_option("--steps", o->view.steps,
+                  "with --plan: hold the planner after this many of its steps (waves: every tree a level deeper, "
+                  "or a phase of every approach); Step and Resume go on")
+      ->check(positiveNumber());
   cmd->add_option("--save-trace", o->view.save_trace, "with --plan: write the planned trace here when it is done");
   cmd->add_option("--gripper", o->inputs.gripper,
                   "the gripper URDF of grasps (default: the trace's, else the scene's, else the bundled hand)");

@@ -13,15 +13,42 @@ struct Cancelled {};  // thrown through the planner from its progress callback; 
 }  // namespace
 
 PlannerSession::~PlannerSession() {
-  cancel_ = true;
+  cancel();
   if (worker_.joinable()) worker_.join();
 }
 
-bool PlannerSession::start(std::string what, Job job) {
+void PlannerSession::cancel() {
+  std::lock_guard lock(mutex_);
+  cancel_ = true;
+  wake_.notify_all();
+}
+
+void PlannerSession::pause() {
+  std::lock_guard lock(mutex_);
+  if (status_.running) status_.pausing = true;
+}
+
+void PlannerSession::resume() {
+  std::lock_guard lock(mutex_);
+  status_.pausing = false;
+  steps_ = 0;
+  wake_.notify_all();
+}
+
+void PlannerSession::step() {
+  std::lock_guard lock(mutex_);
+  if (!status_.running) return;
+  status_.pausing = true;
+  if (status_.held) ++steps_;
+  wake_.notify_all();
+}
+
+bool PlannerSession::start(std::string what, Job job, bool paused) {
   {
     std::lock_guard lock(mutex_);
     if (status_.running) return false;
-    status_ = {true, what, 0, 0};
+    status_ = {true, what, 0, 0, 0, paused, false};
+    steps_ = 0;
   }
   if (worker_.joinable()) worker_.join();  // the last run's thread, finished already
   cancel_ = false;
@@ -31,9 +58,17 @@ bool PlannerSession::start(std::string what, Job job) {
     const Progress progress = [this](int done, int all, const Trace& so_far) {
       if (cancel_) throw Cancelled{};
       Trace copy = so_far;  // copied outside the lock: the GUI never waits for a copy
-      std::lock_guard lock(mutex_);
+      std::unique_lock lock(mutex_);
       status_.done = done, status_.all = all;
+      ++status_.reports;
       partial_ = std::move(copy);
+      if (status_.pausing && steps_ == 0) {
+        status_.held = true;
+        wake_.wait(lock, [this] { return cancel_ || !status_.pausing || steps_ > 0; });
+        status_.held = false;
+      }
+      if (steps_ > 0) --steps_;
+      if (cancel_) throw Cancelled{};
     };
     try {
       f.trace = job(progress);
@@ -44,7 +79,7 @@ bool PlannerSession::start(std::string what, Job job) {
     }
     f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::lock_guard lock(mutex_);
-    status_.running = false;
+    status_.running = status_.pausing = status_.held = false;
     partial_.reset();
     finished_ = std::move(f);
   });

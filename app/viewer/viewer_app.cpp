@@ -97,6 +97,9 @@ void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int he
     if (b.selected() != before) s.reveal_selected = true, s.playing.clear();
     if (pressed(GLFW_KEY_SPACE)) togglePlay(s);
     if (pressed(GLFW_KEY_F)) s.reframe = true;
+    const PlannerSession::Status st = s.planner.status();
+    if (pressed(GLFW_KEY_P) && st.running) st.pausing ? s.planner.resume() : s.planner.pause();
+    if (pressed(GLFW_KEY_S)) s.planner.step();
     if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
   }
   if (io.WantCaptureMouse) return;
@@ -184,6 +187,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     s.contact = o.contact, s.contact_node = o.node;
   }
   if (!o.save_trace.empty() && o.plan.empty()) throw Error("--save-trace: only with --plan (what it plans)");
+  if (o.steps > 0 && o.plan.empty()) throw Error("--steps: only with --plan (whose steps)");
   if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")
     throw Error("--plan: expected placements or grasps, got '" + o.plan + "'");
   const PlannerSession::Job job = o.plan.empty()       ? PlannerSession::Job{}
@@ -191,9 +195,10 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
                                                        : placementJob(doc);
   requireDisplay();
   if (job) {
-    s.planner.start(o.plan, job);
-    s.message = "planning " + o.plan + "...";
+    s.planner.start(o.plan, job, o.steps > 0);
+    s.message = "planning " + o.plan + (o.steps > 0 ? ", " + std::to_string(o.steps) + " steps..." : "...");
   }
+  int stepped_at = 0;  // --steps: the report the run was last let on from
 
   const bool scripted = !o.screenshot.empty();
   const auto context = render::createContext("glfw", {o.width, o.height, !scripted, "settle view: " + doc.title()});
@@ -211,7 +216,10 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   const auto started = std::chrono::steady_clock::now();
 
   while (!glfwWindowShouldClose(window)) {
-    const bool planning = s.planner.status().running;
+    // --steps N: the run, started paused, is let on one report at a time until it holds at the N-th
+    const PlannerSession::Status st = s.planner.status();
+    if (st.held && st.reports < o.steps && st.reports != stepped_at) s.planner.step(), stepped_at = st.reports;
+    const bool planning = st.running && !(st.held && st.reports >= o.steps && o.steps > 0);
     if (scripted) {
       glfwPollEvents();
       if (planning) std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the cores are the planner's
@@ -231,9 +239,9 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     glfwGetFramebufferSize(window, &fb_width, &fb_height);
     const float scale = io.DisplaySize.x > 0 ? float(fb_width) / io.DisplaySize.x : 1.0f;
     const int view_width = std::max(1, fb_width - int(kPanelWidth * scale));
+    takeFinished(s, o.save_trace);  // before the keys, so that a scripted key finds the run's trace
     handleInput(s, camera, window, fb_height);
     stepPlay(s);
-    takeFinished(s, o.save_trace);
     drawPanel(s, io.DisplaySize.x, io.DisplaySize.y);
     ImGui::Render();
 
@@ -261,11 +269,17 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
       if (planning && waited > o.timeout)
         throw Error("view: the planning took longer than --timeout " + std::to_string(int(o.timeout)) + " s");
       // written after the last key and a finished run (its end and its result are handed over under one lock, so a
-      // run not running at the frame's start was taken in by this frame), the picture being of the node selected
+      // run not running at the frame's start was taken in by this frame) or one held at its --steps (its report is
+      // handed over before it holds), the picture being of the node selected
       if (!planning && key >= o.keys.size() && shown == node && ImGui::GetFrameCount() > 2) {
         render::writePng(renderer.readWindow(fb_width, fb_height), o.screenshot);
         std::printf("  wrote %s (node %d)\n", o.screenshot.c_str(), node);
-        if (!s.message.empty()) std::printf("  %s\n", s.message.c_str());
+        if (st.running)
+          std::printf("  the planner held after step %d (%s %d of %d); %zu nodes so far\n", st.reports,
+                      st.what == "grasps" ? "phase" : "trees finished", st.done, st.all,
+                      s.doc.hasTrace() ? s.doc.trace().nodes.size() : size_t(0));
+        else if (!s.message.empty())
+          std::printf("  %s\n", s.message.c_str());
         return;
       }
     }

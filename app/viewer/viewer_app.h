@@ -15,6 +15,7 @@ struct ViewerOptions {
   int contact = -1;               // with node: its contact marked in the picture
   std::string plan;               // "placements" or "grasps": start planning at once
   std::string save_trace;         // with plan: write the planned trace here when it is done
+  int steps = 0;                  // with plan: hold the run after this many of its steps (0: run to its end)
   std::string screenshot;         // write the window here and quit, after the keys (and the planning)
   std::vector<std::string> keys;  // with screenshot: keys pressed one a frame (right, left, up, down, ...)
   double timeout = 600;           // with screenshot: most seconds to wait for the planning

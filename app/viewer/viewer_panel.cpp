@@ -37,8 +37,8 @@ void sceneSection(ViewerState& s) {
 
 void startRun(ViewerState& s, const char* what, bool grasp) {
   try {
-    s.planner.start(what, grasp ? graspJob(s.doc) : placementJob(s.doc));
-    s.message = std::string("planning ") + what + "...";
+    s.planner.start(what, grasp ? graspJob(s.doc) : placementJob(s.doc), s.step_by_step);
+    s.message = std::string("planning ") + what + (s.step_by_step ? ", a step at a time..." : "...");
   } catch (const std::exception& e) {
     s.message = e.what();
   }
@@ -48,16 +48,27 @@ void planSection(ViewerState& s) {
   const PlannerSession::Status st = s.planner.status();
   if (st.running) {
     const float share = st.all > 0 ? float(st.done) / float(st.all) : 0.0f;
-    const std::string text = st.what + " " + std::to_string(st.done) + "/" + std::to_string(st.all);
-    ImGui::ProgressBar(share, ImVec2(-90, 0), text.c_str());
+    const std::string text =
+        st.what + " " + std::to_string(st.done) + "/" + std::to_string(st.all) + (st.held ? " (paused)" : "");
+    ImGui::ProgressBar(share, ImVec2(-1, 0), text.c_str());
+    if (ImGui::Button(st.pausing ? "Resume" : "Pause")) st.pausing ? s.planner.resume() : s.planner.pause();
+    ImGui::SameLine();
+    if (ImGui::Button("Step")) s.planner.step();
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) s.planner.cancel();
+    if (st.held) ImGui::TextWrapped("Paused after step %d; the trees show what the planner had then.", st.reports);
   } else {
     ImGui::BeginDisabled(!s.doc.base().area);
     if (ImGui::Button("Plan placements")) startRun(s, "placements", false);
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Plan grasps")) startRun(s, "grasps", true);
+    ImGui::SameLine();
+    ImGui::Checkbox("a step at a time", &s.step_by_step);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "Hold after each step of the planner: every tree one level deeper (placements), or one phase of every\n"
+          "approach (grasps: the approach, the base, then each closing joint). Step goes on, Resume runs to the end.");
   }
   if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
 }
@@ -212,6 +223,7 @@ void keysSection() {
       "Home: the tree's root   B: the best node\n"
       "Space: play the path from the root to the node\n"
       "F: frame the picture   Esc: quit\n"
+      "P: pause / resume the planner   S: its next step\n"
       "Mouse: left drag turns, right drag (or Shift) pans, wheel zooms");
 }
 

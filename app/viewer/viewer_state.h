@@ -20,6 +20,7 @@ struct ViewerState {
   TraceBrowser browser;
   DisplayOptions show;
   PlannerSession planner;               // declared after doc, so a run still going ends before the document does
+  bool step_by_step = false;            // the next run starts paused, held at its first step
   std::string message;                  // the last run's outcome or error, one line
   int contact = -1, contact_node = -1;  // the contact singled out in the picture, and whose it is (-1: none)
   bool reveal_selected = true;          // the panel opens the tree down to the selected node (after a move by key)

@@ -196,6 +196,26 @@ TEST_F(ViewCli, PlansInTheBackgroundAndShowsTheBestNode) {
   expectSameBest("place --scene " + kScene, "placements", kScene, "placements");
 }
 
+// --steps N holds the planner after N of its steps (waves): the trace shown then holds the nodes of the first N
+// levels of the trees that settle place writes, and no more.
+TEST_F(ViewCli, HoldsThePlannerAfterItsSteps) {
+  needXvfb();
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --trace " + path("t.json")).code, 0);
+  const Trace full = readTrace(path("t.json"));
+  for (int steps : {1, 3}) {
+    const CliOutcome r =
+        runViewer(kScene + " --plan placements --steps " + std::to_string(steps) + " --screenshot " + path("v.png"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(held after step (\d+) .*; (\d+) nodes so far)"))) << r.out;
+    EXPECT_EQ(std::stoi(m[1]), steps);
+    const auto shallower = std::count_if(full.nodes.begin(), full.nodes.end(),
+                                         [&](const TraceNode& n) { return n.depth < steps; });
+    EXPECT_EQ(std::stol(m[2]), long(shallower)) << "after step " << steps;
+    EXPECT_LT(std::stol(m[2]), long(full.nodes.size()));
+  }
+}
+
 TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
   writeTrace(placesTrace(), path("t.json"));
   const std::string shot = " --screenshot " + path("v.png");
@@ -213,6 +233,8 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --contact 0" + shot, "node 1 has 0 contacts"},
       {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},
       {kMug + " --save-trace " + path("s.json") + shot, "--save-trace: only with --plan"},
+      {kMug + " --steps 2" + shot, "--steps: only with --plan"},
+      {kMug + " --plan grasps --steps 0" + shot, "--steps"},
       {kMug + " --plan grasps --save-trace " + kMug + shot, "mug.obj"},
       {kMug + " --plan placements" + shot, "placements need an area"},
       {kMug + " --screenshot " + kMug, "mug.obj"},

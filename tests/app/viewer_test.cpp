@@ -217,6 +217,91 @@ TEST(PlannerSession, CancelEndsTheRunAtItsNextReport) {
   EXPECT_TRUE(f->trace);
 }
 
+// A job of five waves, each reported with the trace so far (one node more each).
+Trace fiveWaves(const PlannerSession::Progress& progress) {
+  Trace t;
+  t.planner = "placement";
+  for (int i = 0; i < 5; ++i) {
+    TraceNode n;
+    n.id = i, n.parent = i - 1, n.depth = i;
+    t.nodes.push_back(n);
+    progress(i + 1, 5, t);
+  }
+  return t;
+}
+
+// The number of nodes of the report a held run holds at (-1 when it does not hold within 10 s).
+int heldAt(PlannerSession& session) {
+  std::optional<Trace> latest;
+  if (!waitFor([&] {
+        if (std::optional<Trace> t = session.partial()) latest = std::move(t);
+        return session.status().held && latest;
+      }))
+    return -1;
+  return int(latest->nodes.size());
+}
+
+TEST(PlannerSession, APausedRunHoldsAtEachReportItIsSteppedTo) {
+  PlannerSession session;
+  ASSERT_TRUE(session.start("placements", fiveWaves, true));
+  EXPECT_EQ(heldAt(session), 1);  // started paused: holds at its first report
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_TRUE(session.status().held);  // and stays there
+  EXPECT_EQ(session.status().done, 1);
+  EXPECT_FALSE(session.partial());
+  session.step();
+  EXPECT_EQ(heldAt(session), 2);
+  session.step();
+  EXPECT_EQ(heldAt(session), 3);
+  EXPECT_EQ(session.status().done, 3);
+  EXPECT_FALSE(session.sync());
+  session.resume();  // runs to its end
+  std::optional<PlannerSession::Finished> f;
+  ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
+  ASSERT_TRUE(f->trace);
+  EXPECT_EQ(f->trace->nodes.size(), 5u);
+  const PlannerSession::Status done = session.status();
+  EXPECT_FALSE(done.running || done.pausing || done.held);
+}
+
+TEST(PlannerSession, PauseHoldsARunningRunAndCancelEndsAHeldOne) {
+  PlannerSession session;
+  std::atomic<int> reports{0};
+  session.start("grasps", [&](const PlannerSession::Progress& progress) {
+    for (;;) {  // a planner that would never end
+      Trace t;
+      t.nodes.resize(size_t(++reports));
+      progress(reports, 1000000, t);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return Trace{};
+  });
+  ASSERT_TRUE(waitFor([&] { return reports > 3; }));
+  session.pause();
+  const int held = heldAt(session);
+  ASSERT_GT(held, 3);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(reports, held);  // nothing ran on while held
+  session.step();  // a running run's step pauses it; a held one's goes one report on
+  EXPECT_EQ(heldAt(session), held + 1);
+  session.cancel();
+  std::optional<PlannerSession::Finished> f;
+  ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
+  EXPECT_EQ(f->error, "cancelled");
+  EXPECT_EQ(reports, held + 1);
+}
+
+TEST(PlannerSession, EndingTheSessionEndsAHeldRun) {
+  std::chrono::steady_clock::time_point ending;
+  {
+    PlannerSession session;
+    session.start("placements", fiveWaves, true);
+    ASSERT_EQ(heldAt(session), 1);
+    ending = std::chrono::steady_clock::now();
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - ending, std::chrono::seconds(5));
+}
+
 TEST(PlannerSession, AFailedRunSaysWhy) {
   PlannerSession session;
   session.start("placements", [](const PlannerSession::Progress&) -> Trace {
