@@ -49,6 +49,17 @@ render::SceneContent GraspScene::at(const Pose& base, const std::map<std::string
   return c;
 }
 
+render::SceneContent graspResultContent(const render::SceneContent& scene, const Gripper& gripper, const Grasp& grasp,
+                                        int index) {
+  const Pose& world = scene.object->pose;
+  Contacts contacts;
+  for (const GraspContactPoint& c : grasp.contacts)
+    contacts.push_back({world * c.point, world.linear() * c.normal, ContactKind::VertexFace});
+  const std::string title = scene.title + "  grasp " + std::to_string(index) + "  epsilon " +
+                            std::to_string(grasp.quality.epsilon).substr(0, 6);
+  return GraspScene(scene, gripper).at(world * grasp.base_pose, grasp.joints, contacts, {}, title);
+}
+
 std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obstacle, const Gripper& gripper,
                                             const GraspResult& result, const Trace* trace, const std::string& dir,
                                             int top, const Pose& world, int width, int height) {
@@ -62,7 +73,8 @@ std::vector<std::string> writeGraspPictures(const Mesh& object, const Mesh* obst
   std::vector<Job> jobs;
   for (int k = 0; k < top && k < static_cast<int>(result.grasps.size()); ++k) {
     const Grasp& g = result.grasps[k];
-    const std::string title = "grasp " + std::to_string(k) + "  epsilon " + std::to_string(g.quality.epsilon).substr(0, 6) +
+    const std::string title = "grasp " + std::to_string(k) + "  epsilon " +
+                              std::to_string(g.quality.epsilon).substr(0, 6) +
                               (g.preset.empty() ? "" : "  " + g.preset);
     const render::SceneContent c = scene.at(world * g.base_pose, g.joints, asContacts(g.contacts, world), {}, title);
     jobs.push_back({(fs::path(dir) / ("grasp_" + std::to_string(k) + ".png")).string(), render::buildDrawList(c)});

@@ -31,6 +31,12 @@ class GraspScene {
   std::vector<std::shared_ptr<const Mesh>> links_;
 };
 
+/// Grasp `index` of a result as a picture: `gripper` at the grasp's base pose and joint angles around the object of
+/// `scene`, whose pose maps the object's frame (the grasp's) into the picture's, with the grasp's contacts; titled with
+/// its rank and epsilon. The grasp's joints must be the gripper's (graspJointValues checks them).
+render::SceneContent graspResultContent(const render::SceneContent& scene, const Gripper& gripper, const Grasp& grasp,
+                                        int index);
+
 /// Writes DIR/grasp_K.png for the first `top` grasps and, when `trace` is given, DIR/best_step_D.png along the best
 /// one's path from its root. The obstacle (if any) is given in the object's frame, and `world` maps that frame into
 /// the pictures' (the object where it stands). Returns the files written. Renders everything before writing anything.

@@ -48,6 +48,16 @@ render::SceneContent placementNodeContent(render::SceneContent c, const TraceNod
   return c;
 }
 
+render::SceneContent placementResultContent(render::SceneContent c, const Placement& p) {
+  c.object->pose = p.pose;
+  c.contacts = p.contacts;
+  c.support_polygon = p.support_hull;
+  c.com = p.com;
+  c.title += "  placement " + std::to_string(p.rank) + "  quality " + std::to_string(p.quality).substr(0, 5) +
+             (p.stable ? "" : "  (not stable)");
+  return c;
+}
+
 Eigen::AlignedBox3d closeUp(const Mesh& object, const Pose& pose) {
   Eigen::AlignedBox3d box;
   for (const Vec3& v : object.vertices) box.extend(pose * v);

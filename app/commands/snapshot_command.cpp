@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "commands/commands.h"
 #include "commands/cli_checks.h"
+#include "commands/commands.h"
 #include "commands/common.h"
 #include "commands/grasp_pictures.h"
 #include "commands/placement_pictures.h"
@@ -56,17 +56,10 @@ void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
   if (o.grasp < 0 || o.grasp >= static_cast<int>(r.grasps.size()))
     throw Error(o.grasps + ": --grasp " + std::to_string(o.grasp) + ": the file has " +
                 std::to_string(r.grasps.size()) + " grasps (0 to " + std::to_string(int(r.grasps.size()) - 1) + ")");
-  const Grasp& g = r.grasps[o.grasp];
   const std::string urdf = o.gripper.empty() ? r.gripper : o.gripper;
   const Gripper gripper = loadGripper(urdf, o.hand);
   graspJointValues(o.grasps, r, size_t(o.grasp), gripper, urdf);
-  const Pose& world = content.object->pose;
-  Contacts contacts;
-  for (const GraspContactPoint& c : g.contacts)
-    contacts.push_back({world * c.point, world.linear() * c.normal, ContactKind::VertexFace});
-  const std::string title = content.title + "  grasp " + std::to_string(o.grasp) + "  epsilon " +
-                            std::to_string(g.quality.epsilon).substr(0, 6);
-  content = GraspScene(content, gripper).at(world * g.base_pose, g.joints, contacts, {}, title);
+  content = graspResultContent(content, gripper, r.grasps[size_t(o.grasp)], o.grasp);
 }
 
 // Node --node of --trace (with --path, each node from its root down to it) drawn in `content`: a placement trace's
@@ -101,14 +94,7 @@ void addPlacementJobs(const SnapshotOptions& o, const Scene& scene, std::vector<
     throw Error(o.placements + ": --placement " + std::to_string(o.placement) + ": the file has " +
                 std::to_string(r.placements.size()) + " placements (0 to " +
                 std::to_string(int(r.placements.size()) - 1) + ")");
-  const Placement& p = r.placements[o.placement];
-  render::SceneContent content = sceneContent(scene);
-  content.object->pose = p.pose;
-  content.contacts = p.contacts;
-  content.support_polygon = p.support_hull;
-  content.com = p.com;
-  content.title += "  placement " + std::to_string(p.rank) + "  quality " + std::to_string(p.quality).substr(0, 5) +
-                   (p.stable ? "" : "  (not stable)");
+  const render::SceneContent content = placementResultContent(sceneContent(scene), r.placements[o.placement]);
   const render::DrawList list = render::buildDrawList(content);
   const Eigen::AlignedBox3d close = closeUp(*content.object->mesh, content.object->pose);
   const std::string name = "placement_" + std::to_string(o.placement);
@@ -128,7 +114,8 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
     fs::create_directories(o.out, ec);
     if (!fs::is_directory(o.out, ec)) throw Error(o.out + ": cannot create the output folder");
     if (jobs.empty())
-      jobs.push_back({(fs::path(o.out) / "scene.png").string(), render::buildDrawList(sceneContent(scene)), std::nullopt});
+      jobs.push_back(
+          {(fs::path(o.out) / "scene.png").string(), render::buildDrawList(sceneContent(scene)), std::nullopt});
     return jobs;
   }
   // quick look: meshes straight from the command line
@@ -152,7 +139,8 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
 void runSnapshot(const SnapshotOptions& o) {
   if (o.scene.empty() == o.object.empty()) throw Error("snapshot: give either --scene or --object");
   if (o.grasps.empty() != (o.grasp < 0)) throw Error("snapshot: --grasps and --grasp go together");
-  if (!o.grasps.empty() && o.object.empty()) throw Error("snapshot: --grasps draws around --object (the object planned for)");
+  if (!o.grasps.empty() && o.object.empty())
+    throw Error("snapshot: --grasps draws around --object (the object planned for)");
   if (o.placements.empty() != (o.placement < 0)) throw Error("snapshot: --placements and --placement go together");
   if (!o.placements.empty() && o.scene.empty())
     throw Error("snapshot: --placements draws in --scene (the scene the placements were planned for)");

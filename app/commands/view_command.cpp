@@ -1,5 +1,6 @@
 // settle view: the interactive viewer. Opens a scene or meshes, a trace of either planner (or plans one in the
-// background), and steps through its trees node by node; --screenshot writes the window and quits.
+// background) and a result file of either planner, and steps through the trace's trees node by node and through the
+// results one by one; --screenshot writes the window and quits.
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,11 @@ void addViewCommand(CLI::App& root) {
   cmd->add_option("files", o->inputs.files, "a scene (S.json), or the object's mesh and the area it lies on")
       ->required();
   cmd->add_option("--trace", o->inputs.trace, "a trace (settle.trace/1) of either planner to step through");
+  cmd->add_option("--placements", o->inputs.placements,
+                  "a placement result (settle.placements/1, or settle validate --out's) to step through");
+  cmd->add_option("--grasps", o->inputs.grasps, "a grasp result (settle.grasps/1) to step through");
+  cmd->add_option("--result", o->view.result, "the result of --placements or --grasps shown first (rank, from 0)")
+      ->check(nonNegativeNumber());
   cmd->add_option("--node", o->view.node, "the node shown first (default: the first tree's root)")
       ->check(nonNegativeNumber());
   cmd->add_option("--contact", o->view.contact, "with --node: mark this contact of the node in the picture")
@@ -46,13 +52,14 @@ void addViewCommand(CLI::App& root) {
                   "write the window to this PNG and quit (after --keys, and after --plan finishes)");
   cmd->add_option("--keys", o->view.keys,
                   "with --screenshot: keys to press first, comma-separated (right, left, up, down, pagedown, "
-                  "pageup, home, b, f)")
+                  "pageup, home, b, r, f)")
       ->delimiter(',');
   cmd->add_option("--timeout", o->view.timeout, "with --screenshot: most seconds to wait for --plan")
       ->check(positiveNumber());
   cmd->callback([o] {
     std::vector<std::string> inputs = o->inputs.files;
-    inputs.insert(inputs.end(), {o->inputs.trace, o->inputs.gripper, o->inputs.hand});
+    inputs.insert(inputs.end(),
+                  {o->inputs.trace, o->inputs.gripper, o->inputs.hand, o->inputs.placements, o->inputs.grasps});
     requireOutputs(o->view.screenshot, o->view.save_trace, "", inputs);
     viewer::ViewerDocument doc(o->inputs);  // everything read and checked before a window opens
     viewer::runViewer(doc, o->view);

@@ -33,6 +33,7 @@ const std::map<std::string, int>& scriptKeys() {
                                                {"pageup", GLFW_KEY_PAGE_UP},
                                                {"home", GLFW_KEY_HOME},
                                                {"b", GLFW_KEY_B},
+                                               {"r", GLFW_KEY_R},
                                                {"f", GLFW_KEY_F}};
   return keys;
 }
@@ -80,10 +81,30 @@ void stepPlay(ViewerState& s) {
   s.reveal_selected = true;
 }
 
+// R switches between the trace and the result file; in the results Right and Left step, Home and B go to the first.
+// Returns whether the keys were the results' (the trace's keys, Up, Down and the pages, go back to the trace).
+bool resultKeys(ViewerState& s) {
+  const int count = s.doc.resultCount();
+  if (s.result < 0) {
+    if (pressed(GLFW_KEY_R) && count > 0) s.result = std::min(s.last_result, count - 1), s.playing.clear();
+    return s.result >= 0;
+  }
+  if (pressed(GLFW_KEY_RIGHT)) s.result = std::min(s.result + 1, count - 1);
+  if (pressed(GLFW_KEY_LEFT)) s.result = std::max(s.result - 1, 0);
+  if (pressed(GLFW_KEY_HOME) || pressed(GLFW_KEY_B)) s.result = 0;
+  s.last_result = s.result;
+  const bool back = pressed(GLFW_KEY_R) || pressed(GLFW_KEY_UP) || pressed(GLFW_KEY_DOWN) ||
+                    pressed(GLFW_KEY_PAGE_UP) || pressed(GLFW_KEY_PAGE_DOWN);
+  if (!back || !s.doc.hasTrace()) return true;
+  s.result = -1;
+  s.reveal_selected = true;
+  return pressed(GLFW_KEY_R);  // R only switches; the others move in the trace from where it was
+}
+
 // The keys and the mouse over the picture (the panel takes what is over it).
 void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int height) {
   const ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantCaptureKeyboard) {
+  if (!io.WantCaptureKeyboard && !resultKeys(s)) {
     TraceBrowser& b = s.browser;
     const int before = b.selected();
     if (pressed(GLFW_KEY_RIGHT)) b.next();
@@ -96,6 +117,8 @@ void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int he
     if (pressed(GLFW_KEY_B) && b.bestNode() >= 0) b.select(b.bestNode());
     if (b.selected() != before) s.reveal_selected = true, s.playing.clear();
     if (pressed(GLFW_KEY_SPACE)) togglePlay(s);
+  }
+  if (!io.WantCaptureKeyboard) {
     if (pressed(GLFW_KEY_F)) s.reframe = true;
     const PlannerSession::Status st = s.planner.status();
     if (pressed(GLFW_KEY_P) && st.running) st.pausing ? s.planner.resume() : s.planner.pause();
@@ -168,7 +191,8 @@ void requireDisplay() {
 void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   for (const std::string& k : o.keys)
     if (!scriptKeys().count(k))
-      throw Error("--keys: unknown key '" + k + "' (expected right, left, up, down, pagedown, pageup, home, b or f)");
+      throw Error("--keys: unknown key '" + k +
+                  "' (expected right, left, up, down, pagedown, pageup, home, b, r or f)");
   if (!o.keys.empty() && o.screenshot.empty()) throw Error("--keys: only with --screenshot (a scripted run)");
   ViewerState s(doc);
   if (o.node >= 0) {
@@ -186,6 +210,15 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
                   " has " + std::to_string(count) + " contacts");
     s.contact = o.contact, s.contact_node = o.node;
   }
+  if (o.result >= 0) {
+    if (doc.resultsFile().empty()) throw Error("--result: give --placements or --grasps too (whose result)");
+    if (o.node >= 0) throw Error("--result and --node: show one of them first");
+    if (o.result >= doc.resultCount())
+      throw Error(doc.resultsFile() + ": --result " + std::to_string(o.result) + ": the file has " +
+                  std::to_string(doc.resultCount()) + " results");
+  }
+  // a result file named is what the person came to see, unless --node says otherwise
+  if (o.result >= 0 || (o.node < 0 && doc.resultCount() > 0)) s.result = s.last_result = std::max(o.result, 0);
   if (!o.save_trace.empty() && o.plan.empty()) throw Error("--save-trace: only with --plan (what it plans)");
   if (o.steps > 0 && o.plan.empty()) throw Error("--steps: only with --plan (whose steps)");
   if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")
@@ -208,6 +241,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   OrbitCamera camera;
   render::DrawList list;
   int shown = -2;  // the node the draw list is of (-1: the scene alone)
+  int shown_result = -1;
   DisplayOptions shown_with;
   int shown_contact = -1;
   bool framed = false;
@@ -246,10 +280,11 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     ImGui::Render();
 
     const int node = s.browser.empty() ? -1 : s.browser.selected();
-    const int contact = s.contact_node == node ? s.contact : -1;
-    if (node != shown || s.show != shown_with || contact != shown_contact) {
+    const int contact = s.contact_node == node && s.result < 0 ? s.contact : -1;
+    if (node != shown || s.result != shown_result || s.show != shown_with || contact != shown_contact) {
       try {
-        const render::SceneContent content = doc.content(node, s.show);
+        const render::SceneContent content =
+            s.result >= 0 ? doc.resultContent(s.result, s.show) : doc.content(node, s.show);
         list = render::buildDrawList(content);
         if (contact >= 0 && contact < int(content.contacts.size()))
           render::addHighlight(list, content.contacts[size_t(contact)].point, "contact " + std::to_string(contact),
@@ -257,7 +292,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
       } catch (const std::exception& e) {  // a node that cannot be drawn: say so, keep the last picture
         s.message = e.what();
       }
-      shown = node, shown_with = s.show, shown_contact = contact;
+      shown = node, shown_result = s.result, shown_with = s.show, shown_contact = contact;
     }
     if (!framed || s.reframe) camera.frame(list.bounds(), double(view_width) / std::max(fb_height, 1));
     framed = true, s.reframe = false;
@@ -271,9 +306,13 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
       // written after the last key and a finished run (its end and its result are handed over under one lock, so a
       // run not running at the frame's start was taken in by this frame) or one held at its --steps (its report is
       // handed over before it holds), the picture being of the node selected
-      if (!planning && key >= o.keys.size() && shown == node && ImGui::GetFrameCount() > 2) {
+      if (!planning && key >= o.keys.size() && shown == node && shown_result == s.result &&
+          ImGui::GetFrameCount() > 2) {
         render::writePng(renderer.readWindow(fb_width, fb_height), o.screenshot);
-        std::printf("  wrote %s (node %d)\n", o.screenshot.c_str(), node);
+        if (s.result >= 0)
+          std::printf("  wrote %s (result %d)\n", o.screenshot.c_str(), s.result);
+        else
+          std::printf("  wrote %s (node %d)\n", o.screenshot.c_str(), node);
         if (st.running)
           std::printf("  the planner held after step %d (%s %d of %d); %zu nodes so far\n", st.reports,
                       st.what == "grasps" ? "phase" : "trees finished", st.done, st.all,

@@ -13,6 +13,7 @@ struct ViewerOptions {
   int width = 1600, height = 900;
   int node = -1;                  // the node shown first (default: the trace's first root)
   int contact = -1;               // with node: its contact marked in the picture
+  int result = -1;                // the result of the result file shown first (default: 0 when one is given)
   std::string plan;               // "placements" or "grasps": start planning at once
   std::string save_trace;         // with plan: write the planned trace here when it is done
   int steps = 0;                  // with plan: hold the run after this many of its steps (0: run to its end)

@@ -3,8 +3,11 @@
 #include <filesystem>
 
 #include "commands/common.h"
+#include "commands/grasp_pictures.h"
+#include "commands/placement_pictures.h"
 #include "commands/scene_content.h"
 #include "settle/error.h"
+#include "settle/io/grasps_io.h"
 #include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
@@ -15,6 +18,19 @@ namespace {
 namespace fs = std::filesystem;
 
 bool isScene(const std::string& file) { return fs::path(file).extension() == ".json"; }
+
+// `c` with what `show` leaves out taken away.
+render::SceneContent shown(render::SceneContent c, const DisplayOptions& show) {
+  if (!show.area) c.area.reset();
+  if (!show.gripper) c.gripper.clear();
+  if (!show.contacts) c.contacts.clear();
+  if (!show.support) c.support_polygon.clear();
+  if (!show.centre_of_mass) c.com.reset(), c.com_projection.reset();
+  if (!show.motion) c.failure_direction.reset(), c.translation_direction.reset(), c.rotation_axis.reset();
+  c.show_grid = show.grid;
+  c.show_legend = show.legend;
+  return c;
+}
 
 }  // namespace
 
@@ -32,12 +48,37 @@ ViewerDocument::ViewerDocument(const ViewerInputs& inputs) : inputs_(inputs) {
     base_ = app::meshesContent(files[0], files.size() == 2 ? files[1] : "", inputs.up, inputs.scale, pose);
   }
   if (!inputs.trace.empty()) setTrace(readTrace(inputs.trace), inputs.trace);
+  if (!inputs.placements.empty() && !inputs.grasps.empty())
+    throw Error("view: --placements and --grasps: one result file at a time");
+  if (!inputs.placements.empty()) {
+    if (!base_.area) throw Error(inputs.placements + ": placements are drawn on their area: give one");
+    if (!inputs.pose.empty()) throw Error("view: --pose: a placement result gives the object's pose");
+    placements_ = readPlacements(inputs.placements);
+    results_file_ = inputs.placements;
+  }
+  if (!inputs.grasps.empty()) {
+    grasps_ = readGrasps(inputs.grasps);
+    results_file_ = inputs.grasps;
+    if (!gripper_) named_gripper_ = grasps_->gripper;
+    for (size_t k = 0; k < grasps_->grasps.size(); ++k)
+      app::graspJointValues(inputs.grasps, *grasps_, k, gripper(), gripper_file_);
+  }
+}
+
+int ViewerDocument::resultCount() const {
+  return placements_ ? int(placements_->placements.size()) : grasps_ ? int(grasps_->grasps.size()) : 0;
+}
+
+render::SceneContent ViewerDocument::resultContent(int k, const DisplayOptions& show) {
+  if (k < 0 || k >= resultCount()) throw Error(results_file_ + ": no result " + std::to_string(k));
+  if (placements_) return shown(app::placementResultContent(base_, placements_->placements[size_t(k)]), show);
+  return shown(app::graspResultContent(base_, gripper(), grasps_->grasps[size_t(k)], k), show);
 }
 
 const Gripper& ViewerDocument::gripper() {
   if (!gripper_)
-    gripper_ = std::make_unique<Gripper>(app::chooseGripper(inputs_.gripper, inputs_.hand, trace_gripper_,
-                                                            scene_ ? &*scene_ : nullptr, &gripper_file_));
+    gripper_ = std::make_unique<Gripper>(
+        app::chooseGripper(inputs_.gripper, inputs_.hand, named_gripper_, scene_ ? &*scene_ : nullptr, &gripper_file_));
   return *gripper_;
 }
 
@@ -48,11 +89,11 @@ void ViewerDocument::setTrace(Trace trace, std::string name, bool planned) {
     if (!base_.area) throw Error(name + ": a placement trace is drawn on its area: give one");
     if (!inputs_.pose.empty()) throw Error("view: --pose: a placement trace's nodes give the object's pose");
   } else {
-    if (!gripper_) trace_gripper_ = trace.gripper, gripper();
+    if (!gripper_) named_gripper_ = trace.gripper, gripper();
     if (!planned)  // one planned here was planned with this very gripper
       for (const TraceNode& n : trace.nodes)
-        app::requireJoints(name + ": nodes[" + std::to_string(n.id) + "].joints", n.joints, *gripper_,
-                           gripper_->source, trace.gripper);
+        app::requireJoints(name + ": nodes[" + std::to_string(n.id) + "].joints", n.joints, *gripper_, gripper_->source,
+                           trace.gripper);
   }
   trace_ = std::move(trace);
   trace_name_ = std::move(name);
@@ -63,7 +104,8 @@ void ViewerDocument::saveTrace(const std::string& path) {
   if (!trace_) throw Error("view: no trace to save");
   if (path.empty()) throw Error("view: name the file to save the trace in");
   std::vector<std::string> inputs = inputs_.files;
-  inputs.insert(inputs.end(), {inputs_.trace, inputs_.gripper, inputs_.hand, gripper_file_});
+  inputs.insert(inputs.end(),
+                {inputs_.trace, inputs_.gripper, inputs_.hand, gripper_file_, inputs_.placements, inputs_.grasps});
   app::requireOutputs(path, "", "", inputs);
   writeTrace(*trace_, path);
   trace_name_ = path;
@@ -80,15 +122,7 @@ render::SceneContent ViewerDocument::content(int node, const DisplayOptions& sho
     }
     c = app::traceNodePictures(*trace_, trace_name_, node, false, stage).front().content;
   }
-  if (!show.area) c.area.reset();
-  if (!show.gripper) c.gripper.clear();
-  if (!show.contacts) c.contacts.clear();
-  if (!show.support) c.support_polygon.clear();
-  if (!show.centre_of_mass) c.com.reset(), c.com_projection.reset();
-  if (!show.motion) c.failure_direction.reset(), c.translation_direction.reset(), c.rotation_axis.reset();
-  c.show_grid = show.grid;
-  c.show_legend = show.legend;
-  return c;
+  return shown(std::move(c), show);
 }
 
 }  // namespace settle::viewer

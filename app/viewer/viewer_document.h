@@ -1,16 +1,18 @@
 #pragma once
 // What the viewer shows: the object and the area where the scene puts them, a trace of either planner (read from a
-// file or planned in the viewer), and the gripper a grasp trace's hand is drawn with. Everything is read and checked
-// before a window opens, so bad input is one error line, as for every other command.
+// file or planned in the viewer), a result file of either planner, and the gripper grasps are drawn with. Everything is
+// read and checked before a window opens, so bad input is one error line, as for every other command.
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "commands/trace_pictures.h"
+#include "settle/grasp.h"
 #include "settle/gripper.h"
 #include "settle/io/scene.h"
 #include "settle/mesh.h"
+#include "settle/placement.h"
 #include "settle/render/scene_builder.h"
 #include "settle/trace.h"
 
@@ -19,6 +21,7 @@ namespace settle::viewer {
 struct ViewerInputs {
   std::vector<std::string> files;  // a scene (.json), or meshes: the object, then the area it lies on
   std::string trace, gripper, hand, pose;
+  std::string placements, grasps;  // a result file (settle.placements/1 or settle.grasps/1), one at most
   double scale = 1.0;
   std::string up = "z";
 };
@@ -53,13 +56,22 @@ class ViewerDocument {
   /// Writes the trace to `path` and names it so from then on. Throws settle::Error naming the path when it cannot be
   /// written or is one of the viewer's inputs.
   void saveTrace(const std::string& path);
-  /// The gripper a grasp is drawn and planned with: --gripper, else the trace's, else the scene's, else the bundled
-  /// one.
+  /// The result file (--placements or --grasps; empty when none was given) and how many results it holds.
+  const std::string& resultsFile() const { return results_file_; }
+  int resultCount() const;
+  /// The results read from it (one of the two, or neither).
+  const std::optional<PlacementResult>& placements() const { return placements_; }
+  const std::optional<GraspResult>& grasps() const { return grasps_; }
+
+  /// The gripper a grasp is drawn and planned with: --gripper, else the trace's (or grasp result's), else the
+  /// scene's, else the bundled one.
   const Gripper& gripper();
   const std::string& gripperFile() const { return gripper_file_; }
 
   /// The picture of trace node `node` (the scene as loaded for -1), with what `show` leaves out taken away.
   render::SceneContent content(int node, const DisplayOptions& show);
+  /// The picture of result `k` of the result file (a placement on the area, or the gripper around the object).
+  render::SceneContent resultContent(int k, const DisplayOptions& show);
 
  private:
   ViewerInputs inputs_;
@@ -70,7 +82,10 @@ class ViewerDocument {
   bool planned_ = false;
   std::unique_ptr<Gripper> gripper_;  // a fixed address: the trace's stage points at it
   std::string gripper_file_;
-  std::string trace_gripper_;  // the gripper the first grasp trace named: it is loaded with that trace
+  std::string named_gripper_;  // the gripper the first grasp trace (or the grasp result) named: loaded with it
+  std::string results_file_;
+  std::optional<PlacementResult> placements_;
+  std::optional<GraspResult> grasps_;
 };
 
 }  // namespace settle::viewer

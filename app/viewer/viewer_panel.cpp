@@ -82,7 +82,7 @@ void nodeTree(ViewerState& s, int id, const std::vector<int>& path) {
   if (id == s.browser.selected()) flags |= ImGuiTreeNodeFlags_Selected;
   if (s.reveal_selected && std::find(path.begin(), path.end(), id) != path.end()) ImGui::SetNextItemOpen(true);
   const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(intptr_t(id)), flags, "%s", nodeLabel(n).c_str());
-  if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) s.browser.select(id);
+  if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) s.browser.select(id), s.result = -1;
   if (s.reveal_selected && id == s.browser.selected()) ImGui::SetScrollHereY();
   if (open && !children.empty()) {
     for (int c : children) nodeTree(s, c, path);
@@ -127,7 +127,7 @@ void traceSection(ViewerState& s) {
       for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k)
         if (ImGui::Selectable(treeLabel(k).c_str(), k == tree)) {
           s.browser.select(s.browser.roots()[size_t(k)]);
-          s.reveal_selected = true;
+          s.reveal_selected = true, s.result = -1;
         }
     ImGui::EndCombo();
   }
@@ -150,9 +150,9 @@ void rankedSection(ViewerState& s) {
     const TraceNode& n = s.doc.trace().nodes[size_t(ranked[k])];
     char row[96];
     std::snprintf(row, sizeof row, "%zu.  node %d  quality %.4g  tree %d", k, n.id, n.quality, s.browser.treeOf(n.id));
-    if (ImGui::Selectable(row, n.id == s.browser.selected())) {
+    if (ImGui::Selectable(row, s.result < 0 && n.id == s.browser.selected())) {
       s.browser.select(n.id);
-      s.reveal_selected = true;
+      s.reveal_selected = true, s.result = -1;
     }
   }
   ImGui::EndChild();
@@ -161,6 +161,10 @@ void rankedSection(ViewerState& s) {
 void nodeSection(ViewerState& s) {
   const int id = s.browser.selected();
   if (!s.doc.hasTrace() || id < 0) return;
+  if (s.result >= 0) {
+    ImGui::TextWrapped("The picture shows result %d: R (or a click in the trace) shows node %d.", s.result, id);
+    return;
+  }
   const TraceNode& n = s.doc.trace().nodes[size_t(id)];
   ImGui::Text("node %d  parent %d  depth %d", n.id, n.parent, n.depth);
   ImGui::Text("%s -> %s", std::string(traceStepName(n.step)).c_str(), std::string(traceOutcomeName(n.outcome)).c_str());
@@ -198,6 +202,87 @@ void nodeSection(ViewerState& s) {
   if (!n.note.empty()) ImGui::TextWrapped("note: %s", n.note.c_str());
 }
 
+std::string resultRow(const ViewerDocument& doc, int k) {
+  char row[128];
+  if (doc.placements()) {
+    const Placement& p = doc.placements()->placements[size_t(k)];
+    std::snprintf(row, sizeof row, "%d.  quality %.4g  tips at %.0f deg%s%s", p.rank, p.quality,
+                  p.margin * 180 / std::numbers::pi, p.stable ? "" : "  not stable", p.leaning ? "  leaning" : "");
+  } else {
+    const Grasp& g = doc.grasps()->grasps[size_t(k)];
+    std::snprintf(row, sizeof row, "%d.  epsilon %.4g  volume %.3g  approach %d", g.rank, g.quality.epsilon,
+                  g.quality.volume, g.candidate);
+  }
+  return row;
+}
+
+void contactRows(const std::vector<std::pair<std::string, Contact>>& rows) {
+  if (rows.empty() || !ImGui::TreeNode("contact points")) return;
+  for (const auto& [what, c] : rows)
+    ImGui::Text("%-14s at %.4f %.4f %.4f  n %.2f %.2f %.2f", what.c_str(), c.point.x(), c.point.y(), c.point.z(),
+                c.normal.x(), c.normal.y(), c.normal.z());
+  ImGui::TreePop();
+}
+
+// The shown result in words, and the trace node it came from, when that trace is open.
+void resultDetails(ViewerState& s, int k) {
+  const ViewerDocument& doc = s.doc;
+  int node = -1;
+  std::vector<std::pair<std::string, Contact>> contacts;
+  if (doc.placements()) {
+    const Placement& p = doc.placements()->placements[size_t(k)];
+    node = p.trace_node;
+    const Vec3 at = p.pose.translation();
+    ImGui::Text("placement %d: %s%s, quality %.4g", p.rank, p.stable ? "stable" : "not stable",
+                p.leaning ? ", leaning" : "", p.quality);
+    ImGui::Text("tips at %.1f deg (%.1f on the area's faces)", p.margin * 180 / std::numbers::pi,
+                p.level_margin * 180 / std::numbers::pi);
+    ImGui::Text("object at %.4f %.4f %.4f", at.x(), at.y(), at.z());
+    ImGui::Text("com %.4f %.4f %.4f; support hull %zu corners", p.com.x(), p.com.y(), p.com.z(), p.support_hull.size());
+    ImGui::Text("initial position %d, orientation %d", p.initial_position, p.orientation);
+    for (const Contact& c : p.contacts) contacts.push_back({std::string(contactKindName(c.kind)), c});
+  } else {
+    const Grasp& g = doc.grasps()->grasps[size_t(k)];
+    node = g.trace_node;
+    ImGui::Text("grasp %d: epsilon %.4g, volume %.4g, score %.4g", g.rank, g.quality.epsilon, g.quality.volume,
+                g.quality.score);
+    ImGui::Text("approach %d (patch %d)%s%s", g.candidate, g.approach_patch, g.preset.empty() ? "" : ", preset ",
+                g.preset.c_str());
+    for (const auto& [joint, angle] : g.joints)
+      ImGui::Text("  %s  %.1f deg", joint.c_str(), angle * 180 / std::numbers::pi);
+    for (const GraspContactPoint& c : g.contacts)
+      contacts.push_back({c.link, Contact{c.point, c.normal, ContactKind::VertexFace}});
+  }
+  ImGui::Text("contacts: %zu", contacts.size());
+  contactRows(contacts);
+  if (doc.hasTrace() && node >= 0 && node < int(doc.trace().nodes.size())) {
+    const std::string label = "Show its trace node (" + std::to_string(node) + ")";
+    if (ImGui::Button(label.c_str())) {
+      s.browser.select(node);
+      s.reveal_selected = true, s.result = -1;
+    }
+  }
+}
+
+void resultsSection(ViewerState& s) {
+  const ViewerDocument& doc = s.doc;
+  if (doc.resultsFile().empty()) {
+    ImGui::TextWrapped("No result file: open one with --placements R.json or --grasps R.json.");
+    return;
+  }
+  const int count = doc.resultCount();
+  ImGui::TextWrapped("%s: %d %s", doc.resultsFile().c_str(), count, doc.placements() ? "placements" : "grasps");
+  if (count == 0) return;
+  ImGui::BeginChild("results", ImVec2(0, 110), true);
+  ImGuiListClipper clipper;
+  clipper.Begin(count);
+  while (clipper.Step())
+    for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k)
+      if (ImGui::Selectable(resultRow(doc, k).c_str(), k == s.result)) s.result = s.last_result = k;
+  ImGui::EndChild();
+  if (s.result >= 0) resultDetails(s, s.result);
+}
+
 void showSection(ViewerState& s) {
   DisplayOptions& d = s.show;
   ImGui::Checkbox("area", &d.area);
@@ -221,6 +306,8 @@ void keysSection() {
       "Up / Down: parent / first child\n"
       "Page Down / Up: next / previous tree\n"
       "Home: the tree's root   B: the best node\n"
+      "R: the result file's results / the trace; in the results\n"
+      "  Right / Left: next / previous, Home or B: the first\n"
       "Space: play the path from the root to the node\n"
       "F: frame the picture   Esc: quit\n"
       "P: pause / resume the planner   S: its next step\n"
@@ -235,6 +322,8 @@ void drawPanel(ViewerState& s, float window_width, float window_height) {
   ImGui::Begin("settle", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(s);
   if (ImGui::CollapsingHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) planSection(s);
+  if (!s.doc.resultsFile().empty() && ImGui::CollapsingHeader("Results", ImGuiTreeNodeFlags_DefaultOpen))
+    resultsSection(s);
   if (ImGui::CollapsingHeader("Trace", ImGuiTreeNodeFlags_DefaultOpen)) traceSection(s);
   if (ImGui::CollapsingHeader("Best stable nodes", ImGuiTreeNodeFlags_DefaultOpen)) rankedSection(s);
   if (ImGui::CollapsingHeader("Node", ImGuiTreeNodeFlags_DefaultOpen)) nodeSection(s);

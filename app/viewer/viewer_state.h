@@ -23,6 +23,8 @@ struct ViewerState {
   bool step_by_step = false;            // the next run starts paused, held at its first step
   std::string message;                  // the last run's outcome or error, one line
   int contact = -1, contact_node = -1;  // the contact singled out in the picture, and whose it is (-1: none)
+  int result = -1;                      // the picture shows this result of the result file (-1: the trace's node)
+  int last_result = 0;                  // the result R goes back to
   bool reveal_selected = true;          // the panel opens the tree down to the selected node (after a move by key)
   bool reframe = false;                 // the camera frames the picture again
   // Space plays the path from the tree's root down to the node selected then: the nodes still to show, and when the

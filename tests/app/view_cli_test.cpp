@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
+#include "settle/io/grasps_io.h"
 #include "settle/io/results_io.h"
 #include "settle/render/image.h"
 #include "test_support.h"
@@ -46,6 +47,11 @@ CliOutcome runViewer(const std::string& args) {
 // without any display: what every check before the window must answer
 CliOutcome runHeadless(const std::string& args) {
   return runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SETTLE_BINARY) + " view " + args);
+}
+
+int shownResult(const CliOutcome& r) {
+  std::smatch m;
+  return std::regex_search(r.out, m, std::regex(R"(\(result (\d+)\))")) ? std::stoi(m[1]) : -99;
 }
 
 int shownNode(const CliOutcome& r) {
@@ -196,6 +202,44 @@ TEST_F(ViewCli, PlansInTheBackgroundAndShowsTheBestNode) {
   expectSameBest("place --scene " + kScene, "placements", kScene, "placements");
 }
 
+// A result file opened in the viewer: its results one by one by key (the first shown at the start), R switching to
+// the trace and back, each result's picture its own.
+TEST_F(ViewCli, StepsThroughAResultFile) {
+  needXvfb();
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --out " + path("r.json") + " --trace " + path("t.json")).code, 0);
+  const int count = int(readPlacements(path("r.json")).placements.size());
+  ASSERT_GE(count, 4);
+  const std::string base =
+      kScene + " --placements " + path("r.json") + " --trace " + path("t.json") + " --screenshot " + path("v.png");
+  EXPECT_EQ(shownResult(runViewer(base)), 0);
+  EXPECT_EQ(shownResult(runViewer(base + " --keys right,right")), 2);
+  EXPECT_EQ(shownResult(runViewer(base + " --keys left")), 0);  // stays at the first
+  EXPECT_EQ(shownResult(runViewer(base + " --keys right,right,right,right,right,right,right,right,right,right")),
+            count - 1);  // and at the last
+  EXPECT_EQ(shownResult(runViewer(base + " --keys right,right,home")), 0);
+  EXPECT_EQ(shownResult(runViewer(base + " --result 3 --keys left")), 2);
+  EXPECT_EQ(shownNode(runViewer(base + " --keys r")), 0);               // the trace, where it stood
+  EXPECT_EQ(shownNode(runViewer(base + " --keys r,right")), 294);       // and moving in it: node 0's first child
+  EXPECT_EQ(shownResult(runViewer(base + " --keys right,r,r")), 1);     // back to the result last shown
+  EXPECT_EQ(shownNode(runViewer(base + " --node 24")), 24);             // --node: the trace first
+
+  ASSERT_EQ(runViewer(base + " --result 0").code, 0);
+  const Shares first = shares(render::readPng(path("v.png")));
+  ASSERT_EQ(runViewer(base + " --result 3").code, 0);
+  const Shares fourth = shares(render::readPng(path("v.png")));
+  EXPECT_GT(first.panel_bg, 0.3);
+  ASSERT_GT(first.green_x, 0) << "no object in the picture";
+  ASSERT_GT(fourth.green_x, 0) << "no object in the picture";
+  EXPECT_GT(std::abs(first.green_x - fourth.green_x), 20) << "placements 0 and 3 lie 18 cm apart";
+
+  // grasps: the gripper around the object, where settle grasp put it
+  ASSERT_EQ(runSettle("grasp --object " + kMug + " --out " + path("g.json")).code, 0);
+  const CliOutcome g = runViewer(kMug + " --grasps " + path("g.json") + " --result 2 --screenshot " + path("g.png"));
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_EQ(shownResult(g), 2);
+  EXPECT_GT(shares(render::readPng(path("g.png"))).green_x, 0) << "no object in the picture";
+}
+
 // --steps N holds the planner after N of its steps (waves): the trace shown then holds the nodes of the first N
 // levels of the trees that settle place writes, and no more.
 TEST_F(ViewCli, HoldsThePlannerAfterItsSteps) {
@@ -218,6 +262,14 @@ TEST_F(ViewCli, HoldsThePlannerAfterItsSteps) {
 
 TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
   writeTrace(placesTrace(), path("t.json"));
+  PlacementResult placements;
+  placements.placements.resize(1);
+  writePlacements(placements, path("r.json"));
+  GraspResult grasps;
+  grasps.gripper = kAssets + "grippers/settle_hand/settle_hand.urdf";
+  grasps.grasps.resize(1);
+  grasps.grasps[0].joints = {{"little_finger", 0.1}};
+  writeGrasps(grasps, path("g.json"));
   const std::string shot = " --screenshot " + path("v.png");
   struct Case {
     std::string args, message;
@@ -234,6 +286,16 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},
       {kMug + " --save-trace " + path("s.json") + shot, "--save-trace: only with --plan"},
       {kMug + " --steps 2" + shot, "--steps: only with --plan"},
+      {kMug + " --result 0" + shot, "--result: give --placements or --grasps too"},
+      {kMug + " --placements " + path("r.json") + shot, "placements are drawn on their area"},
+      {kMug + " " + kBin + " --placements " + path("none.json") + shot, "none.json"},
+      {kMug + " " + kBin + " --placements " + path("r.json") + " --result 1" + shot, "--result 1: the file has 1"},
+      {kMug + " " + kBin + " --placements " + path("r.json") + " --grasps " + path("g.json") + shot,
+       "one result file at a time"},
+      {kMug + " " + kBin + " --placements " + path("r.json") + " --trace " + path("t.json") +
+           " --result 0 --node 0" + shot,
+       "show one of them first"},
+      {kMug + " --grasps " + path("g.json") + shot, "little_finger is not a joint of"},
       {kMug + " --plan grasps --steps 0" + shot, "--steps"},
       {kMug + " --plan grasps --save-trace " + kMug + shot, "mug.obj"},
       {kMug + " --plan placements" + shot, "placements need an area"},
