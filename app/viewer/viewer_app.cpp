@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 #include <thread>
 
 #include "settle/error.h"
@@ -18,25 +17,13 @@
 #include "settle/render/image.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/planning_jobs.h"
+#include "viewer/viewer_actions.h"
+#include "viewer/viewer_help.h"
 #include "viewer/viewer_panel.h"
 #include "viewer/viewer_state.h"
 
 namespace settle::viewer {
 namespace {
-
-const std::map<std::string, int>& scriptKeys() {
-  static const std::map<std::string, int> keys{{"right", GLFW_KEY_RIGHT},
-                                               {"left", GLFW_KEY_LEFT},
-                                               {"up", GLFW_KEY_UP},
-                                               {"down", GLFW_KEY_DOWN},
-                                               {"pagedown", GLFW_KEY_PAGE_DOWN},
-                                               {"pageup", GLFW_KEY_PAGE_UP},
-                                               {"home", GLFW_KEY_HOME},
-                                               {"b", GLFW_KEY_B},
-                                               {"r", GLFW_KEY_R},
-                                               {"f", GLFW_KEY_F}};
-  return keys;
-}
 
 // Dear ImGui over the window, for as long as the window lives.
 class ImGuiLayer {
@@ -60,71 +47,21 @@ class ImGuiLayer {
 
 constexpr double kPlayStep = 0.6;  // seconds a node of a played path is shown
 
-bool pressed(int key) { return ImGui::IsKeyPressed(key, true); }
-
-// Space: starts playing the path down to the selected node from its root, or stops a path playing.
-void togglePlay(ViewerState& s) {
-  if (!s.playing.empty() || s.browser.selected() < 0) {
-    s.playing.clear();
-    return;
-  }
-  s.playing = tracePath(s.doc.trace(), s.browser.selected());
-  s.next_step = glfwGetTime();
-}
-
 // The next node of a played path, when it is due.
 void stepPlay(ViewerState& s) {
-  if (s.playing.empty() || glfwGetTime() < s.next_step) return;
+  if (s.playing.empty() || s.now < s.next_step) return;
   s.browser.select(s.playing.front());
   s.playing.erase(s.playing.begin());
   s.next_step += kPlayStep;
   s.reveal_selected = true;
 }
 
-// R switches between the trace and the result file; in the results Right and Left step, Home and B go to the first.
-// Returns whether the keys were the results' (the trace's keys, Up, Down and the pages, go back to the trace).
-bool resultKeys(ViewerState& s) {
-  const int count = s.doc.resultCount();
-  if (s.result < 0) {
-    if (pressed(GLFW_KEY_R) && count > 0) s.result = std::min(s.last_result, count - 1), s.playing.clear();
-    return s.result >= 0;
-  }
-  if (pressed(GLFW_KEY_RIGHT)) s.result = std::min(s.result + 1, count - 1);
-  if (pressed(GLFW_KEY_LEFT)) s.result = std::max(s.result - 1, 0);
-  if (pressed(GLFW_KEY_HOME) || pressed(GLFW_KEY_B)) s.result = 0;
-  s.last_result = s.result;
-  const bool back = pressed(GLFW_KEY_R) || pressed(GLFW_KEY_UP) || pressed(GLFW_KEY_DOWN) ||
-                    pressed(GLFW_KEY_PAGE_UP) || pressed(GLFW_KEY_PAGE_DOWN);
-  if (!back || !s.doc.hasTrace()) return true;
-  s.result = -1;
-  s.reveal_selected = true;
-  return pressed(GLFW_KEY_R);  // R only switches; the others move in the trace from where it was
-}
-
-// The keys and the mouse over the picture (the panel takes what is over it).
-void handleInput(ViewerState& s, OrbitCamera& camera, GLFWwindow* window, int height) {
+// The keys (each runs its action) and the mouse over the picture (the panel takes what is over it).
+void handleInput(ViewerState& s, OrbitCamera& camera, int height) {
   const ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantCaptureKeyboard && !resultKeys(s)) {
-    TraceBrowser& b = s.browser;
-    const int before = b.selected();
-    if (pressed(GLFW_KEY_RIGHT)) b.next();
-    if (pressed(GLFW_KEY_LEFT)) b.previous();
-    if (pressed(GLFW_KEY_UP)) b.parent();
-    if (pressed(GLFW_KEY_DOWN)) b.firstChild();
-    if (pressed(GLFW_KEY_PAGE_DOWN)) b.nextTree();
-    if (pressed(GLFW_KEY_PAGE_UP)) b.previousTree();
-    if (pressed(GLFW_KEY_HOME) && b.selected() >= 0) b.select(b.roots()[size_t(b.treeOf(b.selected()))]);
-    if (pressed(GLFW_KEY_B) && b.bestNode() >= 0) b.select(b.bestNode());
-    if (b.selected() != before) s.reveal_selected = true, s.playing.clear();
-    if (pressed(GLFW_KEY_SPACE)) togglePlay(s);
-  }
-  if (!io.WantCaptureKeyboard) {
-    if (pressed(GLFW_KEY_F)) s.reframe = true;
-    const PlannerSession::Status st = s.planner.status();
-    if (pressed(GLFW_KEY_P) && st.running) st.pausing ? s.planner.resume() : s.planner.pause();
-    if (pressed(GLFW_KEY_S)) s.planner.step();
-    if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
-  }
+  if (!io.WantCaptureKeyboard)
+    for (const ViewerAction& a : viewerActions())
+      if (ImGui::IsKeyPressed(a.glfw_key, a.repeats)) a.run(s);
   if (io.WantCaptureMouse) return;
   const bool pan = io.MouseDown[1] || (io.MouseDown[0] && io.KeyShift);
   if (pan)
@@ -190,9 +127,7 @@ void requireDisplay() {
 
 void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   for (const std::string& k : o.keys)
-    if (!scriptKeys().count(k))
-      throw Error("--keys: unknown key '" + k +
-                  "' (expected right, left, up, down, pagedown, pageup, home, b, r or f)");
+    if (!scriptedAction(k)) throw Error("--keys: unknown key '" + k + "' (expected one of " + scriptedNames() + ")");
   if (!o.keys.empty() && o.screenshot.empty()) throw Error("--keys: only with --screenshot (a scripted run)");
   ViewerState s(doc);
   if (o.node >= 0) {
@@ -264,7 +199,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
     if (scripted && !planning && key < o.keys.size()) {
-      io.KeysDown[scriptKeys().at(o.keys[key])] = !key_down;
+      io.KeysDown[scriptedAction(o.keys[key])->glfw_key] = !key_down;
       if (key_down) ++key;
       key_down = !key_down;
     }
@@ -274,9 +209,12 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     const float scale = io.DisplaySize.x > 0 ? float(fb_width) / io.DisplaySize.x : 1.0f;
     const int view_width = std::max(1, fb_width - int(kPanelWidth * scale));
     takeFinished(s, o.save_trace);  // before the keys, so that a scripted key finds the run's trace
-    handleInput(s, camera, window, fb_height);
+    s.now = glfwGetTime();
+    handleInput(s, camera, fb_height);
+    if (s.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
     stepPlay(s);
     drawPanel(s, io.DisplaySize.x, io.DisplaySize.y);
+    if (s.help) drawHelp(s, io.DisplaySize.x - kPanelWidth, io.DisplaySize.y);
     ImGui::Render();
 
     const int node = s.browser.empty() ? -1 : s.browser.selected();

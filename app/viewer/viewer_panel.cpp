@@ -11,6 +11,7 @@
 
 #include "commands/trace_pictures.h"
 #include "viewer/planning_jobs.h"
+#include "viewer/viewer_actions.h"
 
 namespace settle::viewer {
 namespace {
@@ -301,17 +302,8 @@ void showSection(ViewerState& s) {
 }
 
 void keysSection() {
-  ImGui::TextWrapped(
-      "Right / Left: next / previous node of the tree (depth first)\n"
-      "Up / Down: parent / first child\n"
-      "Page Down / Up: next / previous tree\n"
-      "Home: the tree's root   B: the best node\n"
-      "R: the result file's results / the trace; in the results\n"
-      "  Right / Left: next / previous, Home or B: the first\n"
-      "Space: play the path from the root to the node\n"
-      "F: frame the picture   Esc: quit\n"
-      "P: pause / resume the planner   S: its next step\n"
-      "Mouse: left drag turns, right drag (or Shift) pans, wheel zooms");
+  for (const ViewerAction& a : viewerActions()) ImGui::Text("%-10s %s", a.key, a.does);
+  ImGui::TextWrapped("Mouse: left drag turns, right drag (or Shift) pans, wheel zooms. H: all of it, with buttons.");
 }
 
 }  // namespace
@@ -320,6 +312,7 @@ void drawPanel(ViewerState& s, float window_width, float window_height) {
   ImGui::SetNextWindowPos(ImVec2(window_width - kPanelWidth, 0));
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, window_height));
   ImGui::Begin("settle", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  if (ImGui::Button(s.help ? "Close the help (H)" : "Help (H)")) s.help = !s.help;
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(s);
   if (ImGui::CollapsingHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) planSection(s);
   if (!s.doc.resultsFile().empty() && ImGui::CollapsingHeader("Results", ImGuiTreeNodeFlags_DefaultOpen))

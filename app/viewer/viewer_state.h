@@ -27,6 +27,9 @@ struct ViewerState {
   int last_result = 0;                  // the result R goes back to
   bool reveal_selected = true;          // the panel opens the tree down to the selected node (after a move by key)
   bool reframe = false;                 // the camera frames the picture again
+  bool help = false;                    // the help window is open
+  bool quit = false;                    // the window closes
+  double now = 0;                       // the window's clock this frame, seconds
   // Space plays the path from the tree's root down to the node selected then: the nodes still to show, and when the
   // next one is due (seconds, the window's clock)
   std::vector<int> playing;

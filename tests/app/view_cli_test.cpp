@@ -84,6 +84,7 @@ Trace placesTrace() {
 
 struct Shares {
   double panel_bg = 0, view_bg = 0;  // ImGui's light window colour in the panel; the renderer's background left of it
+  double window_bg = 0;              // ImGui's window colour left of the panel: a window over the picture
   double green_x = -1;               // mean column of the object's green pixels
   size_t cyan = 0;                   // pixels of the highlight's cyan (a marked contact) in the picture
 };
@@ -93,7 +94,7 @@ Shares shares(const render::Image& im) {
   auto near = [](const uint8_t* p, int r, int g, int b) {
     return std::abs(p[0] - r) <= 3 && std::abs(p[1] - g) <= 3 && std::abs(p[2] - b) <= 3;
   };
-  size_t panel = 0, view = 0, green = 0;
+  size_t panel = 0, view = 0, window = 0, green = 0;
   double green_sum = 0;
   for (int y = 0; y < im.height; ++y)
     for (int x = 0; x < im.width; ++x) {
@@ -102,12 +103,14 @@ Shares shares(const render::Image& im) {
         panel += near(p, 240, 240, 240);
       } else {
         view += near(p, 247, 247, 250);
+        window += near(p, 240, 240, 240);
         if (p[1] > p[0] + 40 && p[1] > p[2] + 40) ++green, green_sum += x;
         s.cyan += p[0] < 90 && p[1] > 150 && p[2] > 180 && p[2] > p[1];
       }
     }
   s.panel_bg = double(panel) / (double(kPanel) * im.height);
   s.view_bg = double(view) / (double(im.width - kPanel) * im.height);
+  s.window_bg = double(window) / (double(im.width - kPanel) * im.height);
   if (green > 500) s.green_x = green_sum / double(green);
   return s;
 }
@@ -154,6 +157,22 @@ TEST_F(ViewCli, StepsThroughATraceByKeys) {
   ASSERT_GT(sb.green_x, 0) << "no object in the picture";
   // the mug 0.2 m further along +x, which the iso view shows to the right
   EXPECT_GT(sa.green_x, sb.green_x + 40);
+}
+
+// H opens the help window over the picture (and closes it again); the panel's keys are the help's.
+TEST_F(ViewCli, OpensItsHelpByKey) {
+  needXvfb();
+  const std::string base = kScene + " --screenshot ";
+  ASSERT_EQ(runViewer(base + path("plain.png")).code, 0);
+  ASSERT_EQ(runViewer(base + path("help.png") + " --keys h").code, 0);
+  ASSERT_EQ(runViewer(base + path("closed.png") + " --keys h,h").code, 0);
+  const Shares plain = shares(render::readPng(path("plain.png")));
+  const Shares help = shares(render::readPng(path("help.png")));
+  const Shares closed = shares(render::readPng(path("closed.png")));
+  // the help's window, 640 pixels wide and 80% of the height: 43% of the picture, a quarter of it its background
+  EXPECT_GT(help.window_bg, plain.window_bg + 0.15) << plain.window_bg << " " << help.window_bg;
+  EXPECT_NEAR(closed.window_bg, plain.window_bg, 0.01);
+  EXPECT_NEAR(closed.view_bg, plain.view_bg, 0.01);
 }
 
 // --contact K marks contact K of --node N: a cyan sphere in the picture, absent without it.
