@@ -40,6 +40,7 @@ add_executable(settle
   viewer/viewer_actions.cpp
   viewer/viewer_help.cpp
   viewer/viewer_panel.cpp
+  viewer/viewer_parameters.cpp
   viewer/viewer_app.cpp
   bench/bench_base.cpp
   bench/bench_place.cpp

@@ -10,23 +10,25 @@
 namespace settle::viewer {
 namespace {
 
-constexpr int kTriangles = 1000;  // the paper's, and settle place's and settle grasp's default
-
-Mesh simplified(const Mesh& mesh) {
-  return mesh.triangles.size() > size_t(kTriangles) ? simplifyMesh(mesh, kTriangles) : mesh;
+Mesh simplified(const Mesh& mesh, int triangles) {
+  return triangles > 0 && mesh.triangles.size() > size_t(triangles) ? simplifyMesh(mesh, triangles) : mesh;
 }
 
 }  // namespace
 
-PlannerSession::Job placementJob(const ViewerDocument& doc) {
+PlacementParams defaultPlacementParams(const ViewerDocument& doc) {
+  PlacementParams p;
+  p.gravity = doc.base().gravity;
+  if (doc.scene()) p = doc.scene()->placement.over(p);  // what the scene's "planner" object sets
+  return p;
+}
+
+PlannerSession::Job placementJob(const ViewerDocument& doc, const PlacementParams& p, int triangles) {
   const render::SceneContent& base = doc.base();
   if (!base.area) throw Error("view: placements need an area to lie on");
-  PlacementParams p;
-  p.gravity = base.gravity;
-  if (doc.scene()) p = doc.scene()->placement.over(p);  // what the scene's "planner" object sets
   return [object = base.object->mesh, object_pose = base.object->pose, area = base.area->mesh,
-          area_pose = base.area->pose, p](const PlannerSession::Progress& progress) {
-    const Mesh o = simplified(*object), a = transformed(*area, area_pose);
+          area_pose = base.area->pose, p, triangles](const PlannerSession::Progress& progress) {
+    const Mesh o = simplified(*object, triangles), a = transformed(*area, area_pose);
     BackendOptions options;
     options.tolerance = defaultTolerance(o, a);
     auto backend = app::makeBackend("auto", options);
@@ -36,14 +38,14 @@ PlannerSession::Job placementJob(const ViewerDocument& doc) {
   };
 }
 
-PlannerSession::Job graspJob(ViewerDocument& doc) {
+PlannerSession::Job graspJob(ViewerDocument& doc, const GraspParams& params, int triangles) {
   const render::SceneContent& base = doc.base();
   const Gripper* gripper = &doc.gripper();
   std::shared_ptr<const Mesh> area = base.area ? base.area->mesh : nullptr;
   const Pose to_object = base.object->pose.inverse() * (base.area ? base.area->pose : Pose::Identity());
-  return [object = base.object->mesh, area, to_object, gripper,
-          file = doc.gripperFile()](const PlannerSession::Progress& progress) {
-    const Mesh o = simplified(*object);
+  return [object = base.object->mesh, area, to_object, gripper, file = doc.gripperFile(), params,
+          triangles](const PlannerSession::Progress& progress) {
+    const Mesh o = simplified(*object, triangles);
     std::optional<Mesh> obstacle;
     if (area) obstacle = transformed(*area, to_object);
     BackendOptions options;
@@ -51,7 +53,7 @@ PlannerSession::Job graspJob(ViewerDocument& doc) {
     auto backend = app::makeBackend("auto", options);
     Trace trace;
     trace.gripper = file;
-    planGrasps(o, *gripper, GraspParams{}, *backend, &trace, {obstacle ? &*obstacle : nullptr},
+    planGrasps(o, *gripper, params, *backend, &trace, {obstacle ? &*obstacle : nullptr},
                [&](int done, int all) { progress(done, all, trace); });
     return trace;
   };

@@ -159,8 +159,8 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")
     throw Error("--plan: expected placements or grasps, got '" + o.plan + "'");
   const PlannerSession::Job job = o.plan.empty()       ? PlannerSession::Job{}
-                                  : o.plan == "grasps" ? graspJob(doc)
-                                                       : placementJob(doc);
+                                  : o.plan == "grasps" ? graspJob(doc, s.grasp, s.triangles)
+                                                       : placementJob(doc, s.placement, s.triangles);
   requireDisplay();
   if (job) {
     s.planner.start(o.plan, job, o.steps > 0);

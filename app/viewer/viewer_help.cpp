@@ -32,9 +32,10 @@ const Term kOutcomes[] = {
     {"expanded", "not stable yet: the planner went on from here, its children are the next steps"},
     {"max_depth", "the tree reached its depth (--depth) before the object came to rest"},
     {"no_contact", "the motion met nothing: the object fell without touching the area, or turned its whole range"},
-    {"rejected", "given up, the note says why: a turn blocked at once (it would drive the object into the area), "
-                 "an object stuck; for grasps a base not reached, a link in the object or the area, no force "
-                 "closure"},
+    {"rejected",
+     "given up, the note says why: a turn blocked at once (it would drive the object into the area), "
+     "an object stuck; for grasps a base not reached, a link in the object or the area, no force "
+     "closure"},
 };
 const Term kContacts[] = {
     {"vertex_face", "a vertex of the moving mesh on a face of the fixed one"},

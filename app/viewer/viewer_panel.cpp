@@ -12,6 +12,7 @@
 #include "commands/trace_pictures.h"
 #include "viewer/planning_jobs.h"
 #include "viewer/viewer_actions.h"
+#include "viewer/viewer_parameters.h"
 
 namespace settle::viewer {
 namespace {
@@ -38,7 +39,8 @@ void sceneSection(ViewerState& s) {
 
 void startRun(ViewerState& s, const char* what, bool grasp) {
   try {
-    s.planner.start(what, grasp ? graspJob(s.doc) : placementJob(s.doc), s.step_by_step);
+    s.planner.start(what, grasp ? graspJob(s.doc, s.grasp, s.triangles) : placementJob(s.doc, s.placement, s.triangles),
+                    s.step_by_step);
     s.message = std::string("planning ") + what + (s.step_by_step ? ", a step at a time..." : "...");
   } catch (const std::exception& e) {
     s.message = e.what();
@@ -70,6 +72,22 @@ void planSection(ViewerState& s) {
       ImGui::SetTooltip(
           "Hold after each step of the planner: every tree one level deeper (placements), or one phase of every\n"
           "approach (grasps: the approach, the base, then each closing joint). Step goes on, Resume runs to the end.");
+    if (ImGui::TreeNode("parameters")) {
+      triangleCount(s.triangles);
+      if (s.doc.base().area && ImGui::TreeNodeEx("placements", ImGuiTreeNodeFlags_DefaultOpen)) {
+        placementParameters(s.placement, defaultPlacementParams(s.doc));
+        ImGui::TreePop();
+      }
+      if (ImGui::TreeNodeEx("grasps", ImGuiTreeNodeFlags_DefaultOpen)) {
+        try {
+          graspParameters(s.grasp, s.doc.gripper().hand);
+        } catch (const std::exception& e) {  // a gripper that does not load: planning grasps will say so too
+          ImGui::TextWrapped("%s", e.what());
+        }
+        ImGui::TreePop();
+      }
+      ImGui::TreePop();
+    }
   }
   if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
 }

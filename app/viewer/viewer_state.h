@@ -7,20 +7,24 @@
 #include <vector>
 
 #include "viewer/planner_session.h"
+#include "viewer/planning_jobs.h"
 #include "viewer/trace_browser.h"
 #include "viewer/viewer_document.h"
 
 namespace settle::viewer {
 
 struct ViewerState {
-  explicit ViewerState(ViewerDocument& d) : doc(d) {
+  explicit ViewerState(ViewerDocument& d) : doc(d), placement(defaultPlacementParams(d)) {
     if (doc.hasTrace()) browser.reset(&doc.trace());
   }
   ViewerDocument& doc;
   TraceBrowser browser;
   DisplayOptions show;
-  PlannerSession planner;               // declared after doc, so a run still going ends before the document does
-  bool step_by_step = false;            // the next run starts paused, held at its first step
+  PlannerSession planner;     // declared after doc, so a run still going ends before the document does
+  bool step_by_step = false;  // the next run starts paused, held at its first step
+  PlacementParams placement;  // what the next run plans with, as the panel set them
+  GraspParams grasp;
+  int triangles = 1000;                 // the object simplified to this many first (the planners' default)
   std::string message;                  // the last run's outcome or error, one line
   int contact = -1, contact_node = -1;  // the contact singled out in the picture, and whose it is (-1: none)
   int result = -1;                      // the picture shows this result of the result file (-1: the trace's node)

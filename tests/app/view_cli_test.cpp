@@ -259,6 +259,31 @@ TEST_F(ViewCli, StepsThroughAResultFile) {
   EXPECT_GT(shares(render::readPng(path("g.png"))).green_x, 0) << "no object in the picture";
 }
 
+// The panel's parameters start as settle place --scene's: a scene that asks for shallow trees gets them in the viewer,
+// node for node as settle place plans them.
+TEST_F(ViewCli, PlansWithTheScenesParameters) {
+  needXvfb();
+  {
+    std::ofstream scene(path("s.json"));
+    scene << nlohmann::json{{"schema", "settle.scene/1"},
+                            {"object", {{"mesh", kMug}}},
+                            {"area", {{"mesh", kBin}}},
+                            {"planner", {{"spacing", 0.08}, {"depth", 2}, {"com", "volume"}}}};
+  }
+  ASSERT_EQ(runSettle("place --scene " + path("s.json") + " --trace " + path("cli.json")).code, 0);
+  const CliOutcome r = runViewer(path("s.json") + " --plan placements --save-trace " + path("view.json") +
+                                 " --screenshot " + path("v.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Trace cli = readTrace(path("cli.json")), view = readTrace(path("view.json"));
+  ASSERT_EQ(view.nodes.size(), cli.nodes.size());
+  int deepest = 0;
+  for (size_t i = 0; i < view.nodes.size(); ++i) {
+    deepest = std::max(deepest, view.nodes[i].depth);
+    EXPECT_EQ(view.nodes[i].pose.matrix(), cli.nodes[i].pose.matrix()) << i;
+  }
+  EXPECT_EQ(deepest, 1) << "depth 2: a root and its children";
+}
+
 // --steps N holds the planner after N of its steps (waves): the trace shown then holds the nodes of the first N
 // levels of the trees that settle place writes, and no more.
 TEST_F(ViewCli, HoldsThePlannerAfterItsSteps) {
