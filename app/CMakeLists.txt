@@ -37,6 +37,7 @@ add_executable(settle
   viewer/viewer_document.cpp
   viewer/planner_session.cpp
   viewer/planning_jobs.cpp
+  viewer/script_player.cpp
   viewer/viewer_actions.cpp
   viewer/viewer_help.cpp
   viewer/viewer_panel.cpp

@@ -54,6 +54,10 @@ void addViewCommand(CLI::App& root) {
                   "with --screenshot: keys to press first, comma-separated (right, left, up, down, pagedown, "
                   "pageup, home, b, r, f)")
       ->delimiter(',');
+  cmd->add_option("--mouse", o->view.mouse,
+                  "with --screenshot, after the keys: mouse gestures, comma-separated: drag:DX:DY (turn the view), "
+                  "pan:DX:DY, wheel:N (zoom), click:X:Y (window coordinates)")
+      ->delimiter(',');
   cmd->add_option("--timeout", o->view.timeout, "with --screenshot: most seconds to wait for --plan")
       ->check(positiveNumber());
   cmd->callback([o] {

@@ -17,6 +17,7 @@
 #include "settle/render/image.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/planning_jobs.h"
+#include "viewer/script_player.h"
 #include "viewer/viewer_actions.h"
 #include "viewer/viewer_help.h"
 #include "viewer/viewer_panel.h"
@@ -126,9 +127,9 @@ void requireDisplay() {
 }
 
 void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
-  for (const std::string& k : o.keys)
-    if (!scriptedAction(k)) throw Error("--keys: unknown key '" + k + "' (expected one of " + scriptedNames() + ")");
+  ScriptPlayer script(o.keys, o.mouse);
   if (!o.keys.empty() && o.screenshot.empty()) throw Error("--keys: only with --screenshot (a scripted run)");
+  if (!o.mouse.empty() && o.screenshot.empty()) throw Error("--mouse: only with --screenshot (a scripted run)");
   ViewerState s(doc);
   if (o.node >= 0) {
     if (!doc.hasTrace()) throw Error("--node: give --trace too");
@@ -177,11 +178,10 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   render::DrawList list;
   int shown = -2;  // the node the draw list is of (-1: the scene alone)
   int shown_result = -1;
+  int settled = 0;  // scripted: frames since the script and the planning ended
   DisplayOptions shown_with;
   int shown_contact = -1;
   bool framed = false;
-  size_t key = 0;  // scripted: the next key; each is pressed in one frame and released in the next
-  bool key_down = false;
   const auto started = std::chrono::steady_clock::now();
 
   while (!glfwWindowShouldClose(window)) {
@@ -198,11 +198,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
-    if (scripted && !planning && key < o.keys.size()) {
-      io.KeysDown[scriptedAction(o.keys[key])->glfw_key] = !key_down;
-      if (key_down) ++key;
-      key_down = !key_down;
-    }
+    if (scripted && !planning) script.play(io, (io.DisplaySize.x - kPanelWidth) / 2, io.DisplaySize.y / 2);
     ImGui::NewFrame();
     int fb_width = 0, fb_height = 0;
     glfwGetFramebufferSize(window, &fb_width, &fb_height);
@@ -243,9 +239,10 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
         throw Error("view: the planning took longer than --timeout " + std::to_string(int(o.timeout)) + " s");
       // written after the last key and a finished run (its end and its result are handed over under one lock, so a
       // run not running at the frame's start was taken in by this frame) or one held at its --steps (its report is
-      // handed over before it holds), the picture being of the node selected
-      if (!planning && key >= o.keys.size() && shown == node && shown_result == s.result &&
-          ImGui::GetFrameCount() > 2) {
+      // handed over before it holds), the picture being of the node selected; and two frames later, for a window
+      // the last event opened measures its contents in its first frame and lays them out in the next
+      settled = !planning && script.done() && shown == node && shown_result == s.result ? settled + 1 : 0;
+      if (settled > 2) {
         render::writePng(renderer.readWindow(fb_width, fb_height), o.screenshot);
         if (s.result >= 0)
           std::printf("  wrote %s (result %d)\n", o.screenshot.c_str(), s.result);

@@ -11,15 +11,16 @@ namespace settle::viewer {
 
 struct ViewerOptions {
   int width = 1600, height = 900;
-  int node = -1;                  // the node shown first (default: the trace's first root)
-  int contact = -1;               // with node: its contact marked in the picture
-  int result = -1;                // the result of the result file shown first (default: 0 when one is given)
-  std::string plan;               // "placements" or "grasps": start planning at once
-  std::string save_trace;         // with plan: write the planned trace here when it is done
-  int steps = 0;                  // with plan: hold the run after this many of its steps (0: run to its end)
-  std::string screenshot;         // write the window here and quit, after the keys (and the planning)
-  std::vector<std::string> keys;  // with screenshot: keys pressed one a frame (right, left, up, down, ...)
-  double timeout = 600;           // with screenshot: most seconds to wait for the planning
+  int node = -1;                   // the node shown first (default: the trace's first root)
+  int contact = -1;                // with node: its contact marked in the picture
+  int result = -1;                 // the result of the result file shown first (default: 0 when one is given)
+  std::string plan;                // "placements" or "grasps": start planning at once
+  std::string save_trace;          // with plan: write the planned trace here when it is done
+  int steps = 0;                   // with plan: hold the run after this many of its steps (0: run to its end)
+  std::string screenshot;          // write the window here and quit, after the keys (and the planning)
+  std::vector<std::string> keys;   // with screenshot: keys pressed one a frame (right, left, up, down, ...)
+  std::vector<std::string> mouse;  // with screenshot, after the keys: drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y
+  double timeout = 600;            // with screenshot: most seconds to wait for the planning
 };
 
 /// Throws settle::Error when there is no display to open a window on (DISPLAY and WAYLAND_DISPLAY unset).

@@ -86,6 +86,7 @@ struct Shares {
   double panel_bg = 0, view_bg = 0;  // ImGui's light window colour in the panel; the renderer's background left of it
   double window_bg = 0;              // ImGui's window colour left of the panel: a window over the picture
   double green_x = -1;               // mean column of the object's green pixels
+  size_t green = 0;                  // how many there are
   size_t cyan = 0;                   // pixels of the highlight's cyan (a marked contact) in the picture
 };
 
@@ -112,7 +113,19 @@ Shares shares(const render::Image& im) {
   s.view_bg = double(view) / (double(im.width - kPanel) * im.height);
   s.window_bg = double(window) / (double(im.width - kPanel) * im.height);
   if (green > 500) s.green_x = green_sum / double(green);
+  s.green = green;
   return s;
+}
+
+// The share of pixels of the picture (left of the panel) that differ between two screenshots.
+double changedShare(const render::Image& a, const render::Image& b) {
+  size_t changed = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width - kPanel; ++x) {
+      const uint8_t *p = a.pixel(x, y), *q = b.pixel(x, y);
+      changed += std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 30;
+    }
+  return double(changed) / (double(a.width - kPanel) * a.height);
 }
 
 class ViewCli : public ::testing::Test {
@@ -173,6 +186,30 @@ TEST_F(ViewCli, OpensItsHelpByKey) {
   EXPECT_GT(help.window_bg, plain.window_bg + 0.15) << plain.window_bg << " " << help.window_bg;
   EXPECT_NEAR(closed.window_bg, plain.window_bg, 0.01);
   EXPECT_NEAR(closed.view_bg, plain.view_bg, 0.01);
+}
+
+// Scripted mouse gestures over the picture move the camera as a person's would; a click in the panel works its button.
+TEST_F(ViewCli, TheMouseTurnsPansZoomsAndClicks) {
+  needXvfb();
+  auto look = [&](const std::string& mouse) {
+    const std::string png = path("m" + std::to_string(std::hash<std::string>{}(mouse)) + ".png");
+    const CliOutcome r = runViewer(kScene + " --screenshot " + png + (mouse.empty() ? "" : " --mouse " + mouse));
+    EXPECT_EQ(r.code, 0) << mouse << ": " << r.err;
+    return render::readPng(png);
+  };
+  const render::Image plain_image = look(""), turned_image = look("drag:200:0");
+  const Shares plain = shares(plain_image);
+  ASSERT_GT(plain.green_x, 0) << "no object in the picture";
+  const Shares zoomed = shares(look("wheel:5")), panned = shares(look("pan:150:0"));
+  const Shares help = shares(look("click:1200:35"));  // the panel's Help button, the first thing in it
+  const Shares picture_click = shares(look("click:300:300"));
+  EXPECT_GT(changedShare(plain_image, turned_image), 0.1) << "a drag turns the view";
+  EXPECT_EQ(changedShare(plain_image, look("drag:0:0")), 0.0) << "a drag that goes nowhere turns nothing";
+  EXPECT_GT(zoomed.green, plain.green * 3 / 2) << "the wheel zooms in: the object larger";
+  EXPECT_GT(panned.green_x, plain.green_x + 50) << "a right drag to the right moves the picture along";
+  EXPECT_NEAR(double(panned.green), double(plain.green), 0.3 * double(plain.green)) << "and does not zoom";
+  EXPECT_GT(help.window_bg, plain.window_bg + 0.15) << "the Help button opens the help";
+  EXPECT_NEAR(picture_click.window_bg, plain.window_bg, 0.01) << "a click on the picture opens nothing";
 }
 
 // --contact K marks contact K of --node N: a cyan sphere in the picture, absent without it.
@@ -325,6 +362,9 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " " + kBin + " --trace " + path("t.json") + " --node 9" + shot, "--node 9: the trace has 4 nodes"},
       {kMug + " " + kBin + " --trace " + path("t.json") + " --keys right,sideways" + shot, "unknown key 'sideways'"},
       {kMug + " --keys right", "--keys: only with --screenshot"},
+      {kMug + " --mouse wheel:1", "--mouse: only with --screenshot"},
+      {kMug + " --mouse drag:1x:0" + shot, "--mouse: 'drag:1x:0': '1x' is not a number"},
+      {kMug + " --mouse stroke:1:2" + shot, "expected drag:DX:DY, pan:DX:DY, wheel:N or click:X:Y"},
       {kMug + " " + kBin + " --trace " + path("t.json") + " --contact 0" + shot, "--contact: give --node too"},
       {kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --contact 0" + shot, "node 1 has 0 contacts"},
       {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},

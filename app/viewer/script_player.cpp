@@ -1,0 +1,86 @@
+#include "viewer/script_player.h"
+
+#include <imgui.h>
+
+#include <cstdlib>
+
+#include "settle/error.h"
+#include "viewer/viewer_actions.h"
+
+namespace settle::viewer {
+namespace {
+
+constexpr int kDragSteps = 8;  // a drag's moves, so that it arrives as a hand's would: in several frames
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> parts;
+  size_t from = 0;
+  for (size_t at; (at = text.find(':', from)) != std::string::npos; from = at + 1)
+    parts.push_back(text.substr(from, at - from));
+  parts.push_back(text.substr(from));
+  return parts;
+}
+
+float number(const std::string& text, const std::string& entry) {
+  char* end = nullptr;
+  const float v = std::strtof(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw Error("--mouse: '" + entry + "': '" + text + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+ScriptPlayer::ScriptPlayer(const std::vector<std::string>& keys, const std::vector<std::string>& mouse) {
+  for (const std::string& k : keys) {
+    const ViewerAction* a = scriptedAction(k);
+    if (!a) throw Error("--keys: unknown key '" + k + "' (expected one of " + scriptedNames() + ")");
+    frames_.push_back({a->glfw_key, true});
+    frames_.push_back({a->glfw_key, false});
+  }
+  for (const std::string& m : mouse) {
+    const std::vector<std::string> p = split(m);
+    const std::string& what = p.front();
+    const size_t args = what == "wheel" ? 2 : 3;
+    if ((what != "drag" && what != "pan" && what != "wheel" && what != "click") || p.size() != args)
+      throw Error("--mouse: '" + m + "': expected drag:DX:DY, pan:DX:DY, wheel:N or click:X:Y");
+    Frame f;
+    f.mouse = true;
+    if (what == "wheel") {
+      frames_.push_back(f);  // the pointer over the picture first
+      f.wheel = number(p[1], m);
+      frames_.push_back(f);
+      continue;
+    }
+    const float x = number(p[1], m), y = number(p[2], m);
+    if (what == "click") {
+      f.from_centre = false, f.x = x, f.y = y;
+      frames_.push_back(f);
+      f.button = 0;
+      frames_.push_back(f);
+      f.button = -1;
+      frames_.push_back(f);
+      continue;
+    }
+    frames_.push_back(f);
+    f.button = what == "drag" ? 0 : 1;
+    for (int i = 0; i <= kDragSteps; ++i) {
+      f.x = x * float(i) / kDragSteps, f.y = y * float(i) / kDragSteps;
+      frames_.push_back(f);
+    }
+    f.button = -1;
+    frames_.push_back(f);
+  }
+}
+
+void ScriptPlayer::play(ImGuiIO& io, float cx, float cy) {
+  if (done()) return;
+  const Frame& f = frames_[next_++];
+  if (f.key >= 0) io.KeysDown[f.key] = f.key_down;
+  if (!f.mouse) return;
+  io.MousePos = f.from_centre ? ImVec2(cx + f.x, cy + f.y) : ImVec2(f.x, f.y);
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = b == f.button;
+  io.MouseWheel = f.wheel;
+}
+
+}  // namespace settle::viewer
