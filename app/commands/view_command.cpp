@@ -39,6 +39,8 @@ void addViewCommand(CLI::App& root) {
                   "or a phase of every approach); Step and Resume go on")
       ->check(positiveNumber());
   cmd->add_option("--save-trace", o->view.save_trace, "with --plan: write the planned trace here when it is done");
+  cmd->add_option("--save-results", o->view.save_results,
+                  "with --plan: write its results here when it is done (as settle place --out or settle grasp --out)");
   cmd->add_option("--gripper", o->inputs.gripper,
                   "the gripper URDF of grasps (default: the trace's, else the scene's, else the bundled hand)");
   cmd->add_option("--hand", o->inputs.hand, "its hand file (default: NAME.hand.json beside the URDF)");
@@ -65,6 +67,7 @@ void addViewCommand(CLI::App& root) {
     inputs.insert(inputs.end(),
                   {o->inputs.trace, o->inputs.gripper, o->inputs.hand, o->inputs.placements, o->inputs.grasps});
     requireOutputs(o->view.screenshot, o->view.save_trace, "", inputs);
+    requireOutputs(o->view.save_results, "", "", inputs);
     viewer::ViewerDocument doc(o->inputs);  // everything read and checked before a window opens
     viewer::runViewer(doc, o->view);
   });

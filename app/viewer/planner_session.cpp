@@ -71,7 +71,7 @@ bool PlannerSession::start(std::string what, Job job, bool paused) {
       if (cancel_) throw Cancelled{};
     };
     try {
-      f.trace = job(progress);
+      f.planned = job(progress);
     } catch (const Cancelled&) {
       f.error = "cancelled";
     } catch (const std::exception& e) {

@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include "settle/grasp.h"
+#include "settle/placement.h"
 #include "settle/trace.h"
 
 namespace settle::viewer {
@@ -21,8 +23,14 @@ class PlannerSession {
   /// (done, all, the trace so far): a job calls it where the planner reports progress. It also ends a cancelled run
   /// (it throws from there).
   using Progress = std::function<void(int, int, const Trace&)>;
-  /// A run: plans and returns its trace; throws settle::Error when it cannot.
-  using Job = std::function<Trace(const Progress&)>;
+  /// What a run planned: its trace, and the results the planner ranked (placements or grasps).
+  struct Planned {
+    Trace trace;
+    std::optional<PlacementResult> placements;
+    std::optional<GraspResult> grasps;
+  };
+  /// A run: plans and returns what it planned; throws settle::Error when it cannot.
+  using Job = std::function<Planned(const Progress&)>;
 
   struct Status {
     bool running = false;
@@ -34,8 +42,8 @@ class PlannerSession {
   };
   struct Finished {
     std::string what;
-    std::optional<Trace> trace;  // empty when the run failed or was cancelled
-    std::string error;           // why not; "cancelled" for a cancelled run
+    std::optional<Planned> planned;  // empty when the run failed or was cancelled
+    std::string error;               // why not; "cancelled" for a cancelled run
     double seconds = 0;
   };
 

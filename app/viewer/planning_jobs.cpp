@@ -32,9 +32,14 @@ PlannerSession::Job placementJob(const ViewerDocument& doc, const PlacementParam
     BackendOptions options;
     options.tolerance = defaultTolerance(o, a);
     auto backend = app::makeBackend("auto", options);
-    Trace trace;
-    planPlacements(o, a, p, *backend, &trace, object_pose, [&](int done, int all) { progress(done, all, trace); });
-    return trace;
+    PlannerSession::Planned planned;
+    Trace& trace = planned.trace;
+    planned.placements =
+        planPlacements(o, a, p, *backend, &trace, object_pose, [&](int done, int all) { progress(done, all, trace); });
+    planned.placements->object = object->name;
+    planned.placements->area = area->name;
+    planned.placements->device = app::backendDevice(*backend);
+    return planned;
   };
 }
 
@@ -51,11 +56,15 @@ PlannerSession::Job graspJob(ViewerDocument& doc, const GraspParams& params, int
     BackendOptions options;
     options.tolerance = defaultTolerance(o, o);
     auto backend = app::makeBackend("auto", options);
-    Trace trace;
+    PlannerSession::Planned planned;
+    Trace& trace = planned.trace;
     trace.gripper = file;
-    planGrasps(o, *gripper, params, *backend, &trace, {obstacle ? &*obstacle : nullptr},
-               [&](int done, int all) { progress(done, all, trace); });
-    return trace;
+    planned.grasps = planGrasps(o, *gripper, params, *backend, &trace, {obstacle ? &*obstacle : nullptr},
+                                [&](int done, int all) { progress(done, all, trace); });
+    planned.grasps->object = object->name;
+    planned.grasps->gripper = file;
+    planned.grasps->device = app::backendDevice(*backend);
+    return planned;
   };
 }
 

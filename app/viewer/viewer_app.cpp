@@ -90,30 +90,40 @@ void takePartial(ViewerState& s) {
 
 // A finished background run: its trace shown from its best node (and written to `save`, when named), or why there is
 // none.
-void takeFinished(ViewerState& s, const std::string& save) {
+void takeFinished(ViewerState& s, const ViewerOptions& o) {
   takePartial(s);
   std::optional<PlannerSession::Finished> f = s.planner.sync();
   if (!f) return;
   char took[32];
   std::snprintf(took, sizeof took, "%.1f s", f->seconds);
-  if (!f->trace) {
+  if (!f->planned) {
     s.message = f->what + ": " + f->error;
     return;
   }
-  const size_t nodes = f->trace->nodes.size();
+  PlannerSession::Planned& planned = *f->planned;
+  const size_t nodes = planned.trace.nodes.size();
+  const std::string name = f->what + " planned here";
   try {
-    s.doc.setTrace(std::move(*f->trace), f->what + " planned here", true);
+    s.doc.setTrace(std::move(planned.trace), name, true);
+    s.doc.setResults(std::move(planned.placements), std::move(planned.grasps), name, true);
   } catch (const std::exception& e) {
     s.message = e.what();
     return;
   }
   s.browser.reset(&s.doc.trace());
   s.playing.clear();
-  if (!save.empty()) s.doc.saveTrace(save);  // checked before the planning began
+  s.result = -1, s.last_result = 0;
+  const std::string file = f->what + ".json";  // Save's suggestion: as settle demo names them
+  file.copy(s.results_path.data(), s.results_path.size() - 1);
+  s.results_path[std::min(file.size(), s.results_path.size() - 1)] = '\0';
+  // both checked before the planning began
+  if (!o.save_trace.empty()) s.doc.saveTrace(o.save_trace);
+  if (!o.save_results.empty() && s.doc.resultCount() > 0) s.doc.saveResults(o.save_results);
   const int best = s.browser.bestNode();
   if (best >= 0) s.browser.select(best);
   s.reveal_selected = true;
   s.message = "planned " + f->what + " in " + took + ": " + std::to_string(nodes) + " nodes, " +
+              std::to_string(s.doc.resultCount()) + " " + f->what + ", " +
               (best >= 0 ? "best node " + std::to_string(best) : std::string("none succeeded"));
 }
 
@@ -156,6 +166,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   // a result file named is what the person came to see, unless --node says otherwise
   if (o.result >= 0 || (o.node < 0 && doc.resultCount() > 0)) s.result = s.last_result = std::max(o.result, 0);
   if (!o.save_trace.empty() && o.plan.empty()) throw Error("--save-trace: only with --plan (what it plans)");
+  if (!o.save_results.empty() && o.plan.empty()) throw Error("--save-results: only with --plan (what it plans)");
   if (o.steps > 0 && o.plan.empty()) throw Error("--steps: only with --plan (whose steps)");
   if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")
     throw Error("--plan: expected placements or grasps, got '" + o.plan + "'");
@@ -204,7 +215,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     glfwGetFramebufferSize(window, &fb_width, &fb_height);
     const float scale = io.DisplaySize.x > 0 ? float(fb_width) / io.DisplaySize.x : 1.0f;
     const int view_width = std::max(1, fb_width - int(kPanelWidth * scale));
-    takeFinished(s, o.save_trace);  // before the keys, so that a scripted key finds the run's trace
+    takeFinished(s, o);  // before the keys, so that a scripted key finds the run's trace
     s.now = glfwGetTime();
     handleInput(s, camera, fb_height);
     if (s.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);

@@ -50,19 +50,42 @@ ViewerDocument::ViewerDocument(const ViewerInputs& inputs) : inputs_(inputs) {
   if (!inputs.trace.empty()) setTrace(readTrace(inputs.trace), inputs.trace);
   if (!inputs.placements.empty() && !inputs.grasps.empty())
     throw Error("view: --placements and --grasps: one result file at a time");
-  if (!inputs.placements.empty()) {
-    if (!base_.area) throw Error(inputs.placements + ": placements are drawn on their area: give one");
-    if (!inputs.pose.empty()) throw Error("view: --pose: a placement result gives the object's pose");
-    placements_ = readPlacements(inputs.placements);
-    results_file_ = inputs.placements;
+  if (!inputs.placements.empty()) setResults(readPlacements(inputs.placements), std::nullopt, inputs.placements);
+  if (!inputs.grasps.empty()) setResults(std::nullopt, readGrasps(inputs.grasps), inputs.grasps);
+}
+
+void ViewerDocument::setResults(std::optional<PlacementResult> placements, std::optional<GraspResult> grasps,
+                                std::string name, bool planned) {
+  if (placements) {
+    if (!base_.area) throw Error(name + ": placements are drawn on their area: give one");
+    if (!inputs_.pose.empty()) throw Error("view: --pose: a placement result gives the object's pose");
   }
-  if (!inputs.grasps.empty()) {
-    grasps_ = readGrasps(inputs.grasps);
-    results_file_ = inputs.grasps;
-    if (!gripper_) named_gripper_ = grasps_->gripper;
-    for (size_t k = 0; k < grasps_->grasps.size(); ++k)
-      app::graspJointValues(inputs.grasps, *grasps_, k, gripper(), gripper_file_);
+  if (grasps) {
+    if (!gripper_) named_gripper_ = grasps->gripper;
+    const Gripper& g = gripper();
+    if (!planned)  // ones planned here were planned with this very gripper
+      for (size_t k = 0; k < grasps->grasps.size(); ++k) app::graspJointValues(name, *grasps, k, g, gripper_file_);
   }
+  placements_ = std::move(placements);
+  grasps_ = std::move(grasps);
+  results_file_ = std::move(name);
+  results_planned_ = planned;
+}
+
+void ViewerDocument::saveResults(const std::string& path) {
+  if (!placements_ && !grasps_) throw Error("view: no results to save");
+  if (path.empty()) throw Error("view: name the file to save the results in");
+  app::requireOutputs(path, "", "", inputFiles());
+  placements_ ? writePlacements(*placements_, path) : writeGrasps(*grasps_, path);
+  results_file_ = path;
+  results_planned_ = false;
+}
+
+std::vector<std::string> ViewerDocument::inputFiles() const {
+  std::vector<std::string> inputs = inputs_.files;
+  inputs.insert(inputs.end(),
+                {inputs_.trace, inputs_.gripper, inputs_.hand, gripper_file_, inputs_.placements, inputs_.grasps});
+  return inputs;
 }
 
 int ViewerDocument::resultCount() const {
@@ -103,10 +126,7 @@ void ViewerDocument::setTrace(Trace trace, std::string name, bool planned) {
 void ViewerDocument::saveTrace(const std::string& path) {
   if (!trace_) throw Error("view: no trace to save");
   if (path.empty()) throw Error("view: name the file to save the trace in");
-  std::vector<std::string> inputs = inputs_.files;
-  inputs.insert(inputs.end(),
-                {inputs_.trace, inputs_.gripper, inputs_.hand, gripper_file_, inputs_.placements, inputs_.grasps});
-  app::requireOutputs(path, "", "", inputs);
+  app::requireOutputs(path, "", "", inputFiles());
   writeTrace(*trace_, path);
   trace_name_ = path;
   planned_ = false;

@@ -56,12 +56,22 @@ class ViewerDocument {
   /// Writes the trace to `path` and names it so from then on. Throws settle::Error naming the path when it cannot be
   /// written or is one of the viewer's inputs.
   void saveTrace(const std::string& path);
-  /// The result file (--placements or --grasps; empty when none was given) and how many results it holds.
+  /// The result file (--placements or --grasps, or "placements planned here"; empty when there is none) and how many
+  /// results it holds.
   const std::string& resultsFile() const { return results_file_; }
   int resultCount() const;
   /// The results read from it (one of the two, or neither).
   const std::optional<PlacementResult>& placements() const { return placements_; }
   const std::optional<GraspResult>& grasps() const { return grasps_; }
+  /// Shows these results from now on (one of the two), named `name`. Throws settle::Error (naming it) when they cannot
+  /// be drawn here: placements without an area, grasps whose joints the gripper lacks (unless planned here, with it).
+  void setResults(std::optional<PlacementResult> placements, std::optional<GraspResult> grasps, std::string name,
+                  bool planned = false);
+  /// Whether the results were planned here (and are in no file yet).
+  bool resultsPlannedHere() const { return results_planned_; }
+  /// Writes the results to `path` (settle.placements/1 or settle.grasps/1) and names them so from then on. Throws
+  /// settle::Error naming the path when it cannot be written or is one of the viewer's inputs.
+  void saveResults(const std::string& path);
 
   /// The gripper a grasp is drawn and planned with: --gripper, else the trace's (or grasp result's), else the
   /// scene's, else the bundled one.
@@ -74,6 +84,8 @@ class ViewerDocument {
   render::SceneContent resultContent(int k, const DisplayOptions& show);
 
  private:
+  std::vector<std::string> inputFiles() const;  // what no output may overwrite
+
   ViewerInputs inputs_;
   std::optional<Scene> scene_;
   render::SceneContent base_;
@@ -84,6 +96,7 @@ class ViewerDocument {
   std::string gripper_file_;
   std::string named_gripper_;  // the gripper the first grasp trace (or the grasp result) named: loaded with it
   std::string results_file_;
+  bool results_planned_ = false;
   std::optional<PlacementResult> placements_;
   std::optional<GraspResult> grasps_;
 };

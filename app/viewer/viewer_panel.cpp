@@ -291,6 +291,19 @@ void resultsSection(ViewerState& s) {
   }
   const int count = doc.resultCount();
   ImGui::TextWrapped("%s: %d %s", doc.resultsFile().c_str(), count, doc.placements() ? "placements" : "grasps");
+  if (doc.resultsPlannedHere() && count > 0) {  // in no file yet
+    ImGui::SetNextItemWidth(-60);
+    ImGui::InputText("##save results", s.results_path.data(), s.results_path.size());
+    ImGui::SameLine();
+    if (ImGui::Button("Save##results")) {
+      try {
+        s.doc.saveResults(s.results_path.data());
+        s.message = "wrote " + s.doc.resultsFile();
+      } catch (const std::exception& e) {
+        s.message = e.what();
+      }
+    }
+  }
   if (count == 0) return;
   ImGui::BeginChild("results", ImVec2(0, 110), true);
   ImGuiListClipper clipper;

@@ -296,6 +296,36 @@ TEST_F(ViewCli, StepsThroughAResultFile) {
   EXPECT_GT(shares(render::readPng(path("g.png"))).green_x, 0) << "no object in the picture";
 }
 
+// What the viewer plans, saved, is what settle place --out and settle grasp --out write: the same ranked results.
+TEST_F(ViewCli, SavesTheResultsItPlanned) {
+  needXvfb();
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --out " + path("cli.json")).code, 0);
+  CliOutcome r = runViewer(kScene + " --plan placements --save-results " + path("view.json") + " --screenshot " +
+                           path("v.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const PlacementResult cli = readPlacements(path("cli.json")), view = readPlacements(path("view.json"));
+  ASSERT_EQ(view.placements.size(), cli.placements.size());
+  for (size_t k = 0; k < cli.placements.size(); ++k) {
+    EXPECT_EQ(view.placements[k].pose.matrix(), cli.placements[k].pose.matrix()) << k;
+    EXPECT_EQ(view.placements[k].trace_node, cli.placements[k].trace_node) << k;
+    EXPECT_EQ(view.placements[k].quality, cli.placements[k].quality) << k;
+  }
+  EXPECT_EQ(view.object, cli.object);
+
+  ASSERT_EQ(runSettle("grasp --object " + kMug + " --out " + path("cli_g.json")).code, 0);
+  r = runViewer(kMug + " --plan grasps --save-results " + path("view_g.json") + " --screenshot " + path("v.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const GraspResult cli_g = readGrasps(path("cli_g.json")), view_g = readGrasps(path("view_g.json"));
+  ASSERT_EQ(view_g.grasps.size(), cli_g.grasps.size());
+  for (size_t k = 0; k < cli_g.grasps.size(); ++k) {
+    EXPECT_EQ(view_g.grasps[k].base_pose.matrix(), cli_g.grasps[k].base_pose.matrix()) << k;
+    EXPECT_EQ(view_g.grasps[k].joints, cli_g.grasps[k].joints) << k;
+  }
+  EXPECT_EQ(fs::path(view_g.gripper).filename(), fs::path(cli_g.gripper).filename());
+  // and the viewer opens them again as a result file
+  EXPECT_EQ(shownResult(runViewer(kMug + " --grasps " + path("view_g.json") + " --screenshot " + path("v.png"))), 0);
+}
+
 // The panel's parameters start as settle place --scene's: a scene that asks for shallow trees gets them in the viewer,
 // node for node as settle place plans them.
 TEST_F(ViewCli, PlansWithTheScenesParameters) {
@@ -370,6 +400,8 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},
       {kMug + " --save-trace " + path("s.json") + shot, "--save-trace: only with --plan"},
       {kMug + " --steps 2" + shot, "--steps: only with --plan"},
+      {kMug + " --save-results " + path("s.json") + shot, "--save-results: only with --plan"},
+      {kMug + " --plan grasps --save-results " + kMug + shot, "mug.obj"},
       {kMug + " --result 0" + shot, "--result: give --placements or --grasps too"},
       {kMug + " --placements " + path("r.json") + shot, "placements are drawn on their area"},
       {kMug + " " + kBin + " --placements " + path("none.json") + shot, "none.json"},

@@ -170,7 +170,7 @@ TEST(PlannerSession, ShowsTheTraceAsItGrowsThenTheFinishedRun) {
     t.nodes.resize(2);
     progress(1, 2, t);  // half way: two roots
     while (!go_on) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    return twoTrees();
+    return PlannerSession::Planned{twoTrees()};
   });
   ASSERT_TRUE(started);
   std::optional<Trace> partial;
@@ -183,12 +183,12 @@ TEST(PlannerSession, ShowsTheTraceAsItGrowsThenTheFinishedRun) {
   EXPECT_EQ(running.all, 2);
   EXPECT_FALSE(session.partial());  // each report is handed over once
   EXPECT_FALSE(session.sync());     // not finished yet
-  EXPECT_FALSE(session.start("grasps", [](const PlannerSession::Progress&) { return Trace{}; }));  // one at a time
+  EXPECT_FALSE(session.start("grasps", [](const PlannerSession::Progress&) { return PlannerSession::Planned{}; }));  // one at a time
   go_on = true;
   std::optional<PlannerSession::Finished> f;
   ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
-  ASSERT_TRUE(f->trace);
-  EXPECT_EQ(f->trace->nodes.size(), 6u);
+  ASSERT_TRUE(f->planned);
+  EXPECT_EQ(f->planned->trace.nodes.size(), 6u);
   EXPECT_EQ(f->what, "placements");
   EXPECT_TRUE(f->error.empty());
   EXPECT_FALSE(session.status().running);
@@ -203,22 +203,22 @@ TEST(PlannerSession, CancelEndsTheRunAtItsNextReport) {
       progress(++reports, 1000000, Trace{});
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    return Trace{};
+    return PlannerSession::Planned{};
   });
   ASSERT_TRUE(waitFor([&] { return reports > 3; }));
   session.cancel();
   std::optional<PlannerSession::Finished> f;
   ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
-  EXPECT_FALSE(f->trace);
+  EXPECT_FALSE(f->planned);
   EXPECT_EQ(f->error, "cancelled");
   // and a new run starts after it
-  EXPECT_TRUE(session.start("grasps", [](const PlannerSession::Progress&) { return twoTrees(); }));
+  EXPECT_TRUE(session.start("grasps", [](const PlannerSession::Progress&) { return PlannerSession::Planned{twoTrees()}; }));
   ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
-  EXPECT_TRUE(f->trace);
+  EXPECT_TRUE(f->planned);
 }
 
 // A job of five waves, each reported with the trace so far (one node more each).
-Trace fiveWaves(const PlannerSession::Progress& progress) {
+PlannerSession::Planned fiveWaves(const PlannerSession::Progress& progress) {
   Trace t;
   t.planner = "placement";
   for (int i = 0; i < 5; ++i) {
@@ -227,7 +227,7 @@ Trace fiveWaves(const PlannerSession::Progress& progress) {
     t.nodes.push_back(n);
     progress(i + 1, 5, t);
   }
-  return t;
+  return PlannerSession::Planned{t};
 }
 
 // The number of nodes of the report a held run holds at (-1 when it does not hold within 10 s).
@@ -258,8 +258,8 @@ TEST(PlannerSession, APausedRunHoldsAtEachReportItIsSteppedTo) {
   session.resume();  // runs to its end
   std::optional<PlannerSession::Finished> f;
   ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
-  ASSERT_TRUE(f->trace);
-  EXPECT_EQ(f->trace->nodes.size(), 5u);
+  ASSERT_TRUE(f->planned);
+  EXPECT_EQ(f->planned->trace.nodes.size(), 5u);
   const PlannerSession::Status done = session.status();
   EXPECT_FALSE(done.running || done.pausing || done.held);
 }
@@ -274,7 +274,7 @@ TEST(PlannerSession, PauseHoldsARunningRunAndCancelEndsAHeldOne) {
       progress(reports, 1000000, t);
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    return Trace{};
+    return PlannerSession::Planned{};
   });
   ASSERT_TRUE(waitFor([&] { return reports > 3; }));
   session.pause();
@@ -304,12 +304,12 @@ TEST(PlannerSession, EndingTheSessionEndsAHeldRun) {
 
 TEST(PlannerSession, AFailedRunSaysWhy) {
   PlannerSession session;
-  session.start("placements", [](const PlannerSession::Progress&) -> Trace {
+  session.start("placements", [](const PlannerSession::Progress&) -> PlannerSession::Planned {
     throw Error("bin.obj: the area has no point visible from above");
   });
   std::optional<PlannerSession::Finished> f;
   ASSERT_TRUE(waitFor([&] { return bool(f = session.sync()); }));
-  EXPECT_FALSE(f->trace);
+  EXPECT_FALSE(f->planned);
   EXPECT_EQ(f->error, "bin.obj: the area has no point visible from above");
 }
 
@@ -320,7 +320,7 @@ TEST(PlannerSession, EndingTheSessionEndsItsRun) {
     PlannerSession session;
     session.start("grasps", [&](const PlannerSession::Progress& progress) {
       for (;;) progress(++reports, 1000000, Trace{});  // a planner that would never end
-      return Trace{};
+      return PlannerSession::Planned{};
     });
     ASSERT_TRUE(waitFor([&] { return reports > 0; }));
     ending = std::chrono::steady_clock::now();
