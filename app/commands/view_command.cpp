@@ -34,6 +34,10 @@ void addViewCommand(CLI::App& root) {
   cmd->add_option("--contact", o->view.contact, "with --node: mark this contact of the node in the picture")
       ->check(nonNegativeNumber());
   cmd->add_option("--plan", o->view.plan, "plan at once, in the background: placements or grasps");
+  cmd->add_option("--at-placement", o->view.at_placement,
+                  "with --plan grasps and --placements: grasp the object where this placement puts it, the area an "
+                  "obstacle (as settle plan does)")
+      ->check(nonNegativeNumber());
   cmd->add_option("--steps", o->view.steps,
                   "with --plan: hold the planner after this many of its steps (waves: every tree a level deeper, "
                   "or a phase of every approach); Step and Resume go on")

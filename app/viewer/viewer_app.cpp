@@ -118,13 +118,15 @@ void takeFinished(ViewerState& s, const ViewerOptions& o) {
   s.results_path[std::min(file.size(), s.results_path.size() - 1)] = '\0';
   // both checked before the planning began
   if (!o.save_trace.empty()) s.doc.saveTrace(o.save_trace);
-  if (!o.save_results.empty() && s.doc.resultCount() > 0) s.doc.saveResults(o.save_results);
+  const bool save_results = !o.save_results.empty() && s.doc.resultCount() > 0;
+  if (save_results) s.doc.saveResults(o.save_results);
   const int best = s.browser.bestNode();
   if (best >= 0) s.browser.select(best);
   s.reveal_selected = true;
   s.message = "planned " + f->what + " in " + took + ": " + std::to_string(nodes) + " nodes, " +
               std::to_string(s.doc.resultCount()) + " " + f->what + ", " +
-              (best >= 0 ? "best node " + std::to_string(best) : std::string("none succeeded"));
+              (best >= 0 ? "best node " + std::to_string(best) : std::string("none succeeded")) +
+              (!o.save_results.empty() && !save_results ? "; no results to write to " + o.save_results : "");
 }
 
 }  // namespace
@@ -166,6 +168,14 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   // a result file named is what the person came to see, unless --node says otherwise
   if (o.result >= 0 || (o.node < 0 && doc.resultCount() > 0)) s.result = s.last_result = std::max(o.result, 0);
   if (!o.save_trace.empty() && o.plan.empty()) throw Error("--save-trace: only with --plan (what it plans)");
+  if (o.at_placement >= 0) {
+    if (o.plan != "grasps" || !doc.placements())
+      throw Error("--at-placement: with --plan grasps and --placements (whose placement to grasp the object at)");
+    if (o.at_placement >= doc.resultCount())
+      throw Error(doc.resultsFile() + ": --at-placement " + std::to_string(o.at_placement) + ": the file has " +
+                  std::to_string(doc.resultCount()) + " placements");
+    doc.placeObject(doc.placements()->placements[size_t(o.at_placement)].pose, doc.resultsFile());
+  }
   if (!o.save_results.empty() && o.plan.empty()) throw Error("--save-results: only with --plan (what it plans)");
   if (o.steps > 0 && o.plan.empty()) throw Error("--steps: only with --plan (whose steps)");
   if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")

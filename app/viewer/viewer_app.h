@@ -17,6 +17,7 @@ struct ViewerOptions {
   std::string plan;                // "placements" or "grasps": start planning at once
   std::string save_trace;          // with plan: write the planned trace here when it is done
   std::string save_results;        // with plan: write its results here (settle.placements/1 or settle.grasps/1)
+  int at_placement = -1;           // with plan grasps: the object where this placement of the result file puts it
   int steps = 0;                   // with plan: hold the run after this many of its steps (0: run to its end)
   std::string screenshot;          // write the window here and quit, after the keys (and the planning)
   std::vector<std::string> keys;   // with screenshot: keys pressed one a frame (right, left, up, down, ...)

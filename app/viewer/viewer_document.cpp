@@ -88,6 +88,11 @@ std::vector<std::string> ViewerDocument::inputFiles() const {
   return inputs;
 }
 
+void ViewerDocument::placeObject(const Pose& pose, const std::string& where) {
+  if (!pose.matrix().allFinite()) throw Error(where + ": the pose is not finite");
+  base_.object->pose = pose;
+}
+
 int ViewerDocument::resultCount() const {
   return placements_ ? int(placements_->placements.size()) : grasps_ ? int(grasps_->grasps.size()) : 0;
 }

@@ -73,6 +73,10 @@ class ViewerDocument {
   /// settle::Error naming the path when it cannot be written or is one of the viewer's inputs.
   void saveResults(const std::string& path);
 
+  /// Puts the object where a placement put it (`pose`, in the world), from now on: where grasps are planned and
+  /// drawn, as settle plan grasps it where it stands.
+  void placeObject(const Pose& pose, const std::string& where);
+
   /// The gripper a grasp is drawn and planned with: --gripper, else the trace's (or grasp result's), else the
   /// scene's, else the bundled one.
   const Gripper& gripper();

@@ -109,7 +109,8 @@ void drawHelp(ViewerState& s, float width, float height) {
         "--placements R.json or --grasps R.json lists a planner's results, best first; R switches the picture between "
         "them and the trace, and Show its trace node opens the node a result came from. A run planned here gives "
         "both, as settle place and settle grasp do: its trace and its ranked results, each with a Save button "
-        "(--save-trace and --save-results in scripted runs).");
+        "(--save-trace and --save-results in scripted runs). Grasp it where it lies, on a placement (a result or a "
+        "stable node), plans grasps of the object standing there, the area an obstacle, as settle plan does.");
   if (ImGui::CollapsingHeader("Steps of the trace")) terms("steps", std::begin(kSteps), std::end(kSteps));
   if (ImGui::CollapsingHeader("Outcomes of a node")) terms("outcomes", std::begin(kOutcomes), std::end(kOutcomes));
   if (ImGui::CollapsingHeader("Contacts")) {

@@ -37,14 +37,29 @@ void sceneSection(ViewerState& s) {
   ImGui::TextUnformatted(meshLine("area", s.doc.base().area).c_str());
 }
 
-void startRun(ViewerState& s, const char* what, bool grasp) {
+bool startRun(ViewerState& s, const char* what, bool grasp) {
   try {
     s.planner.start(what, grasp ? graspJob(s.doc, s.grasp, s.triangles) : placementJob(s.doc, s.placement, s.triangles),
                     s.step_by_step);
     s.message = std::string("planning ") + what + (s.step_by_step ? ", a step at a time..." : "...");
+    return true;
   } catch (const std::exception& e) {
     s.message = e.what();
+    return false;
   }
+}
+
+// The object put where a placement put it, then grasped there with the area an obstacle: settle plan's two planners
+// in a row, for the placement the person chose.
+void graspWhereItLies(ViewerState& s, const Pose& pose, const std::string& which) {
+  if (s.planner.status().running) return;
+  try {
+    s.doc.placeObject(pose, which);
+  } catch (const std::exception& e) {
+    s.message = e.what();
+    return;
+  }
+  if (startRun(s, "grasps", true)) s.message = "planning grasps of the object where " + which + " put it...";
 }
 
 void planSection(ViewerState& s) {
@@ -219,6 +234,9 @@ void nodeSection(ViewerState& s) {
   for (const auto& [joint, angle] : n.joints)
     ImGui::Text("  %s  %.1f deg", joint.c_str(), angle * 180 / std::numbers::pi);
   if (!n.note.empty()) ImGui::TextWrapped("note: %s", n.note.c_str());
+  if (s.doc.trace().planner == "placement" && n.outcome == TraceOutcome::Stable && !s.planner.status().running &&
+      ImGui::Button("Grasp it where it lies"))
+    graspWhereItLies(s, n.pose, "node " + std::to_string(n.id));
 }
 
 std::string resultRow(const ViewerDocument& doc, int k) {
@@ -280,6 +298,12 @@ void resultDetails(ViewerState& s, int k) {
       s.browser.select(node);
       s.reveal_selected = true, s.result = -1;
     }
+  }
+  if (doc.placements() && !s.planner.status().running) {
+    if (ImGui::Button("Grasp it where it lies"))
+      graspWhereItLies(s, doc.placements()->placements[size_t(k)].pose, "placement " + std::to_string(k));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Plan grasps of the object at this placement, the area an obstacle (as settle plan does)");
   }
 }
 

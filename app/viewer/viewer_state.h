@@ -38,7 +38,7 @@ struct ViewerState {
   // next one is due (seconds, the window's clock)
   std::vector<int> playing;
   double next_step = 0;
-  std::array<char, 1024> save_path{"trace.json"};       // where Save writes a trace planned here
+  std::array<char, 1024> save_path{"trace.json"};          // where Save writes a trace planned here
   std::array<char, 1024> results_path{"placements.json"};  // and its results
 };
 

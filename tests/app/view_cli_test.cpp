@@ -326,6 +326,27 @@ TEST_F(ViewCli, SavesTheResultsItPlanned) {
   EXPECT_EQ(shownResult(runViewer(kMug + " --grasps " + path("view_g.json") + " --screenshot " + path("v.png"))), 0);
 }
 
+// --at-placement K grasps the object where placement K put it, the area an obstacle: settle plan's grasps, when
+// settle plan grasped at that placement.
+TEST_F(ViewCli, GraspsTheObjectWhereAPlacementPutIt) {
+  needXvfb();
+  const CliOutcome plan = runSettle("plan --scene " + kScene + " --out-dir " + path("p"));
+  ASSERT_EQ(plan.code, 0) << plan.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(plan.out, m, std::regex(R"(grasped at placement (\d+))"))) << plan.out;
+  const std::string k = m[1];
+  const CliOutcome r = runViewer(kScene + " --placements " + path("p/placements.json") + " --at-placement " + k +
+                                 " --plan grasps --save-results " + path("g.json") + " --screenshot " + path("v.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const GraspResult planned = readGrasps(path("p/grasps.json")), here = readGrasps(path("g.json"));
+  ASSERT_EQ(here.grasps.size(), planned.grasps.size());
+  for (size_t i = 0; i < planned.grasps.size(); ++i) {
+    EXPECT_EQ(here.grasps[i].base_pose.matrix(), planned.grasps[i].base_pose.matrix()) << i;
+    EXPECT_EQ(here.grasps[i].joints, planned.grasps[i].joints) << i;
+  }
+  EXPECT_EQ(shownNode(r), planned.grasps[0].trace_node);
+}
+
 // The panel's parameters start as settle place --scene's: a scene that asks for shallow trees gets them in the viewer,
 // node for node as settle place plans them.
 TEST_F(ViewCli, PlansWithTheScenesParameters) {
@@ -401,6 +422,9 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " --save-trace " + path("s.json") + shot, "--save-trace: only with --plan"},
       {kMug + " --steps 2" + shot, "--steps: only with --plan"},
       {kMug + " --save-results " + path("s.json") + shot, "--save-results: only with --plan"},
+      {kMug + " --plan grasps --at-placement 0" + shot, "--at-placement: with --plan grasps and --placements"},
+      {kMug + " " + kBin + " --placements " + path("r.json") + " --plan grasps --at-placement 1" + shot,
+       "--at-placement 1: the file has 1 placements"},
       {kMug + " --plan grasps --save-results " + kMug + shot, "mug.obj"},
       {kMug + " --result 0" + shot, "--result: give --placements or --grasps too"},
       {kMug + " --placements " + path("r.json") + shot, "placements are drawn on their area"},
