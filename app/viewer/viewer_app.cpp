@@ -129,20 +129,10 @@ void takeFinished(ViewerState& s, const ViewerOptions& o) {
               (!o.save_results.empty() && !save_results ? "; no results to write to " + o.save_results : "");
 }
 
-}  // namespace
-
-void requireDisplay() {
-  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
-    throw Error(
-        "view: no display to open a window on (DISPLAY is not set); settle snapshot draws the same "
-        "pictures headless, and xvfb-run gives the viewer a display of its own");
-}
-
-void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
-  ScriptPlayer script(o.keys, o.mouse);
-  if (!o.keys.empty() && o.screenshot.empty()) throw Error("--keys: only with --screenshot (a scripted run)");
-  if (!o.mouse.empty() && o.screenshot.empty()) throw Error("--mouse: only with --screenshot (a scripted run)");
-  ViewerState s(doc);
+// Checks the options against what the document holds and sets where the window starts (the node, the result, the
+// contact, the object's placement): each error here comes before any window. Returns the run --plan asks for.
+PlannerSession::Job startAt(ViewerState& s, const ViewerOptions& o) {
+  ViewerDocument& doc = s.doc;
   if (o.node >= 0) {
     if (!doc.hasTrace()) throw Error("--node: give --trace too");
     if (o.node >= int(doc.trace().nodes.size()))
@@ -180,9 +170,25 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   if (o.steps > 0 && o.plan.empty()) throw Error("--steps: only with --plan (whose steps)");
   if (!o.plan.empty() && o.plan != "placements" && o.plan != "grasps")
     throw Error("--plan: expected placements or grasps, got '" + o.plan + "'");
-  const PlannerSession::Job job = o.plan.empty()       ? PlannerSession::Job{}
-                                  : o.plan == "grasps" ? graspJob(doc, s.grasp, s.triangles)
-                                                       : placementJob(doc, s.placement, s.triangles);
+  if (o.plan.empty()) return {};
+  return o.plan == "grasps" ? graspJob(doc, s.grasp, s.triangles) : placementJob(doc, s.placement, s.triangles);
+}
+
+}  // namespace
+
+void requireDisplay() {
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+    throw Error(
+        "view: no display to open a window on (DISPLAY is not set); settle snapshot draws the same "
+        "pictures headless, and xvfb-run gives the viewer a display of its own");
+}
+
+void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
+  ScriptPlayer script(o.keys, o.mouse);
+  if (!o.keys.empty() && o.screenshot.empty()) throw Error("--keys: only with --screenshot (a scripted run)");
+  if (!o.mouse.empty() && o.screenshot.empty()) throw Error("--mouse: only with --screenshot (a scripted run)");
+  ViewerState s(doc);
+  const PlannerSession::Job job = startAt(s, o);
   requireDisplay();
   if (job) {
     s.planner.start(o.plan, job, o.steps > 0);
