@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -107,6 +108,24 @@ void planSection(ViewerState& s) {
   if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
 }
 
+// A file name to type and a Save button that writes there with `save` (which returns what it wrote), saying so or
+// why not.
+template <class Save>
+void saveRow(ViewerState& s, const char* id, std::array<char, 1024>& path, Save save) {
+  ImGui::PushID(id);
+  ImGui::SetNextItemWidth(-60);
+  ImGui::InputText("##path", path.data(), path.size());
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) {
+    try {
+      s.message = "wrote " + save(std::string(path.data()));
+    } catch (const std::exception& e) {
+      s.message = e.what();
+    }
+  }
+  ImGui::PopID();
+}
+
 // One tree's nodes, as a tree; the path to the selected node opens when the selection moved by key or planner.
 void nodeTree(ViewerState& s, int id, const std::vector<int>& path) {
   const TraceNode& n = s.browser.trace()->nodes[size_t(id)];
@@ -133,17 +152,10 @@ void traceSection(ViewerState& s) {
   ImGui::TextWrapped("%s: %s planner, %zu nodes in %zu trees", s.doc.traceName().c_str(), t.planner.c_str(),
                      t.nodes.size(), s.browser.roots().size());
   if (s.doc.tracePlannedHere() && !s.planner.status().running) {  // in no file yet
-    ImGui::SetNextItemWidth(-60);
-    ImGui::InputText("##save", s.save_path.data(), s.save_path.size());
-    ImGui::SameLine();
-    if (ImGui::Button("Save")) {
-      try {
-        s.doc.saveTrace(s.save_path.data());
-        s.message = "wrote " + s.doc.traceName();
-      } catch (const std::exception& e) {
-        s.message = e.what();
-      }
-    }
+    saveRow(s, "trace", s.save_path, [&](const std::string& path) {
+      s.doc.saveTrace(path);
+      return s.doc.traceName();
+    });
   }
   const int selected = s.browser.selected();
   const int tree = selected >= 0 ? s.browser.treeOf(selected) : 0;
@@ -316,17 +328,10 @@ void resultsSection(ViewerState& s) {
   const int count = doc.resultCount();
   ImGui::TextWrapped("%s: %d %s", doc.resultsFile().c_str(), count, doc.placements() ? "placements" : "grasps");
   if (doc.resultsPlannedHere() && count > 0) {  // in no file yet
-    ImGui::SetNextItemWidth(-60);
-    ImGui::InputText("##save results", s.results_path.data(), s.results_path.size());
-    ImGui::SameLine();
-    if (ImGui::Button("Save##results")) {
-      try {
-        s.doc.saveResults(s.results_path.data());
-        s.message = "wrote " + s.doc.resultsFile();
-      } catch (const std::exception& e) {
-        s.message = e.what();
-      }
-    }
+    saveRow(s, "results", s.results_path, [&](const std::string& path) {
+      s.doc.saveResults(path);
+      return s.doc.resultsFile();
+    });
   }
   if (count == 0) return;
   ImGui::BeginChild("results", ImVec2(0, 110), true);
