@@ -24,6 +24,7 @@ render::SceneContent shown(render::SceneContent c, const DisplayOptions& show) {
   if (!show.area) c.area.reset();
   if (!show.gripper) c.gripper.clear();
   if (!show.contacts) c.contacts.clear();
+  if (show.friction_cones) c.friction_cones = render::FrictionCones{show.cone_mu, 8};
   if (!show.support) c.support_polygon.clear();
   if (!show.centre_of_mass) c.com.reset(), c.com_projection.reset();
   if (!show.motion) c.failure_direction.reset(), c.translation_direction.reset(), c.rotation_axis.reset();

@@ -30,6 +30,8 @@ struct ViewerInputs {
 struct DisplayOptions {
   bool area = true, gripper = true, contacts = true, support = true, centre_of_mass = true, motion = true;
   bool grid = true, legend = true;
+  bool friction_cones = false;  // at the contacts, of this Coulomb coefficient (the grasp quality's 0.2 to start)
+  double cone_mu = 0.2;
   bool operator==(const DisplayOptions&) const = default;
 };
 

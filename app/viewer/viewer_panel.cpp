@@ -359,6 +359,12 @@ void showSection(ViewerState& s) {
   ImGui::Checkbox("grid", &d.grid);
   ImGui::SameLine();
   ImGui::Checkbox("legend", &d.legend);
+  ImGui::Checkbox("friction cones, mu", &d.friction_cones);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::InputDouble("##mu", &d.cone_mu, 0.05, 0.5, "%.2f")) d.cone_mu = std::clamp(d.cone_mu, 0.0, 5.0);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("each contact's cone of forces at this friction, linearised with 8 edges as the grasp quality is");
 }
 
 void keysSection() {

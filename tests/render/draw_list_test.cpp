@@ -93,6 +93,33 @@ TEST(DrawList, AHighlightIsALargerSphereInItsOwnColourWithItsLabel) {
   EXPECT_GT(list.labels.front().anchor.z(), h.position.z());  // above the sphere, not hidden in it
 }
 
+// Each contact's cone: `edges` lines from the contact at atan(mu) about its normal and the ring through their ends.
+TEST(DrawList, FrictionConesOpenAtTheFrictionAngleAboutEachNormal) {
+  const Contacts contacts = {{Vec3(0, 0, 0), Vec3::UnitZ(), ContactKind::VertexFace},
+                             {Vec3(0.1, 0, 0), Vec3(1, 1, 0).normalized(), ContactKind::EdgeEdge}};
+  DrawList list;
+  addFrictionCones(list, contacts, {0.2, 8}, 0.1);
+  ASSERT_EQ(list.lines.size(), 2u * 2 * 8);
+  for (size_t c = 0; c < contacts.size(); ++c)
+    for (int k = 0; k < 8; ++k) {
+      const LineItem& edge = list.lines[c * 16 + 2 * k];
+      const LineItem& ring = list.lines[c * 16 + 2 * k + 1];
+      EXPECT_EQ(edge.a, contacts[c].point);
+      const Vec3 d = edge.b - edge.a;
+      EXPECT_NEAR(std::acos(d.normalized().dot(contacts[c].normal)), std::atan(0.2), 1e-12) << c << " " << k;
+      EXPECT_EQ(ring.a, edge.b);  // the ring joins the edges' ends, one to the next
+      EXPECT_LT((ring.b - list.lines[c * 16 + (2 * k + 2) % 16].b).norm(), 1e-12);
+      EXPECT_EQ(edge.color, palette::kFrictionCone);
+    }
+  ASSERT_EQ(list.legend.size(), 1u);
+  EXPECT_EQ(list.legend[0].text, "friction cone, mu 0.2");
+  // built with the picture only when asked for
+  SceneContent c = test::cubeOnPlane();
+  const size_t without = buildDrawList(c).lines.size();
+  c.friction_cones = FrictionCones{0.5, 6};
+  EXPECT_EQ(buildDrawList(c).lines.size(), without + c.contacts.size() * 12);
+}
+
 TEST(DrawList, MotionMarkers) {
   SceneContent c = test::cubeOnPlane();
   c.failure_direction = DirectionMarker{Vec3(0, 0, 0), Vec3(2, 0, 0)};

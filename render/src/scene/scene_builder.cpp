@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace settle::render {
@@ -98,6 +99,26 @@ void addContacts(DrawList& list, const Contacts& contacts, double size) {
     const bool present = std::any_of(contacts.begin(), contacts.end(), [&](const Contact& c) { return c.kind == kind; });
     if (present) list.addLegend("contact " + std::string(contactKindName(kind)), contactColor(kind));
   }
+}
+
+void addFrictionCones(DrawList& list, const Contacts& contacts, const FrictionCones& cones, double size) {
+  if (contacts.empty() || cones.edges < 3) return;
+  const double length = kNormalLength * size, radius = cones.mu * length;
+  for (const Contact& c : contacts) {
+    const Vec3 n = unitOr(c.normal, Vec3::UnitZ());
+    const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+    auto rim = [&](int k) {
+      const double t = 2 * M_PI * k / cones.edges;
+      return Vec3(c.point + length * n + radius * (std::cos(t) * u + std::sin(t) * v));
+    };
+    for (int k = 0; k < cones.edges; ++k) {
+      list.lines.push_back({c.point, rim(k), palette::kFrictionCone, 1.5f, true});
+      list.lines.push_back({rim(k), rim(k + 1), palette::kFrictionCone, 1.5f, true});
+    }
+  }
+  char text[48];
+  std::snprintf(text, sizeof text, "friction cone, mu %.2g", cones.mu);
+  list.addLegend(text, palette::kFrictionCone);
 }
 
 void addHighlight(DrawList& list, const Vec3& point, const std::string& label, double size) {
@@ -208,6 +229,7 @@ DrawList buildDrawList(const SceneContent& content) {
   if (content.area) addArea(list, *content.area);
   addGripper(list, content.gripper);
   addContacts(list, content.contacts, size);
+  if (content.friction_cones) addFrictionCones(list, content.contacts, *content.friction_cones, size);
   addSupportPolygon(list, content.support_polygon);
   if (content.com) addCentreOfMass(list, *content.com, content.com_projection, size);
   if (content.failure_direction) addFailureDirection(list, *content.failure_direction, size);

@@ -26,12 +26,20 @@ struct DirectionMarker {
 };
 
 /// Everything one picture can show; leave out what is unknown. Later issues fill it from placements and trace nodes.
+/// Friction cones at the contacts, linearised as the grasp quality linearises them: `edges` force directions at the
+/// angle atan(mu) about each contact normal.
+struct FrictionCones {
+  double mu = 0.2;
+  int edges = 8;
+};
+
 struct SceneContent {
   std::string title;
   std::optional<PlacedMesh> object;
   std::optional<PlacedMesh> area;
   std::vector<PlacedMesh> gripper;     // the gripper's links at their poses (grasps)
   Contacts contacts;                   // world coordinates, normals from the area toward the object
+  std::optional<FrictionCones> friction_cones;  // drawn at the contacts when set
   std::vector<Vec3> support_polygon;   // convex, in order, world coordinates
   std::optional<Vec3> com;             // centre of mass, world
   std::optional<Vec3> com_projection;  // com projected along gravity onto the support plane
@@ -55,6 +63,10 @@ void addObject(DrawList& list, const PlacedMesh& object);
 void addArea(DrawList& list, const PlacedMesh& area);
 void addGripper(DrawList& list, const std::vector<PlacedMesh>& links);
 void addContacts(DrawList& list, const Contacts& contacts, double size);
+/// Each contact's friction cone as lines: its edges from the contact point along the directions at atan(mu) about the
+/// normal, as long as the normal's arrow, and the ring through their ends; the cone opens along the normal (the
+/// forces the fixed body can press on the moving one with, from the area on the object, from the object on a link).
+void addFrictionCones(DrawList& list, const Contacts& contacts, const FrictionCones& cones, double size);
 void addSupportPolygon(DrawList& list, const std::vector<Vec3>& polygon);
 void addCentreOfMass(DrawList& list, const Vec3& com, const std::optional<Vec3>& projection, double size);
 void addFailureDirection(DrawList& list, const DirectionMarker& marker, double size);
