@@ -39,8 +39,15 @@ struct SnapshotOptions {
   int grasp = -1, placement = -1, node = -1;
   bool path = false;
   double scale = 1.0;
+  double friction_cones = 0;  // > 0: the contacts' friction cones of this coefficient
   int width = 1280, height = 720, samples = 4;
 };
+
+// The draw list of a picture, with the friction cones --friction-cones asks for.
+render::DrawList drawn(const SnapshotOptions& o, render::SceneContent content) {
+  if (o.friction_cones > 0) content.friction_cones = render::FrictionCones{o.friction_cones, 8};
+  return render::buildDrawList(content);
+}
 
 /// One picture: what to draw and where it goes.
 struct SnapshotJob {
@@ -80,7 +87,7 @@ void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content,
   for (TracePicture& p : traceNodePictures(trace, o.trace, o.node, o.path, stage)) {
     const std::string out =
         file.empty() ? (fs::path(o.out) / ("node_" + std::to_string(p.node) + ".png")).string() : file;
-    jobs.push_back({out, render::buildDrawList(p.content), std::nullopt});
+    jobs.push_back({out, drawn(o, p.content), std::nullopt});
   }
 }
 
@@ -95,7 +102,7 @@ void addPlacementJobs(const SnapshotOptions& o, const Scene& scene, std::vector<
                 std::to_string(r.placements.size()) + " placements (0 to " +
                 std::to_string(int(r.placements.size()) - 1) + ")");
   const render::SceneContent content = placementResultContent(sceneContent(scene), r.placements[o.placement]);
-  const render::DrawList list = render::buildDrawList(content);
+  const render::DrawList list = drawn(o, content);
   const Eigen::AlignedBox3d close = closeUp(*content.object->mesh, content.object->pose);
   const std::string name = "placement_" + std::to_string(o.placement);
   jobs.push_back({(fs::path(o.out) / (name + ".png")).string(), list, std::nullopt});
@@ -115,7 +122,7 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
     if (!fs::is_directory(o.out, ec)) throw Error(o.out + ": cannot create the output folder");
     if (jobs.empty())
       jobs.push_back(
-          {(fs::path(o.out) / "scene.png").string(), render::buildDrawList(sceneContent(scene)), std::nullopt});
+          {(fs::path(o.out) / "scene.png").string(), drawn(o, sceneContent(scene)), std::nullopt});
     return jobs;
   }
   // quick look: meshes straight from the command line
@@ -132,7 +139,7 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
   } else if (!parent.empty() && !fs::is_directory(parent, ec)) {
     throw Error(o.out + ": folder " + parent.string() + " does not exist");
   }
-  if (o.trace.empty()) jobs.push_back({o.out, render::buildDrawList(content), std::nullopt});
+  if (o.trace.empty()) jobs.push_back({o.out, drawn(o, content), std::nullopt});
   return jobs;
 }
 
@@ -202,6 +209,9 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->add_option("--camera", options->camera, "iso, front, side, top or fit");
   cmd->add_option("--context", options->context, "OpenGL context: osmesa (headless) or glfw (needs a display)");
   cmd->add_option("--samples", options->samples, "multisampling (0 for none)")->check(CLI::Range(0, 16));
+  cmd->add_option("--friction-cones", options->friction_cones,
+                  "draw each contact's friction cone of this coefficient (0.2: the grasp quality's), 8 edges")
+      ->check(positiveNumber());
   cmd->callback([options] { runSnapshot(*options); });
 }
 

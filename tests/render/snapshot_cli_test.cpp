@@ -74,6 +74,21 @@ TEST_F(SnapshotCli, PlacementOfAResult) {
   EXPECT_GT(close, 4 * wide);
   EXPECT_FALSE(fs::exists(out / "scene.png"));
 
+  // --friction-cones draws the contact's cone in its slate blue, absent without
+  auto slate = [](const render::Image& image) {
+    size_t n = 0;
+    for (size_t i = 0; i < image.rgba.size(); i += 4)
+      n += std::abs(image.rgba[i] - 77) < 30 && std::abs(image.rgba[i + 1] - 77) < 30 && image.rgba[i + 2] > 150;
+    return n;
+  };
+  EXPECT_EQ(slate(render::readPng((out / "placement_0_close.png").string())), 0u);
+  const fs::path coned = dir_ / "coned";
+  ASSERT_EQ(settle("snapshot --scene " + s + " --placements " + file + " --placement 0 --out " + coned.string() +
+                   " --width 200 --height 150 --friction-cones 0.5")
+                .code,
+            0);
+  EXPECT_GT(slate(render::readPng((coned / "placement_0_close.png").string())), 20u);
+
   const fs::path out2 = dir_ / "out2";
   expectFailure(settle("snapshot --scene " + s + " --placements " + file + " --placement 1 --out " + out2.string()),
                 "result.json: --placement 1: the file has 1 placements", out2);
