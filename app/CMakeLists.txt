@@ -33,6 +33,7 @@ add_executable(settle
   commands/trace_command.cpp
   commands/view_command.cpp
   viewer/trace_browser.cpp
+  viewer/node_filter.cpp
   viewer/orbit_camera.cpp
   viewer/viewer_document.cpp
   viewer/planner_session.cpp

@@ -95,7 +95,8 @@ void drawHelp(ViewerState& s, float width, float height) {
   if (ImGui::CollapsingHeader("Mouse", ImGuiTreeNodeFlags_DefaultOpen))
     ImGui::TextWrapped(
         "Over the picture: left drag turns the view about what it frames, right drag (or Shift and left drag) pans, "
-        "the wheel zooms. In the panel: click a tree, a node, a best node, a result or a contact to show it.");
+        "the wheel zooms. In the panel: click a tree, a node, a best node, a result or a contact to show it; Find "
+        "nodes lists the nodes of an outcome, a step or with words in their note (\"stuck\", a joint's name).");
   if (ImGui::CollapsingHeader("Planning here, a step at a time"))
     ImGui::TextWrapped(
         "Plan placements and Plan grasps run the planner on a thread of its own, with the defaults of settle place "

@@ -204,6 +204,47 @@ void rankedSection(ViewerState& s) {
   ImGui::EndChild();
 }
 
+// A combo of "any" and every value `names` gives; returns whether the choice changed.
+template <class T>
+bool anyOf(const char* label, std::optional<T>& value, const std::vector<T>& values, std::string_view (*name)(T)) {
+  bool changed = false;
+  ImGui::SetNextItemWidth(130);
+  if (ImGui::BeginCombo(label, value ? std::string(name(*value)).c_str() : "any")) {
+    if (ImGui::Selectable("any", !value)) value.reset(), changed = true;
+    for (T v : values)
+      if (ImGui::Selectable(std::string(name(v)).c_str(), value == v)) value = v, changed = true;
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+// The nodes of the trace by outcome, step and words of their note, to click.
+void findSection(ViewerState& s) {
+  if (!s.doc.hasTrace()) return;
+  anyOf("outcome", s.find.outcome, traceOutcomes(), traceOutcomeName);
+  ImGui::SameLine();
+  anyOf("step", s.find.step, traceSteps(), traceStepName);
+  ImGui::SetNextItemWidth(-60);
+  ImGui::InputText("note", s.find_note.data(), s.find_note.size());
+  s.find.note = s.find_note.data();
+  const Trace& t = s.doc.trace();
+  const std::vector<int> found = findNodes(t, s.find);
+  ImGui::Text("%zu of %zu nodes", found.size(), t.nodes.size());
+  ImGui::BeginChild("found", ImVec2(0, 110), true);
+  ImGuiListClipper clipper;
+  clipper.Begin(int(found.size()));
+  while (clipper.Step())
+    for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
+      const TraceNode& n = t.nodes[size_t(found[size_t(k)])];
+      const std::string row = nodeLabel(n) + (n.note.empty() ? "" : ": " + n.note);
+      if (ImGui::Selectable(row.c_str(), s.result < 0 && n.id == s.browser.selected())) {
+        s.browser.select(n.id);
+        s.reveal_selected = true, s.result = -1;
+      }
+    }
+  ImGui::EndChild();
+}
+
 void nodeSection(ViewerState& s) {
   const int id = s.browser.selected();
   if (!s.doc.hasTrace() || id < 0) return;
@@ -364,7 +405,8 @@ void showSection(ViewerState& s) {
   ImGui::SetNextItemWidth(110);
   if (ImGui::InputDouble("##mu", &d.cone_mu, 0.05, 0.5, "%.2f")) d.cone_mu = std::clamp(d.cone_mu, 0.0, 5.0);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("each contact's cone of forces at this friction, linearised with 8 edges as the grasp quality is");
+    ImGui::SetTooltip(
+        "each contact's cone of forces at this friction, linearised with 8 edges as the grasp quality is");
 }
 
 void keysSection() {
@@ -385,6 +427,7 @@ void drawPanel(ViewerState& s, float window_width, float window_height) {
     resultsSection(s);
   if (ImGui::CollapsingHeader("Trace", ImGuiTreeNodeFlags_DefaultOpen)) traceSection(s);
   if (ImGui::CollapsingHeader("Best stable nodes", ImGuiTreeNodeFlags_DefaultOpen)) rankedSection(s);
+  if (s.doc.hasTrace() && ImGui::CollapsingHeader("Find nodes")) findSection(s);
   if (ImGui::CollapsingHeader("Node", ImGuiTreeNodeFlags_DefaultOpen)) nodeSection(s);
   if (ImGui::CollapsingHeader("Show", ImGuiTreeNodeFlags_DefaultOpen)) showSection(s);
   if (ImGui::CollapsingHeader("Keys")) keysSection();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "viewer/node_filter.h"
 #include "viewer/planner_session.h"
 #include "viewer/planning_jobs.h"
 #include "viewer/trace_browser.h"
@@ -38,6 +39,8 @@ struct ViewerState {
   // next one is due (seconds, the window's clock)
   std::vector<int> playing;
   double next_step = 0;
+  NodeFilter find;  // the panel's search through the trace
+  std::array<char, 256> find_note{};
   std::array<char, 1024> save_path{"trace.json"};          // where Save writes a trace planned here
   std::array<char, 1024> results_path{"placements.json"};  // and its results
 };

@@ -8,6 +8,7 @@
 
 #include "settle/error.h"
 #include "settle/render/camera.h"
+#include "viewer/node_filter.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/planner_session.h"
 #include "viewer/trace_browser.h"
@@ -102,6 +103,22 @@ TEST(TraceBrowser, AnEmptyTraceSelectsNothing) {
 }
 
 const Eigen::AlignedBox3d kBox(Vec3(-0.1, -0.2, 0.0), Vec3(0.3, 0.2, 0.25));
+
+TEST(NodeFilter, FindsNodesByOutcomeStepAndNote) {
+  Trace t = twoTrees();
+  t.nodes[3].note = "stuck: it cannot fall further";
+  t.nodes[5].step = TraceStep::RotateCw;
+  t.nodes[5].note = "came to rest; STUCK before";
+  using viewer::findNodes;
+  using viewer::NodeFilter;
+  EXPECT_EQ(findNodes(t, NodeFilter{}), (std::vector<int>{0, 1, 2, 3, 4, 5}));  // no filter: every node
+  EXPECT_EQ(findNodes(t, NodeFilter{TraceOutcome::Stable, {}, ""}), (std::vector<int>{4, 5}));
+  EXPECT_EQ(findNodes(t, NodeFilter{{}, TraceStep::RotateCw, ""}), (std::vector<int>{5}));
+  EXPECT_EQ(findNodes(t, NodeFilter{{}, {}, "stuck"}), (std::vector<int>{3, 5}));  // any case
+  EXPECT_EQ(findNodes(t, NodeFilter{TraceOutcome::Rejected, {}, "Stuck"}), (std::vector<int>{3}));  // all must hold
+  EXPECT_TRUE(findNodes(t, NodeFilter{TraceOutcome::MaxDepth, {}, ""}).empty());
+  EXPECT_TRUE(findNodes(t, NodeFilter{{}, {}, "penetrates"}).empty());
+}
 
 TEST(OrbitCamera, FramesAsTheIsoSnapshotDoes) {
   OrbitCamera c;
