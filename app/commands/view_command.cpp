@@ -8,6 +8,7 @@
 #include "commands/cli_checks.h"
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "viewer/viewer_actions.h"
 #include "viewer/viewer_app.h"
 #include "viewer/viewer_document.h"
 
@@ -20,7 +21,9 @@ void addViewCommand(CLI::App& root) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "view", "The interactive viewer: step through a trace's trees node by node, or plan in the background");
+      "view",
+      "The interactive viewer: step through a trace's trees node by node and through result files, or plan in the "
+      "background, paused and stepped at will");
   cmd->add_option("files", o->inputs.files, "a scene (S.json), or the object's mesh and the area it lies on")
       ->required();
   cmd->add_option("--trace", o->inputs.trace, "a trace (settle.trace/1) of either planner to step through");
@@ -57,8 +60,7 @@ void addViewCommand(CLI::App& root) {
   cmd->add_option("--screenshot", o->view.screenshot,
                   "write the window to this PNG and quit (after --keys, and after --plan finishes)");
   cmd->add_option("--keys", o->view.keys,
-                  "with --screenshot: keys to press first, comma-separated (right, left, up, down, pagedown, "
-                  "pageup, home, b, r, f)")
+                  "with --screenshot: keys to press first, comma-separated (" + viewer::scriptedNames() + ")")
       ->delimiter(',');
   cmd->add_option("--mouse", o->view.mouse,
                   "with --screenshot, after the keys: mouse gestures, comma-separated: drag:DX:DY (turn the view), "
