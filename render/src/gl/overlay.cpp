@@ -48,8 +48,8 @@ float Overlay::textHeight(float scale) { return 7.0f * scale; }
 Overlay buildOverlay(const DrawList& list, const std::vector<std::array<float, 2>>& anchors_px, int width,
                      int height) {
   Overlay o;
-  // text grows with the picture: 1x up to 400 px tall, 2x at 720p
-  const float s = std::max(1.0f, std::round(height / 360.0f));
+  // text grows with the picture: 1x below 720 px tall, 2x from 720p (and the viewer's 900), 3x from 1080p
+  const float s = std::max(1.0f, std::floor(height / 360.0f));
   const float pad = 4 * s, line = Overlay::textHeight(s) + 4 * s, swatch = Overlay::textHeight(s);
   if (!list.legend.empty()) {
     float w = 0;
