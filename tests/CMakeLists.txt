@@ -42,6 +42,8 @@ settle_add_test(trace_cli_test SOURCES app/trace_cli_test.cpp LIBS settle_core s
 settle_add_test(scene_test SOURCES io/scene_test.cpp LIBS settle_core settle_io LABELS unit)
 settle_add_test(draw_list_test SOURCES render/draw_list_test.cpp LIBS settle_render_scene settle_io LABELS unit)
 settle_add_test(render_test SOURCES render/golden_test.cpp render/snapshot_cli_test.cpp render/snapshot_trace_test.cpp LIBS settle_render settle_io LABELS render)
+settle_add_test(overlay_test SOURCES render/overlay_test.cpp LIBS settle_render LABELS unit)
+target_include_directories(overlay_test PRIVATE ${PROJECT_SOURCE_DIR}/render/src/gl)
 settle_add_test(results_io_test SOURCES io/results_io_test.cpp LIBS settle_core settle_io LABELS unit)
 settle_add_test(grasps_io_test SOURCES io/grasps_io_test.cpp LIBS settle_core settle_io LABELS unit)
 settle_add_test(asset_shapes_test SOURCES planner/asset_shapes_test.cpp LIBS settle_core LABELS unit)

@@ -45,8 +45,28 @@ float Overlay::textWidth(const std::string& s, float scale) {
 
 float Overlay::textHeight(float scale) { return 7.0f * scale; }
 
-Overlay buildOverlay(const DrawList& list, const std::vector<std::array<float, 2>>& anchors_px, int width,
-                     int height) {
+std::vector<std::string> wrapText(const std::string& text, float width, float scale) {
+  std::vector<std::string> lines;
+  std::string line;
+  size_t from = 0;
+  while (from < text.size()) {
+    size_t end = text.find(' ', from);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(from, end - from);
+    from = end + 1;
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && Overlay::textWidth(longer, scale) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
+
+Overlay buildOverlay(const DrawList& list, const std::vector<std::array<float, 2>>& anchors_px, int width, int height) {
   Overlay o;
   // text grows with the picture: 1x below 720 px tall, 2x from 720p (and the viewer's 900), 3x from 1080p
   const float s = std::max(1.0f, std::floor(height / 360.0f));
@@ -70,7 +90,11 @@ Overlay buildOverlay(const DrawList& list, const std::vector<std::array<float, 2
     if (ax < 0 || ay < 0 || ax > width || ay > height) continue;
     o.text(ax + 3 * s, ay - Overlay::textHeight(s) - 2 * s, list.labels[i].text, list.labels[i].color, s);
   }
-  if (!list.title.empty()) o.text(6 * s, height - Overlay::textHeight(s) - 6 * s, list.title, palette::kText, s);
+  if (!list.title.empty()) {
+    const std::vector<std::string> lines = wrapText(list.title, float(width) - 12 * s, s);
+    float y = height - Overlay::textHeight(s) - 6 * s;
+    for (auto l = lines.rbegin(); l != lines.rend(); ++l, y -= line) o.text(6 * s, y, *l, palette::kText, s);
+  }
   return o;
 }
 

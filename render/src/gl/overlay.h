@@ -23,8 +23,13 @@ struct Overlay {
   static float textHeight(float scale);
 };
 
-/// Legend box at the top left, title at the bottom left, and each label at its anchor's projection.
-/// anchors_px: the labels' anchors in pixels (x, y), one per label, or negative when behind the camera.
+/// `text` in lines no wider than `width` pixels at `scale`, broken between words (a word wider than that alone on its
+/// line); one line when it fits.
+std::vector<std::string> wrapText(const std::string& text, float width, float scale);
+
+/// Legend box at the top left, title at the bottom left (on as many lines as its width needs), and each label at its
+/// anchor's projection. anchors_px: the labels' anchors in pixels (x, y), one per label, or negative when behind the
+/// camera.
 Overlay buildOverlay(const DrawList& list, const std::vector<std::array<float, 2>>& anchors_px, int width, int height);
 
 }  // namespace settle::render
