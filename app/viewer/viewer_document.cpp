@@ -1,6 +1,10 @@
 #include "viewer/viewer_document.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
 
 #include "commands/common.h"
 #include "commands/grasp_pictures.h"
@@ -19,6 +23,27 @@ namespace fs = std::filesystem;
 
 bool isScene(const std::string& file) { return fs::path(file).extension() == ".json"; }
 
+// The "schema" of a JSON file: looked for in its first 64 KiB (the project's writers put it first), else in the
+// whole parsed file.
+std::string schemaOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open the file");
+  std::string head(65536, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(size_t(in.gcount()));
+  std::smatch m;
+  if (std::regex_search(head, m, std::regex(R"re("schema"\s*:\s*"([^"]*)")re"))) return m[1];
+  in.clear();
+  in.seekg(0);
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.is_object() && j.contains("schema") && j["schema"].is_string()) return j["schema"].get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path + ": not JSON (" + std::string(e.what()) + ")");
+  }
+  throw Error(path + ": schema: missing (expected settle.trace/1, settle.placements/1 or settle.grasps/1)");
+}
+
 // `c` with what `show` leaves out taken away.
 render::SceneContent shown(render::SceneContent c, const DisplayOptions& show) {
   if (!show.area) c.area.reset();
@@ -36,7 +61,9 @@ render::SceneContent shown(render::SceneContent c, const DisplayOptions& show) {
 }  // namespace
 
 ViewerDocument::ViewerDocument(const ViewerInputs& inputs) : inputs_(inputs) {
-  const std::vector<std::string>& files = inputs.files;
+  // the scene or the meshes come first; the JSON files after them are opened
+  std::vector<std::string> files = inputs.files;
+  while (files.size() > 1 && isScene(files.back())) opened_.insert(opened_.begin(), files.back()), files.pop_back();
   if (files.empty()) throw Error("view: give a scene (S.json) or an object mesh (and the area it lies on)");
   if (isScene(files.front())) {
     if (files.size() > 1) throw Error("view: a scene names its own meshes; give it alone");
@@ -53,6 +80,33 @@ ViewerDocument::ViewerDocument(const ViewerInputs& inputs) : inputs_(inputs) {
     throw Error("view: --placements and --grasps: one result file at a time");
   if (!inputs.placements.empty()) setResults(readPlacements(inputs.placements), std::nullopt, inputs.placements);
   if (!inputs.grasps.empty()) setResults(std::nullopt, readGrasps(inputs.grasps), inputs.grasps);
+  std::vector<std::string> kinds;
+  if (!inputs.trace.empty()) kinds.push_back("trace");
+  if (!inputs.placements.empty() || !inputs.grasps.empty()) kinds.push_back("results");
+  for (const std::string& file : opened_) {
+    const std::string kind = open(file) == "trace" ? "trace" : "results";
+    if (std::count(kinds.begin(), kinds.end(), kind))
+      throw Error("view: " + file + ": a second " + (kind == "trace" ? "trace" : "result file") + "; give one");
+    kinds.push_back(kind);
+  }
+}
+
+std::string ViewerDocument::open(const std::string& path) {
+  const std::string schema = schemaOf(path);
+  if (std::find(opened_.begin(), opened_.end(), path) == opened_.end()) opened_.push_back(path);
+  if (schema == kTraceSchema) {
+    setTrace(readTrace(path), path);
+    return "trace";
+  }
+  if (schema == kPlacementsSchema) {
+    setResults(readPlacements(path), std::nullopt, path);
+    return "placements";
+  }
+  if (schema == kGraspsSchema) {
+    setResults(std::nullopt, readGrasps(path), path);
+    return "grasps";
+  }
+  throw Error(path + ": schema: expected settle.trace/1, settle.placements/1 or settle.grasps/1, got '" + schema + "'");
 }
 
 void ViewerDocument::setResults(std::optional<PlacementResult> placements, std::optional<GraspResult> grasps,
@@ -84,6 +138,7 @@ void ViewerDocument::saveResults(const std::string& path) {
 
 std::vector<std::string> ViewerDocument::inputFiles() const {
   std::vector<std::string> inputs = inputs_.files;
+  inputs.insert(inputs.end(), opened_.begin(), opened_.end());  // and those the panel opened
   inputs.insert(inputs.end(),
                 {inputs_.trace, inputs_.gripper, inputs_.hand, gripper_file_, inputs_.placements, inputs_.grasps});
   return inputs;

@@ -19,7 +19,8 @@
 namespace settle::viewer {
 
 struct ViewerInputs {
-  std::vector<std::string> files;  // a scene (.json), or meshes: the object, then the area it lies on
+  std::vector<std::string> files;  // a scene (.json), or meshes: the object, then the area it lies on; then traces
+                                   // and result files (.json) to open, told apart by their schema
   std::string trace, gripper, hand, pose;
   std::string placements, grasps;  // a result file (settle.placements/1 or settle.grasps/1), one at most
   double scale = 1.0;
@@ -58,6 +59,11 @@ class ViewerDocument {
   /// Writes the trace to `path` and names it so from then on. Throws settle::Error naming the path when it cannot be
   /// written or is one of the viewer's inputs.
   void saveTrace(const std::string& path);
+  /// Opens a trace or a result file, told by its "schema" (settle.trace/1, settle.placements/1, settle.grasps/1),
+  /// in place of the one shown; returns which it was ("trace", "placements", "grasps"). Throws settle::Error naming
+  /// the file when it is none of those or cannot be drawn here.
+  std::string open(const std::string& path);
+
   /// The result file (--placements or --grasps, or "placements planned here"; empty when there is none) and how many
   /// results it holds.
   const std::string& resultsFile() const { return results_file_; }
@@ -93,6 +99,7 @@ class ViewerDocument {
   std::vector<std::string> inputFiles() const;  // what no output may overwrite
 
   ViewerInputs inputs_;
+  std::vector<std::string> opened_;  // files opened after the first (what no output may overwrite either)
   std::optional<Scene> scene_;
   render::SceneContent base_;
   std::optional<Trace> trace_;

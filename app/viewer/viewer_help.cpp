@@ -107,7 +107,8 @@ void drawHelp(ViewerState& s, float width, float height) {
         "step N. Save writes the trace planned here.");
   if (ImGui::CollapsingHeader("Result files"))
     ImGui::TextWrapped(
-        "--placements R.json or --grasps R.json lists a planner's results, best first; R switches the picture between "
+        "--placements R.json or --grasps R.json (or the file after the scene, or typed into Open) lists a planner's "
+        "results, best first; R switches the picture between "
         "them and the trace, and Show its trace node opens the node a result came from. A run planned here gives "
         "both, as settle place and settle grasp do: its trace and its ranked results, each with a Save button "
         "(--save-trace and --save-results in scripted runs). Grasp it where it lies, on a placement (a result or a "

@@ -32,10 +32,34 @@ std::string meshLine(const char* what, const std::optional<render::PlacedMesh>& 
          std::to_string(mesh.triangles.size()) + " triangles" + (mesh.stats.watertight ? "" : ", open") + ")";
 }
 
+// A trace or a result file opened in place of the one shown.
+void openFile(ViewerState& s, const std::string& path) {
+  if (s.planner.status().running) {
+    s.message = "view: the planner is running; open files after it ends (or Cancel it)";
+    return;
+  }
+  try {
+    const std::string kind = s.doc.open(path);
+    if (kind == "trace") {
+      s.browser.reset(&s.doc.trace());
+      s.result = -1, s.reveal_selected = true, s.playing.clear();
+    } else {
+      s.result = s.last_result = s.doc.resultCount() > 0 ? 0 : -1;
+    }
+    s.message = "opened " + path + " (" + kind + ")";
+  } catch (const std::exception& e) {
+    s.message = e.what();
+  }
+}
+
 void sceneSection(ViewerState& s) {
   ImGui::TextUnformatted(s.doc.title().c_str());
   ImGui::TextUnformatted(meshLine("object", s.doc.base().object).c_str());
   ImGui::TextUnformatted(meshLine("area", s.doc.base().area).c_str());
+  ImGui::SetNextItemWidth(-60);
+  ImGui::InputTextWithHint("##open", "a trace or result file (.json)", s.open_path.data(), s.open_path.size());
+  ImGui::SameLine();
+  if (ImGui::Button("Open")) openFile(s, s.open_path.data());
 }
 
 bool startRun(ViewerState& s, const char* what, bool grasp) {

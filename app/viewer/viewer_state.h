@@ -41,6 +41,7 @@ struct ViewerState {
   double next_step = 0;
   NodeFilter find;  // the panel's search through the trace
   std::array<char, 256> find_note{};
+  std::array<char, 1024> open_path{};                      // what Open opens
   std::array<char, 1024> save_path{"trace.json"};          // where Save writes a trace planned here
   std::array<char, 1024> results_path{"placements.json"};  // and its results
 };

@@ -296,6 +296,16 @@ TEST_F(ViewCli, StepsThroughAResultFile) {
   EXPECT_GT(shares(render::readPng(path("g.png"))).green_x, 0) << "no object in the picture";
 }
 
+// JSON files after the scene (or the meshes) are opened by their schema: a trace, a result file, one of each.
+TEST_F(ViewCli, OpensTheTracesAndResultFilesGivenAfterTheScene) {
+  needXvfb();
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --out " + path("r.json") + " --trace " + path("t.json")).code, 0);
+  const std::string both = kScene + " " + path("t.json") + " " + path("r.json") + " --screenshot " + path("v.png");
+  EXPECT_EQ(shownResult(runViewer(both)), 0);  // the results first, as with --placements
+  EXPECT_EQ(shownNode(runViewer(both + " --keys r,right")), 294);  // and the trace behind them
+  EXPECT_EQ(shownNode(runViewer(kScene + " " + path("t.json") + " --node 24 --screenshot " + path("v.png"))), 24);
+}
+
 // What the viewer plans, saved, is what settle place --out and settle grasp --out write: the same ranked results.
 TEST_F(ViewCli, SavesTheResultsItPlanned) {
   needXvfb();
@@ -441,6 +451,10 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " --plan placements" + shot, "placements need an area"},
       {kMug + " --screenshot " + kMug, "mug.obj"},
       {kScene + " " + kMug, "give it alone"},
+      {kScene + " " + path("t.json") + " " + path("t.json"), "a second trace; give one"},
+      {kScene + " " + kScene, "schema: expected settle.trace/1, settle.placements/1 or settle.grasps/1, got"},
+      {kScene + " " + path("none.json"), "none.json: cannot open the file"},
+      {kMug + " " + path("g.json"), "little_finger is not a joint of"},
       {"", "files is required"},
   };
   const auto mug_size = fs::file_size(kMug);
