@@ -25,6 +25,12 @@ std::string nodeLabel(const TraceNode& n) {
          std::string(traceOutcomeName(n.outcome));
 }
 
+// Shows node `id` of the trace (leaving the results, where they were shown) and opens the tree down to it.
+void showNode(ViewerState& s, int id) {
+  s.browser.select(id);
+  s.result = -1, s.reveal_selected = true;
+}
+
 std::string meshLine(const char* what, const std::optional<render::PlacedMesh>& m) {
   if (!m) return std::string(what) + ": none";
   const Mesh& mesh = *m->mesh;
@@ -159,7 +165,7 @@ void nodeTree(ViewerState& s, int id, const std::vector<int>& path) {
   if (id == s.browser.selected()) flags |= ImGuiTreeNodeFlags_Selected;
   if (s.reveal_selected && std::find(path.begin(), path.end(), id) != path.end()) ImGui::SetNextItemOpen(true);
   const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(intptr_t(id)), flags, "%s", nodeLabel(n).c_str());
-  if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) s.browser.select(id), s.result = -1;
+  if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) s.browser.select(id), s.result = -1;  // seen already
   if (s.reveal_selected && id == s.browser.selected()) ImGui::SetScrollHereY();
   if (open && !children.empty()) {
     for (int c : children) nodeTree(s, c, path);
@@ -195,10 +201,7 @@ void traceSection(ViewerState& s) {
     clipper.Begin(int(s.browser.roots().size()));
     while (clipper.Step())
       for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k)
-        if (ImGui::Selectable(treeLabel(k).c_str(), k == tree)) {
-          s.browser.select(s.browser.roots()[size_t(k)]);
-          s.reveal_selected = true, s.result = -1;
-        }
+        if (ImGui::Selectable(treeLabel(k).c_str(), k == tree)) showNode(s, s.browser.roots()[size_t(k)]);
     ImGui::EndCombo();
   }
   ImGui::BeginChild("nodes", ImVec2(0, 220), true);
@@ -220,10 +223,7 @@ void rankedSection(ViewerState& s) {
     const TraceNode& n = s.doc.trace().nodes[size_t(ranked[k])];
     char row[96];
     std::snprintf(row, sizeof row, "%zu.  node %d  quality %.4g  tree %d", k, n.id, n.quality, s.browser.treeOf(n.id));
-    if (ImGui::Selectable(row, s.result < 0 && n.id == s.browser.selected())) {
-      s.browser.select(n.id);
-      s.reveal_selected = true, s.result = -1;
-    }
+    if (ImGui::Selectable(row, s.result < 0 && n.id == s.browser.selected())) showNode(s, n.id);
   }
   ImGui::EndChild();
 }
@@ -261,10 +261,7 @@ void findSection(ViewerState& s) {
     for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
       const TraceNode& n = t.nodes[size_t(found[size_t(k)])];
       const std::string row = nodeLabel(n) + (n.note.empty() ? "" : ": " + n.note);
-      if (ImGui::Selectable(row.c_str(), s.result < 0 && n.id == s.browser.selected())) {
-        s.browser.select(n.id);
-        s.reveal_selected = true, s.result = -1;
-      }
+      if (ImGui::Selectable(row.c_str(), s.result < 0 && n.id == s.browser.selected())) showNode(s, n.id);
     }
   ImGui::EndChild();
 }
@@ -371,10 +368,7 @@ void resultDetails(ViewerState& s, int k) {
   contactRows(contacts);
   if (doc.hasTrace() && node >= 0 && node < int(doc.trace().nodes.size())) {
     const std::string label = "Show its trace node (" + std::to_string(node) + ")";
-    if (ImGui::Button(label.c_str())) {
-      s.browser.select(node);
-      s.reveal_selected = true, s.result = -1;
-    }
+    if (ImGui::Button(label.c_str())) showNode(s, node);
   }
   if (doc.placements() && !s.planner.status().running) {
     if (ImGui::Button("Grasp it where it lies"))
