@@ -64,7 +64,7 @@ void addViewCommand(CLI::App& root) {
       ->delimiter(',');
   cmd->add_option("--mouse", o->view.mouse,
                   "with --screenshot, after the keys: mouse gestures, comma-separated: drag:DX:DY (turn the view), "
-                  "pan:DX:DY, wheel:N (zoom), click:X:Y (window coordinates)")
+                  "pan:DX:DY, wheel:N (zoom), click:X:Y (window coordinates), type:TEXT (into the field clicked)")
       ->delimiter(',');
   cmd->add_option("--timeout", o->view.timeout, "with --screenshot: most seconds to wait for --plan")
       ->check(positiveNumber());

@@ -35,15 +35,25 @@ ScriptPlayer::ScriptPlayer(const std::vector<std::string>& keys, const std::vect
   for (const std::string& k : keys) {
     const ViewerAction* a = scriptedAction(k);
     if (!a) throw Error("--keys: unknown key '" + k + "' (expected one of " + scriptedNames() + ")");
-    frames_.push_back({a->glfw_key, true});
-    frames_.push_back({a->glfw_key, false});
+    Frame f;
+    f.key = a->glfw_key;
+    f.key_down = true;
+    frames_.push_back(f);  // pressed in one frame
+    f.key_down = false;
+    frames_.push_back(f);  // released in the next
   }
   for (const std::string& m : mouse) {
+    if (m.rfind("type:", 0) == 0) {
+      Frame f;
+      f.text = m.substr(5);
+      frames_.push_back(f);
+      continue;
+    }
     const std::vector<std::string> p = split(m);
     const std::string& what = p.front();
     const size_t args = what == "wheel" ? 2 : 3;
     if ((what != "drag" && what != "pan" && what != "wheel" && what != "click") || p.size() != args)
-      throw Error("--mouse: '" + m + "': expected drag:DX:DY, pan:DX:DY, wheel:N or click:X:Y");
+      throw Error("--mouse: '" + m + "': expected drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y or type:TEXT");
     Frame f;
     f.mouse = true;
     if (what == "wheel") {
@@ -77,6 +87,7 @@ void ScriptPlayer::play(ImGuiIO& io, float cx, float cy) {
   if (done()) return;
   const Frame& f = frames_[next_++];
   if (f.key >= 0) io.KeysDown[f.key] = f.key_down;
+  if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
   if (!f.mouse) return;
   io.MousePos = f.from_centre ? ImVec2(cx + f.x, cy + f.y) : ImVec2(f.x, f.y);
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = b == f.button;

@@ -12,8 +12,8 @@ namespace settle::viewer {
 class ScriptPlayer {
  public:
   /// `keys` by their --keys names; `mouse` as drag:DX:DY (left button, from the picture's centre), pan:DX:DY (right
-  /// button), wheel:N (notches, + zooms in) and click:X:Y (window coordinates). Throws settle::Error naming the
-  /// option and the entry it cannot read.
+  /// button), wheel:N (notches, + zooms in), click:X:Y (window coordinates) and type:TEXT (typed into the field a
+  /// click focused). Throws settle::Error naming the option and the entry it cannot read.
   ScriptPlayer(const std::vector<std::string>& keys, const std::vector<std::string>& mouse);
 
   bool empty() const { return frames_.empty(); }
@@ -31,6 +31,7 @@ class ScriptPlayer {
     float x = 0, y = 0;
     int button = -1;  // held down this frame
     float wheel = 0;
+    std::string text;  // typed this frame
   };
   std::vector<Frame> frames_;
   size_t next_ = 0;

@@ -306,6 +306,26 @@ TEST_F(ViewCli, OpensTheTracesAndResultFilesGivenAfterTheScene) {
   EXPECT_EQ(shownNode(runViewer(kScene + " " + path("t.json") + " --node 24 --screenshot " + path("v.png"))), 24);
 }
 
+// The panel's Open row, driven by the mouse and typing: a trace opened while the window is open, and a file that is
+// none said so in the window's message.
+TEST_F(ViewCli, OpensAFileTypedIntoThePanel) {
+  needXvfb();
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --trace " + path("t.json")).code, 0);
+  // the Open row is the Scene section's fourth line: its field at x 1300, its button at 1550, both at y 133
+  auto open = [&](const std::string& file) {
+    return runViewer(kScene + " --screenshot " + path("v.png") + " --mouse click:1300:133,type:" + file +
+                     ",click:1550:133");
+  };
+  const CliOutcome opened = open(path("t.json"));
+  ASSERT_EQ(opened.code, 0) << opened.err;
+  EXPECT_NE(opened.out.find("opened " + path("t.json") + " (trace)"), std::string::npos) << opened.out;
+  EXPECT_EQ(shownNode(opened), 0);  // the trace's first root, where there was no trace
+  const CliOutcome scene = open(kScene);
+  ASSERT_EQ(scene.code, 0) << scene.err;
+  EXPECT_NE(scene.out.find("got 'settle.scene/1'"), std::string::npos) << scene.out;
+  EXPECT_EQ(shownNode(scene), -1);  // still the scene alone
+}
+
 // What the viewer plans, saved, is what settle place --out and settle grasp --out write: the same ranked results.
 TEST_F(ViewCli, SavesTheResultsItPlanned) {
   needXvfb();
@@ -425,7 +445,7 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " --keys right", "--keys: only with --screenshot"},
       {kMug + " --mouse wheel:1", "--mouse: only with --screenshot"},
       {kMug + " --mouse drag:1x:0" + shot, "--mouse: 'drag:1x:0': '1x' is not a number"},
-      {kMug + " --mouse stroke:1:2" + shot, "expected drag:DX:DY, pan:DX:DY, wheel:N or click:X:Y"},
+      {kMug + " --mouse stroke:1:2" + shot, "expected drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y or type:TEXT"},
       {kMug + " " + kBin + " --trace " + path("t.json") + " --contact 0" + shot, "--contact: give --node too"},
       {kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --contact 0" + shot, "node 1 has 0 contacts"},
       {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},
