@@ -172,7 +172,7 @@ TEST_F(ViewCli, StepsThroughATraceByKeys) {
   EXPECT_GT(sa.green_x, sb.green_x + 40);
 }
 
-// H opens the help window over the picture (and closes it again); the panel's keys are the help's.
+// H opens the help window over the picture (and closes it again); its buttons do what the keys do.
 TEST_F(ViewCli, OpensItsHelpByKey) {
   needXvfb();
   const std::string base = kScene + " --screenshot ";
@@ -186,6 +186,11 @@ TEST_F(ViewCli, OpensItsHelpByKey) {
   EXPECT_GT(help.window_bg, plain.window_bg + 0.15) << plain.window_bg << " " << help.window_bg;
   EXPECT_NEAR(closed.window_bg, plain.window_bg, 0.01);
   EXPECT_NEAR(closed.view_bg, plain.view_bg, 0.01);
+  // its "do it" buttons do what their keys do: Right's goes to node 0's first child, Page Down's to the next tree
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --trace " + path("t.json")).code, 0);
+  const std::string traced = kScene + " --trace " + path("t.json") + " --screenshot " + path("d.png") + " --keys h";
+  EXPECT_EQ(shownNode(runViewer(traced + " --mouse click:879:204")), 294);  // the Right row's button
+  EXPECT_EQ(shownNode(runViewer(traced + " --mouse click:879:272")), 1);    // the Page Down row's
 }
 
 // Scripted mouse gestures over the picture move the camera as a person's would; a click in the panel works its button.
