@@ -124,8 +124,9 @@ void drawHelp(ViewerState& s, float width, float height) {
   }
   if (ImGui::CollapsingHeader("Scripted runs"))
     ImGui::TextWrapped(
-        "--screenshot F.png writes the window and quits, after --keys (pressed one a frame: %s) and after a --plan "
-        "run ends or holds at its --steps. It prints the node or result shown.",
+        "--screenshot F.png writes the window and quits, after --keys (pressed one a frame: %s), the --mouse "
+        "gestures (drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y, type:TEXT) and a --plan run that ends or holds at its "
+        "--steps. It prints the node or result shown.",
         scriptedNames().c_str());
   ImGui::End();
 }
