@@ -47,7 +47,7 @@ bool PlannerSession::start(std::string what, Job job, bool paused) {
   {
     std::lock_guard lock(mutex_);
     if (status_.running) return false;
-    status_ = {true, what, 0, 0, 0, paused, false};
+    status_ = Status{.running = true, .what = what, .pausing = paused};
     steps_ = 0;
   }
   if (worker_.joinable()) worker_.join();  // the last run's thread, finished already

@@ -128,6 +128,15 @@ double changedShare(const render::Image& a, const render::Image& b) {
   return double(changed) / (double(a.width - kPanel) * a.height);
 }
 
+// Two grasp results rank the same grasps: rank by rank the same base pose and joint angles.
+void expectSameGrasps(const GraspResult& a, const GraspResult& b) {
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (size_t k = 0; k < a.grasps.size(); ++k) {
+    EXPECT_EQ(a.grasps[k].base_pose.matrix(), b.grasps[k].base_pose.matrix()) << k;
+    EXPECT_EQ(a.grasps[k].joints, b.grasps[k].joints) << k;
+  }
+}
+
 class ViewCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -351,11 +360,7 @@ TEST_F(ViewCli, SavesTheResultsItPlanned) {
   r = runViewer(kMug + " --plan grasps --save-results " + path("view_g.json") + " --screenshot " + path("v.png"));
   ASSERT_EQ(r.code, 0) << r.err;
   const GraspResult cli_g = readGrasps(path("cli_g.json")), view_g = readGrasps(path("view_g.json"));
-  ASSERT_EQ(view_g.grasps.size(), cli_g.grasps.size());
-  for (size_t k = 0; k < cli_g.grasps.size(); ++k) {
-    EXPECT_EQ(view_g.grasps[k].base_pose.matrix(), cli_g.grasps[k].base_pose.matrix()) << k;
-    EXPECT_EQ(view_g.grasps[k].joints, cli_g.grasps[k].joints) << k;
-  }
+  expectSameGrasps(view_g, cli_g);
   EXPECT_EQ(fs::path(view_g.gripper).filename(), fs::path(cli_g.gripper).filename());
   // and the viewer opens them again as a result file
   EXPECT_EQ(shownResult(runViewer(kMug + " --grasps " + path("view_g.json") + " --screenshot " + path("v.png"))), 0);
@@ -374,11 +379,8 @@ TEST_F(ViewCli, GraspsTheObjectWhereAPlacementPutIt) {
                                  " --plan grasps --save-results " + path("g.json") + " --screenshot " + path("v.png"));
   ASSERT_EQ(r.code, 0) << r.err;
   const GraspResult planned = readGrasps(path("p/grasps.json")), here = readGrasps(path("g.json"));
-  ASSERT_EQ(here.grasps.size(), planned.grasps.size());
-  for (size_t i = 0; i < planned.grasps.size(); ++i) {
-    EXPECT_EQ(here.grasps[i].base_pose.matrix(), planned.grasps[i].base_pose.matrix()) << i;
-    EXPECT_EQ(here.grasps[i].joints, planned.grasps[i].joints) << i;
-  }
+  expectSameGrasps(here, planned);
+  ASSERT_FALSE(planned.grasps.empty());
   EXPECT_EQ(shownNode(r), planned.grasps[0].trace_node);
 }
 
