@@ -241,7 +241,7 @@ TEST_F(GripperIo, HandFileErrors) {
     "fingers": [{"name": "arm", "closing": ["shoulder"]}]})");
   EXPECT_NE(e.find("not rigidly attached"), std::string::npos) << e;
   e = fails("{ not json");
-  EXPECT_NE(e.find("not valid JSON"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed JSON"), std::string::npos) << e;
   e = errorOf([&] { loadGripper(dir_ / "two.urdf", dir_ / "nothere.hand.json"); });
   EXPECT_NE(e.find("nothere.hand.json: no such file"), std::string::npos) << e;
 }

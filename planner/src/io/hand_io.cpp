@@ -11,6 +11,7 @@
 
 #include "settle/error.h"
 #include "settle/io/atomic_write.h"
+#include "json_support.h"
 
 namespace settle {
 namespace {
@@ -181,14 +182,7 @@ void loadHand(Gripper& gripper, const fs::path& path, const WarningHandler& warn
   const Context ctx{path.string()};
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(ctx.file + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ctx.file + ": cannot open the file");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::exception& e) {
-    throw Error(ctx.file + ": not valid JSON: " + e.what());
-  }
+  const json doc = io_json::parseFile(ctx.file, "hand");
   Gripper g = gripper;  // changed only when the hand checks out
   g.hand = parseHand(ctx, doc, g, warn);
   finalizeGripper(g);
