@@ -2,17 +2,16 @@
 
 #include <unistd.h>
 
-#include <cstdio>
-
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <vector>
-
-#include <filesystem>
 
 #include "settle/error.h"
 #include "settle/io/atomic_write.h"
 #include "settle/io/gripper_io.h"
+#include "settle/io/hand_io.h"
 
 namespace settle::app {
 namespace {
@@ -141,13 +140,24 @@ void progressBar(const char* label, const char* unit, int done, int all) {
   if (done == all) std::fprintf(stderr, "\n");
 }
 
+Gripper openGripper(const std::string& urdf, const std::string& hand) {
+  Gripper g = loadGripper(urdf, hand);
+  if (!hand.empty() || !g.hand.empty()) return g;
+  const std::filesystem::path bundled = handFileFor(g.name, std::string(SETTLE_ASSETS_DIR) + "/grippers/hands");
+  if (bundled.empty()) return g;
+  loadHand(g, bundled);
+  std::fprintf(stderr, "settle: %s: no hand file beside it; using the bundled %s (robot %s)\n", urdf.c_str(),
+               bundled.string().c_str(), g.name.c_str());
+  return g;
+}
+
 Gripper chooseGripper(std::string urdf, std::string hand, const std::string& trace_gripper, const Scene* scene,
                       std::string* chosen) {
   if (urdf.empty()) urdf = trace_gripper;
   if (scene) gripperFromScene(*scene, urdf, hand);
   if (urdf.empty()) urdf = defaultGripper();
   if (chosen) *chosen = urdf;
-  return loadGripper(urdf, hand);
+  return openGripper(urdf, hand);
 }
 
 void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand) {

@@ -1,12 +1,11 @@
 #pragma once
 // Parsing and printing shared by the commands.
+#include <CLI/CLI.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "settle/contact.h"
 #include "settle/grasp.h"
@@ -46,6 +45,10 @@ void gripperFromScene(const Scene& scene, std::string& urdf, std::string& hand);
 
 /// The bundled gripper's URDF (settle_hand): what grasp plans with when no gripper is named.
 std::string defaultGripper();
+
+/// loadGripper(urdf, hand), and where no hand file is given or lies beside the URDF, the bundled one written for its
+/// robot (assets/grippers/hands/), said in one line on stderr: the real SDH and Robotiq models need no --hand.
+Gripper openGripper(const std::string& urdf, const std::string& hand);
 
 /// The gripper grasps (and grasp traces) are drawn and planned with: `urdf` and `hand` as given on the command line,
 /// else the URDF `trace_gripper` names (a grasp trace's; may be empty), else the scene's (when given), else the

@@ -2,22 +2,21 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "commands/backend_choice.h"
 #include "commands/cli_checks.h"
 #include "commands/commands.h"
+#include "commands/common.h"
 #include "commands/grasp_pictures.h"
 #include "commands/placement_pictures.h"
-#include "commands/common.h"
 #include "settle/error.h"
 #include "settle/grasp.h"
 #include "settle/io/atomic_write.h"
-#include "settle/io/gripper_io.h"
 #include "settle/io/grasps_io.h"
+#include "settle/io/gripper_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
 #include "settle/io/scene.h"
@@ -39,7 +38,6 @@ struct GraspOptions {
   int triangles = 1000, turns = 1, max_turns = GraspParams{}.max_turns, top = 10, max_candidates = 0, base_steps = 4;
   double friction = 0.2, min_weight = GraspParams{}.min_weight;
 };
-
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -97,7 +95,7 @@ void runGrasp(GraspOptions o) {
     }
   }
   if (o.gripper.empty()) o.gripper = defaultGripper();
-  const Gripper gripper = loadGripper(o.gripper, o.hand);
+  const Gripper gripper = openGripper(o.gripper, o.hand);
   if (o.triangles > 0) object = simplifyMesh(object, o.triangles);
   if (!object.stats.watertight)
     std::fprintf(stderr, "settle: warning: %s is not watertight (%zu open edges): a scan; planning goes on\n",
@@ -118,8 +116,7 @@ void runGrasp(GraspOptions o) {
   bo.tolerance = defaultTolerance(object, object);
   auto backend = makeBackend(o.backend, bo);
   Trace trace;
-  GraspResult r =
-      planGrasps(object, gripper, p, *backend, &trace, {obstacle ? &*obstacle : nullptr}, graspProgress);
+  GraspResult r = planGrasps(object, gripper, p, *backend, &trace, {obstacle ? &*obstacle : nullptr}, graspProgress);
   r.object = o.object;
   r.gripper = trace.gripper = o.gripper;
   r.device = backendDevice(*backend);
@@ -167,7 +164,7 @@ void runPlan(const PlanOptions& o) {
   GraspOptions go;
   gripperFromScene(scene, go.gripper, go.hand);
   if (go.gripper.empty()) go.gripper = defaultGripper();
-  const Gripper gripper = loadGripper(go.gripper, go.hand);
+  const Gripper gripper = openGripper(go.gripper, go.hand);
 
   PlacementParams pp;
   pp.gravity = scene.gravity;
@@ -202,8 +199,10 @@ void runPlan(const PlanOptions& o) {
     std::printf("  placement %zu (quality %.3f at %.3f %.3f %.3f): %d force-closure grasps\n", k, at.quality,
                 at.pose.translation().x(), at.pose.translation().y(), at.pose.translation().z(),
                 a.result.force_closure);
-    if (!a.result.grasps.empty()) found = std::move(a);
-    else if (!first) first = std::move(a);
+    if (!a.result.grasps.empty())
+      found = std::move(a);
+    else if (!first)
+      first = std::move(a);
   }
   Attempt& attempt = found ? *found : *first;  // none anywhere: the files tell of the best placement's try
   const size_t k = attempt.placement;
@@ -232,9 +231,12 @@ void runPlan(const PlanOptions& o) {
   writeGrasps(grasped, (dir / "grasps.json").string());
   // the grasps drawn in the world: the object where it stands, the area around it
   pictures += writeGraspPictures(object, &obstacle, gripper, grasped, &grasp_trace, (dir / "grasp_pictures").string(),
-                                 5, stands.pose).size();
-  std::printf("  grasped at placement %zu; wrote placements.json, trace.json, placed_scene.json (the object at that "
-              "placement), grasps.json, grasp_trace.json and %zu pictures to %s\n", k, pictures, o.out_dir.c_str());
+                                 5, stands.pose)
+                  .size();
+  std::printf(
+      "  grasped at placement %zu; wrote placements.json, trace.json, placed_scene.json (the object at that "
+      "placement), grasps.json, grasp_trace.json and %zu pictures to %s\n",
+      k, pictures, o.out_dir.c_str());
 }
 
 }  // namespace
@@ -273,7 +275,9 @@ void addGraspCommand(CLI::App& root) {
   cmd->add_option("--scene", o->scene, "scene file (settle.scene/1): the object where it stands, the area an obstacle");
   cmd->add_option("--object", o->object, "object mesh");
   cmd->add_option("--gripper", o->gripper, "gripper URDF (default: the bundled settle_hand)");
-  cmd->add_option("--hand", o->hand, "hand file (settle.hand/1; default: beside the URDF, NAME.hand.json)");
+  cmd->add_option(
+      "--hand", o->hand,
+      "hand file (settle.hand/1; default: NAME.hand.json beside the URDF, else the bundled one for its robot)");
   cmd->add_option("--area", o->area, "an area the object stands on: an obstacle for the hand");
   cmd->add_option("--object-pose", o->object_pose, "with --area: the object's pose on it, 16 numbers row-major");
   cmd->add_option("--scale", o->scale, "units of the mesh files (0.01 for cm)")->check(positiveNumber());

@@ -1,13 +1,13 @@
 // settle gripper info: what the URDF and hand loaders see in a gripper (links, joints, limits, mimic, fingers).
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <numbers>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "commands/commands.h"
+#include "commands/common.h"
 #include "settle/gripper.h"
 #include "settle/io/gripper_io.h"
 
@@ -44,7 +44,7 @@ std::string list(const std::vector<std::string>& names) {
 }
 
 void runGripperInfo(const GripperInfoOptions& o) {
-  const Gripper g = loadGripper(o.urdf, o.hand);
+  const Gripper g = openGripper(o.urdf, o.hand);
   size_t moving = 0;
   for (const GripperJoint& j : g.joints) moving += j.moves();
   std::printf("gripper  %s (%s)\n", g.name.c_str(), g.source.c_str());
@@ -107,7 +107,9 @@ void addGripperCommand(CLI::App& root) {
   auto opts = std::make_shared<GripperInfoOptions>();
   CLI::App* info = gripper->add_subcommand("info", "Load a gripper and list its links, joints, limits and fingers");
   info->add_option("urdf", opts->urdf, "The gripper's URDF")->required();
-  info->add_option("--hand", opts->hand, "Hand file (settle.hand/1); default: URDF's stem + .hand.json beside it");
+  info->add_option(
+      "--hand", opts->hand,
+      "Hand file (settle.hand/1); default: URDF's stem + .hand.json beside it, else the bundled one for its robot");
   info->callback([opts] { runGripperInfo(*opts); });
 }
 

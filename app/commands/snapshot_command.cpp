@@ -64,7 +64,7 @@ void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
     throw Error(o.grasps + ": --grasp " + std::to_string(o.grasp) + ": the file has " +
                 std::to_string(r.grasps.size()) + " grasps (0 to " + std::to_string(int(r.grasps.size()) - 1) + ")");
   const std::string urdf = o.gripper.empty() ? r.gripper : o.gripper;
-  const Gripper gripper = loadGripper(urdf, o.hand);
+  const Gripper gripper = openGripper(urdf, o.hand);
   graspJointValues(o.grasps, r, size_t(o.grasp), gripper, urdf);
   content = graspResultContent(content, gripper, r.grasps[size_t(o.grasp)], o.grasp);
 }
@@ -121,8 +121,7 @@ std::vector<SnapshotJob> collectJobs(const SnapshotOptions& o) {
     fs::create_directories(o.out, ec);
     if (!fs::is_directory(o.out, ec)) throw Error(o.out + ": cannot create the output folder");
     if (jobs.empty())
-      jobs.push_back(
-          {(fs::path(o.out) / "scene.png").string(), drawn(o, sceneContent(scene)), std::nullopt});
+      jobs.push_back({(fs::path(o.out) / "scene.png").string(), drawn(o, sceneContent(scene)), std::nullopt});
     return jobs;
   }
   // quick look: meshes straight from the command line
@@ -203,7 +202,8 @@ void addSnapshotCommand(CLI::App& root) {
                 "with --trace: every node from the node's root down to it, OUT/node_ID.png each (--out a folder)");
   cmd->add_option("--gripper", options->gripper,
                   "the gripper URDF of --grasps or a grasp --trace (default: the one the file names)");
-  cmd->add_option("--hand", options->hand, "the hand file of that gripper (default: beside the URDF)");
+  cmd->add_option("--hand", options->hand,
+                  "the hand file of that gripper (default: beside the URDF, else the bundled one for its robot)");
   cmd->add_option("--width", options->width, "image width in pixels")->check(CLI::Range(1, 8192));
   cmd->add_option("--height", options->height, "image height in pixels")->check(CLI::Range(1, 8192));
   cmd->add_option("--camera", options->camera, "iso, front, side, top or fit");

@@ -5,17 +5,16 @@
 // less than 1 cm in all six. Prints a table and the share that held; exits 0 whenever it ran. With --out V.json the
 // placements checked are written again (settle.placements/1) where the engine left them, each with a "validation" key
 // (planned pose, moved, turned, held), so settle snapshot --placements V.json draws what gave way.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "commands/cli_checks.h"
 #include "commands/commands.h"
@@ -51,7 +50,7 @@ struct ValidateOptions {
   bool friction_given = false;
   double hz = physics::BulletParams{}.hz;
   int iterations = physics::BulletParams{}.solver_iterations;  // placements
-  double margin = physics::ShakeParams{}.margin;  // grasps; placements: BulletParams{}.margin unless given
+  double margin = physics::ShakeParams{}.margin;               // grasps; placements: BulletParams{}.margin unless given
   bool margin_given = false;
   bool bullet_only_given = false;  // --iterations, --shape or --area-shape, which ODE has no use for
   double squeeze = physics::ShakeParams{}.squeeze;
@@ -101,7 +100,10 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
     p.stable = holds[i].held;
   }
   nlohmann::json j = toJson(result);
-  j["validation"] = {{"engine", engine}, {"seconds", seconds}, {"hz", params.hz}, {"friction", params.friction},
+  j["validation"] = {{"engine", engine},
+                     {"seconds", seconds},
+                     {"hz", params.hz},
+                     {"friction", params.friction},
                      {"hold_distance_m", physics::kHoldDistance},
                      {"hold_angle_deg", physics::kHoldAngle * 180 / std::numbers::pi}};
   if (engine != "ode") {
@@ -112,8 +114,10 @@ void writeSettled(const std::string& path, PlacementResult result, const std::ve
   }
   for (size_t i = 0; i < holds.size(); ++i) {
     nlohmann::json pose = nlohmann::json::array();
-    for (int r = 0; r < 4; ++r) pose.push_back({planned[i](r, 0), planned[i](r, 1), planned[i](r, 2), planned[i](r, 3)});
-    j["placements"][i]["validation"] = {{"planned_pose", pose}, {"moved_m", holds[i].moved},
+    for (int r = 0; r < 4; ++r)
+      pose.push_back({planned[i](r, 0), planned[i](r, 1), planned[i](r, 2), planned[i](r, 3)});
+    j["placements"][i]["validation"] = {{"planned_pose", pose},
+                                        {"moved_m", holds[i].moved},
                                         {"turned_deg", holds[i].turned * 180 / std::numbers::pi},
                                         {"held", holds[i].held}};
     if (i < ode_holds.size())
@@ -140,8 +144,8 @@ void runValidatePlacements(const ValidateOptions& o) {
   const Vec3 gravity = scene.gravity;
   if (result.gravity.norm() > 0 && result.gravity.normalized().dot(gravity) < std::cos(1e-3))
     std::fprintf(stderr, "settle: warning: %s was planned with gravity %.3g %.3g %.3g, the scene's is %.3g %.3g %.3g\n",
-                 o.result.c_str(), result.gravity.x(), result.gravity.y(), result.gravity.z(), gravity.x(),
-                 gravity.y(), gravity.z());
+                 o.result.c_str(), result.gravity.x(), result.gravity.y(), result.gravity.z(), gravity.x(), gravity.y(),
+                 gravity.z());
 
   physics::BulletParams params;
   params.friction = o.friction;
@@ -164,10 +168,10 @@ void runValidatePlacements(const ValidateOptions& o) {
   const int jobs = processes(o.jobs, n);
   const double hold_cm = 100 * physics::kHoldDistance, hold_deg = physics::kHoldAngle * 180 / std::numbers::pi;
   const char* judges = both ? "Bullet and ODE" : use_bullet ? "Bullet" : "ODE";
-  std::printf("validating %zu of %zu placements in %s: released for %g s at %g Hz, friction %g, 1 kg; hold = moved < "
-              "%g cm and turned < %g deg; %d process%s\n",
-              n, result.placements.size(), judges, o.seconds, o.hz, o.friction, hold_cm, hold_deg, jobs,
-              jobs == 1 ? "" : "es");
+  std::printf(
+      "validating %zu of %zu placements in %s: released for %g s at %g Hz, friction %g, 1 kg; hold = moved < "
+      "%g cm and turned < %g deg; %d process%s\n",
+      n, result.placements.size(), judges, o.seconds, o.hz, o.friction, hold_cm, hold_deg, jobs, jobs == 1 ? "" : "es");
   if (use_bullet)
     std::printf("  Bullet: %d solver iterations, margin %g mm, the area as %s, the object shape %s%s\n",
                 params.solver_iterations, 1000 * params.margin,
@@ -216,8 +220,8 @@ void runValidatePlacements(const ValidateOptions& o) {
   if (n == 0)
     std::printf("held: no placements to check\n");
   else if (both)
-    std::printf("held: Bullet %zu of %zu (%.0f%%), ODE %zu (%.0f%%), both %zu (%.0f%%)\n", held, n, share(held), ode_held,
-                share(ode_held), both_held, share(both_held));
+    std::printf("held: Bullet %zu of %zu (%.0f%%), ODE %zu (%.0f%%), both %zu (%.0f%%)\n", held, n, share(held),
+                ode_held, share(ode_held), both_held, share(both_held));
   else
     std::printf("held: %zu of %zu (%.0f%%)\n", held, n, share(held));
   if (!o.out.empty()) {
@@ -229,7 +233,8 @@ void runValidatePlacements(const ValidateOptions& o) {
 // Grasps: the hand held still at the planned joints, the object shaken by gravity along +-x, +-y, +-z in turn.
 void runValidateGrasps(ValidateOptions o) {
   if (!o.out.empty()) throw Error("validate --out: only with --result (placements)");
-  if (o.engine != "bullet") throw Error("validate --engine " + o.engine + ": only with --result (grasps are shaken in Bullet)");
+  if (o.engine != "bullet")
+    throw Error("validate --engine " + o.engine + ": only with --result (grasps are shaken in Bullet)");
   if (o.area_shape_given) throw Error("validate --area-shape: only with --result (grasps are shaken without the area)");
   const GraspResult result = readGrasps(o.grasps);
   Mesh object;
@@ -250,16 +255,18 @@ void runValidateGrasps(ValidateOptions o) {
   if (!result.object.empty() && fs::path(result.object).filename() != fs::path(object_file).filename())
     std::fprintf(stderr, "settle: warning: %s was planned for %s, validating with %s\n", o.grasps.c_str(),
                  result.object.c_str(), object_file.c_str());
+  // the gripper given, else the one the file was planned with, else settle grasp's default
+  const std::string urdf = !o.gripper.empty() ? o.gripper : result.gripper;
   Gripper gripper;
-  if (!o.gripper.empty())
-    gripper = loadGripper(o.gripper, o.hand);
+  if (!urdf.empty())
+    gripper = openGripper(urdf, o.hand);
   else if (!o.hand.empty())
-    gripper = loadGripper(std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf", o.hand);
+    gripper = openGripper(defaultGripper(), o.hand);
   else {
-    gripper = makeSettleHand();  // what assets/grippers/settle_hand/ holds, settle grasp's default
-    gripper.source = std::string(SETTLE_ASSETS_DIR) + "/grippers/settle_hand/settle_hand.urdf";
+    gripper = makeSettleHand();  // what assets/grippers/settle_hand/ holds
+    gripper.source = defaultGripper();
   }
-  const std::string gripper_name = o.gripper.empty() ? "the bundled " + gripper.name : o.gripper;
+  const std::string gripper_name = urdf.empty() ? "the bundled " + gripper.name : urdf;
   // the grasps' base poses are in the frame of the mesh they were planned on: the simplified one, as settle grasp
   // simplifies it (mass properties from the full mesh)
   const Mesh collision = o.triangles > 0 ? simplifyMesh(object, size_t(o.triangles)) : object;
@@ -279,12 +286,13 @@ void runValidateGrasps(ValidateOptions o) {
   params.shape = objectShape(o.shape, collision);
   physics::GraspShake shake(object, collision, gripper, params);
   const int jobs = processes(o.jobs, n);
-  std::printf("validating %zu of %zu grasps in Bullet: the hand still at the planned joints, the object (1 kg) pulled "
-              "by gravity along +x -x +y -y +z -z in turn, %g s each at %g Hz, friction %g, grip %g N; held = "
-              "moved < %g cm in all six; object shape %s%s; %d process%s\n",
-              n, result.grasps.size(), params.seconds, params.hz, params.friction, params.grip,
-              100 * physics::kShakeHoldDistance, shapeName(params.shape),
-              collision.stats.watertight ? "" : " (an open mesh)", jobs, jobs == 1 ? "" : "es");
+  std::printf(
+      "validating %zu of %zu grasps in Bullet: the hand still at the planned joints, the object (1 kg) pulled "
+      "by gravity along +x -x +y -y +z -z in turn, %g s each at %g Hz, friction %g, grip %g N; held = "
+      "moved < %g cm in all six; object shape %s%s; %d process%s\n",
+      n, result.grasps.size(), params.seconds, params.hz, params.friction, params.grip,
+      100 * physics::kShakeHoldDistance, shapeName(params.shape), collision.stats.watertight ? "" : " (an open mesh)",
+      jobs, jobs == 1 ? "" : "es");
   std::printf("%5s %9s %6s %9s  %s %6s %6s %5s\n", "rank", "epsilon", "worst", "moved cm",
               "    +x     -x     +y     -y     +z     -z", "links", "pen mm", "held");
   size_t held = 0;
@@ -306,8 +314,7 @@ void runValidateGrasps(ValidateOptions o) {
   };
   physics::runForked(
       n, jobs, physics::kShakeRecord,
-      [&](size_t i) { return physics::toRecord(shake.shake(values[i], result.grasps[i].base_pose)); },
-      done);
+      [&](size_t i) { return physics::toRecord(shake.shake(values[i], result.grasps[i].base_pose)); }, done);
   if (n == 0)
     std::printf("held: no grasps to check\n");
   else
@@ -335,15 +342,16 @@ void addValidateCommand(CLI::App& root) {
                   "the scene the placements were planned for; with --grasps, the scene whose object (and gripper) "
                   "they were planned for");
   cmd->add_option("--object", o->object, "with --grasps: the object mesh they were planned for");
-  cmd->add_option("--scale", o->scale, "with --object: units of the mesh file (0.01 for cm)")
-      ->check(positiveNumber());
+  cmd->add_option("--scale", o->scale, "with --object: units of the mesh file (0.01 for cm)")->check(positiveNumber());
   cmd->add_option("--up", o->up, "with --object: up axis of the mesh file")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->add_option("--triangles", o->triangles,
                   "with --grasps: simplify the object to this many triangles, as settle grasp did (0: as it is)")
       ->capture_default_str()
       ->check(triangleTarget(true));
   cmd->add_option("--gripper", o->gripper, "with --grasps: gripper URDF (default: the bundled settle_hand)");
-  cmd->add_option("--hand", o->hand, "with --grasps: hand file (settle.hand/1; default: beside the URDF)");
+  cmd->add_option(
+      "--hand", o->hand,
+      "with --grasps: hand file (settle.hand/1; default: beside the URDF, else the bundled one for its robot)");
   cmd->add_option("--out", o->out,
                   "with --result: write the checked placements where the engine left them (settle.placements/1, with a "
                   "validation key each), for settle snapshot --placements");
@@ -364,8 +372,8 @@ void addValidateCommand(CLI::App& root) {
       ->check(CLI::IsMember({"bullet", "ode", "both"}))
       ->capture_default_str();
   auto* iterations = cmd->add_option("--iterations", o->iterations, "with --result: Bullet's solver iterations a step")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+                         ->check(CLI::Range(1, 1000))
+                         ->capture_default_str();
   cmd->add_option("--squeeze", o->squeeze,
                   "with --grasps: how far (metres) every link presses into the object at the planned pose, as a "
                   "hand commanded a little past contact does; the overlaps are springs that add up to --grip")
@@ -379,15 +387,17 @@ void addValidateCommand(CLI::App& root) {
                                  "Bullet's collision margin of each shape, metres (default 0.0001 for placements, "
                                  "released two margins up; 0.00015 for grasps, more than half the squeeze)")
                      ->check(CLI::Range(0.0, 0.005));
-  auto* shape = cmd->add_option("--shape", o->shape,
-                  "the object's collision shape: tetrahedra (one per triangle, inside the surface), gimpact (its "
-                  "triangles, which miss contacts) or auto (tetrahedra for a closed mesh, gimpact for an open one; "
-                  "the default)")
-      ->check(CLI::IsMember({"auto", "tetrahedra", "gimpact"}));
-  auto* area_shape = cmd->add_option("--area-shape", o->area_shape,
-                  "with --result: the area's collision shape in Bullet: pieces (a tetrahedron a triangle, inside "
-                  "the surface, where there is solid behind it; the default) or mesh (its triangles)")
-      ->check(CLI::IsMember({"pieces", "mesh"}));
+  auto* shape =
+      cmd->add_option("--shape", o->shape,
+                      "the object's collision shape: tetrahedra (one per triangle, inside the surface), gimpact (its "
+                      "triangles, which miss contacts) or auto (tetrahedra for a closed mesh, gimpact for an open one; "
+                      "the default)")
+          ->check(CLI::IsMember({"auto", "tetrahedra", "gimpact"}));
+  auto* area_shape =
+      cmd->add_option("--area-shape", o->area_shape,
+                      "with --result: the area's collision shape in Bullet: pieces (a tetrahedron a triangle, inside "
+                      "the surface, where there is solid behind it; the default) or mesh (its triangles)")
+          ->check(CLI::IsMember({"pieces", "mesh"}));
   cmd->callback([o, friction, margin, iterations, shape, area_shape] {
     o->friction_given = friction->count() > 0;
     o->margin_given = margin->count() > 0;

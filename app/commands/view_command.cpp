@@ -50,7 +50,8 @@ void addViewCommand(CLI::App& root) {
                   "with --plan: write its results here when it is done (as settle place --out or settle grasp --out)");
   cmd->add_option("--gripper", o->inputs.gripper,
                   "the gripper URDF of grasps (default: the trace's, else the scene's, else the bundled hand)");
-  cmd->add_option("--hand", o->inputs.hand, "its hand file (default: NAME.hand.json beside the URDF)");
+  cmd->add_option("--hand", o->inputs.hand,
+                  "its hand file (default: NAME.hand.json beside the URDF, else the bundled one for its robot)");
   cmd->add_option("--pose", o->inputs.pose, "meshes: the object's pose, 16 numbers row-major");
   cmd->add_option("--scale", o->inputs.scale, "meshes: scale to metres (0.01 for centimetres)")
       ->check(positiveNumber());

@@ -1,12 +1,11 @@
 // settle gripper info as users call it: the listing, and one-line errors.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "cli_support.h"
 
@@ -26,6 +25,34 @@ TEST(GripperCli, InfoListsJointsAndFingers) {
   for (const char* part : {"root     palm", "finger_2_knuckle_joint", "mimic finger_1_knuckle_joint",
                            "-90 deg .. 90 deg", "finger thumb", "fixed", "preset spherical", "watertight"})
     EXPECT_NE(r.out.find(part), std::string::npos) << part << "\n" << r.out;
+}
+
+// The real SDH and Robotiq URDFs come without hand files: the bundled ones written for their robots are used, and
+// stderr says which.
+TEST(GripperCli, RealGrippersFindTheirBundledHandFiles) {
+  const fs::path data = SETTLE_DATA_DIR;
+  if (!fs::exists(data)) GTEST_SKIP() << "test data ../shared/data is absent";
+  const struct {
+    std::string urdf, hand, part;
+  } cases[] = {
+      {"schunk_description/urdf/sdh.urdf", "schunk_sdh.hand.json", "finger thumb"},
+      {"robotiq_3f_gripper_visualization/cfg/robotiq-3f-gripper_articulated.urdf", "robotiq_3f.hand.json", "finger "},
+  };
+  for (const auto& c : cases) {
+    const fs::path urdf = data / "grippers" / c.urdf;
+    const Outcome r = settle("gripper info " + urdf.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find(urdf.string() + ": no hand file beside it; using the bundled "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("assets/grippers/hands/" + c.hand), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find(c.part), std::string::npos) << r.out;
+  }
+  // a hand file given is used as it is, with no word of the bundled one
+  const fs::path urdf = data / "grippers" / cases[0].urdf;
+  const Outcome given = settle("gripper info " + urdf.string() + " --hand " + SETTLE_SOURCE_DIR +
+                               "/assets/grippers/hands/schunk_sdh.hand.json");
+  ASSERT_EQ(given.code, 0) << given.err;
+  EXPECT_EQ(given.err.find("bundled"), std::string::npos) << given.err;
+  EXPECT_NE(given.out.find("finger thumb"), std::string::npos) << given.out;
 }
 
 TEST(GripperCli, ErrorsAreOneLine) {

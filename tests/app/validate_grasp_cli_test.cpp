@@ -1,6 +1,7 @@
 // settle validate --grasps end to end: grasps planned by settle grasp on a box are shaken in Bullet and reported as a
 // table and the share that held; bad input (both result kinds, a gripper whose mesh is missing, a grasps file whose
 // joints the gripper does not have, a joint that is not a number) is one line and a non-zero exit.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,8 +10,6 @@
 #include <regex>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "cli_support.h"
 #include "settle/io/grasps_io.h"
@@ -85,8 +84,8 @@ TEST_F(ValidateGraspCli, PrintsATableAndTheShareThatHeld) {
 // Side by side in processes, the table is the same, row for row, as in one.
 TEST_F(ValidateGraspCli, JobsGiveTheSameTable) {
   auto rows = [](const std::string& out) { return out.substr(out.find("\n rank") + 1); };
-  const std::string args = "validate --grasps " + path("g.json") + " --object " + path("box.obj") +
-                           " --triangles 0 --seconds 0.25";
+  const std::string args =
+      "validate --grasps " + path("g.json") + " --object " + path("box.obj") + " --triangles 0 --seconds 0.25";
   const CliOutcome one = runSettle(args + " --jobs 1");
   const CliOutcome two = runSettle(args + " --jobs 2");
   ASSERT_EQ(one.code, 0) << one.err;
@@ -129,6 +128,27 @@ TEST_F(ValidateGraspCli, WithoutFrictionNothingHolds) {
                                  " --triangles 0 --seconds 0.5 --top 1 --friction 0");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("held: 0 of 1 (0%)"), std::string::npos) << r.out;
+}
+
+// Without --gripper the grasps are shaken with the gripper the file was planned with (here the real SDH, its hand
+// file the bundled one), not with settle grasp's default.
+TEST_F(ValidateGraspCli, ShakesWithTheGripperTheFileNames) {
+  SETTLE_REQUIRE_DATA();
+  const std::string sdh = (dataDir() / "grippers" / "schunk_description" / "urdf" / "sdh.urdf").string();
+  const CliOutcome planned = runSettle("grasp --object " + path("box.obj") + " --gripper " + sdh +
+                                       " --triangles 0 --top 1 --backend cpu --out " + path("sdh.json"));
+  ASSERT_EQ(planned.code, 0) << planned.err;
+  ASSERT_EQ(readGrasps(path("sdh.json")).gripper, sdh);
+  const CliOutcome r = runSettle("validate --grasps " + path("sdh.json") + " --object " + path("box.obj") +
+                                 " --triangles 0 --seconds 0.25");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("held: "), std::string::npos) << r.out;
+  // the settle hand's joints are not the SDH's: shaken with it, the file would be refused
+  const CliOutcome other =
+      runSettle("validate --grasps " + path("sdh.json") + " --object " + path("box.obj") + " --gripper " +
+                SETTLE_SOURCE_DIR + "/assets/grippers/settle_hand/settle_hand.urdf");
+  EXPECT_NE(other.code, 0);
+  EXPECT_NE(other.err.find("sdh_"), std::string::npos) << other.err;
 }
 
 TEST_F(ValidateGraspCli, BadInputIsOneLineAndNonZero) {

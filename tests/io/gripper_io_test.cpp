@@ -2,6 +2,7 @@
 // data, and the project's own hand in assets/.
 #include "settle/io/gripper_io.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -11,8 +12,6 @@
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "settle/asset_gripper.h"
 #include "settle/error.h"
@@ -56,9 +55,7 @@ struct Warnings {
 
 class GripperIo : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = freshTempDir("settle_gripper_io");
-  }
+  void SetUp() override { dir_ = freshTempDir("settle_gripper_io"); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };
@@ -415,6 +412,27 @@ TEST(GripperData, RobotiqThreeFinger) {
     EXPECT_EQ(f.closing.size(), 3u) << f.name;
   }
   EXPECT_EQ(fixed, 1);
+}
+
+// The bundled hand file for a URDF with none beside it: the one whose "robot" is the URDF's robot name; files that
+// are not hand files, or are hand files for another robot, are passed over.
+TEST_F(GripperIo, HandFileForFindsTheOneWrittenForTheRobot) {
+  write(dir_ / "hands" / "a.hand.json", R"({"schema": "settle.hand/1", "robot": "alpha"})");
+  write(dir_ / "hands" / "b.hand.json", R"({"schema": "settle.hand/1", "robot": "beta"})");
+  write(dir_ / "hands" / "broken.hand.json", "{ not json");
+  write(dir_ / "hands" / "number.hand.json", R"({"schema": "settle.hand/1", "robot": 7})");
+  write(dir_ / "hands" / "scene.json", R"({"schema": "settle.scene/1", "robot": "gamma"})");
+  write(dir_ / "hands" / "other.hand.json", R"({"schema": "settle.scene/1", "robot": "delta"})");
+  EXPECT_EQ(handFileFor("beta", dir_ / "hands"), dir_ / "hands" / "b.hand.json");
+  EXPECT_EQ(handFileFor("alpha", dir_ / "hands"), dir_ / "hands" / "a.hand.json");
+  EXPECT_TRUE(handFileFor("gamma", dir_ / "hands").empty()) << "not a .hand.json file";
+  EXPECT_TRUE(handFileFor("delta", dir_ / "hands").empty()) << "not the hand schema";
+  EXPECT_TRUE(handFileFor("7", dir_ / "hands").empty());
+  EXPECT_TRUE(handFileFor("beta", dir_ / "nowhere").empty());
+  // the project's own: the real SDH's and Robotiq's URDF robot names
+  const fs::path bundled = fs::path(SETTLE_SOURCE_DIR) / "assets" / "grippers" / "hands";
+  EXPECT_EQ(handFileFor("schunk_sdh", bundled).filename(), "schunk_sdh.hand.json");
+  EXPECT_EQ(handFileFor("robotiq-3f-gripper_articulated", bundled).filename(), "robotiq_3f.hand.json");
 }
 
 }  // namespace

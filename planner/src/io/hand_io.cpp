@@ -4,14 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "json_support.h"
 #include "settle/error.h"
 #include "settle/io/atomic_write.h"
-#include "json_support.h"
 
 namespace settle {
 namespace {
@@ -187,6 +187,23 @@ void loadHand(Gripper& gripper, const fs::path& path, const WarningHandler& warn
   g.hand = parseHand(ctx, doc, g, warn);
   finalizeGripper(g);
   gripper = std::move(g);
+}
+
+fs::path handFileFor(const std::string& robot, const fs::path& folder) {
+  std::error_code ec;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (entry.path().string().ends_with(".hand.json")) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());  // the first match, whatever order the folder lists them in
+  for (const fs::path& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    const json doc = json::parse(in, nullptr, false);
+    auto is = [&](const char* key, const std::string& want) {
+      return doc.contains(key) && doc[key].is_string() && doc[key].get<std::string>() == want;
+    };
+    if (doc.is_object() && is("schema", kHandSchema) && is("robot", robot)) return f;
+  }
+  return {};
 }
 
 std::string handJson(const Gripper& g) {

@@ -17,6 +17,10 @@ inline constexpr const char* kHandSchema = "settle.hand/1";
 /// "robot" other than the gripper's name is a warning. On error the gripper is unchanged.
 void loadHand(Gripper& gripper, const std::filesystem::path& path, const WarningHandler& warn = warnOnStderr);
 
+/// The hand file in `folder` written for `robot` (its "robot" is the URDF's robot name), for a URDF with no hand file
+/// beside it; empty when there is none. Files that cannot be read as hand files are passed over.
+std::filesystem::path handFileFor(const std::string& robot, const std::filesystem::path& folder);
+
 /// The hand as settle.hand/1 JSON text (the palm in the root link's frame).
 std::string handJson(const Gripper& gripper);
 
