@@ -39,6 +39,7 @@ add_executable(settle
   viewer/planner_session.cpp
   viewer/planning_jobs.cpp
   viewer/script_player.cpp
+  viewer/widget_map.cpp
   viewer/viewer_actions.cpp
   viewer/viewer_help.cpp
   viewer/viewer_panel.cpp

@@ -65,7 +65,8 @@ void addViewCommand(CLI::App& root) {
       ->delimiter(',');
   cmd->add_option("--mouse", o->view.mouse,
                   "with --screenshot, after the keys: mouse gestures, comma-separated: drag:DX:DY (turn the view), "
-                  "pan:DX:DY, wheel:N (zoom), click:X:Y (window coordinates), type:TEXT (into the field clicked)")
+                  "pan:DX:DY, wheel:N (zoom), click:X:Y (window coordinates), click:@NAME (the panel's button, box or row "
+                  "of that label), type:TEXT (into the field clicked)")
       ->delimiter(',');
   cmd->add_option("--timeout", o->view.timeout, "with --screenshot: most seconds to wait for --plan")
       ->check(positiveNumber());

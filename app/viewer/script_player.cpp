@@ -10,7 +10,8 @@
 namespace settle::viewer {
 namespace {
 
-constexpr int kDragSteps = 8;  // a drag's moves, so that it arrives as a hand's would: in several frames
+constexpr int kDragSteps = 8;      // a drag's moves, so that it arrives as a hand's would: in several frames
+constexpr int kWidgetFrames = 10;  // frames a click waits for its widget to be drawn
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> parts;
@@ -49,11 +50,23 @@ ScriptPlayer::ScriptPlayer(const std::vector<std::string>& keys, const std::vect
       frames_.push_back(f);
       continue;
     }
+    if (m.rfind("click:@", 0) == 0 && m.size() > 7) {
+      Frame f;
+      f.mouse = true, f.from_centre = false, f.widget = m.substr(7), f.entry = m;
+      frames_.push_back(f);
+      f.button = 0;
+      frames_.push_back(f);
+      f.button = -1;
+      frames_.push_back(f);
+      continue;
+    }
     const std::vector<std::string> p = split(m);
     const std::string& what = p.front();
     const size_t args = what == "wheel" ? 2 : 3;
     if ((what != "drag" && what != "pan" && what != "wheel" && what != "click") || p.size() != args)
-      throw Error("--mouse: '" + m + "': expected drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y or type:TEXT");
+      throw Error("--mouse: '" + m +
+                  "': expected drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y, click:@NAME or "
+                  "type:TEXT");
     Frame f;
     f.mouse = true;
     if (what == "wheel") {
@@ -83,13 +96,29 @@ ScriptPlayer::ScriptPlayer(const std::vector<std::string>& keys, const std::vect
   }
 }
 
-void ScriptPlayer::play(ImGuiIO& io, float cx, float cy) {
+void ScriptPlayer::play(ImGuiIO& io, float cx, float cy, WidgetMap& widgets) {
   if (done()) return;
+  ImVec2 at;
+  if (const Frame& f = frames_[next_]; !f.widget.empty()) {
+    const std::optional<WidgetMap::Spot> spot = widgets.find(f.widget);
+    widgets.want(spot ? "" : f.widget);
+    if (!spot) {
+      if (!widgets.ready() || ++waited_ < kWidgetFrames) return;
+      if (widgets.count(f.widget) > 1)
+        throw Error("--mouse: '" + f.entry + "': several widgets begin so (" + widgets.names(f.widget) +
+                    "): say which");
+      throw Error("--mouse: '" + f.entry + "': no widget '" + f.widget +
+                  "' in the window (there are: " + widgets.names() + ")");
+    }
+    at = ImVec2((spot->x0 + spot->x1) / 2, (spot->y0 + spot->y1) / 2);
+  }
+  waited_ = 0;
   const Frame& f = frames_[next_++];
   if (f.key >= 0) io.KeysDown[f.key] = f.key_down;
   if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
   if (!f.mouse) return;
-  io.MousePos = f.from_centre ? ImVec2(cx + f.x, cy + f.y) : ImVec2(f.x, f.y);
+  if (f.widget.empty()) at = f.from_centre ? ImVec2(cx + f.x, cy + f.y) : ImVec2(f.x, f.y);
+  io.MousePos = at;
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = b == f.button;
   io.MouseWheel = f.wheel;
 }

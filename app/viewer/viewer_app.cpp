@@ -18,6 +18,7 @@
 #include "viewer/orbit_camera.h"
 #include "viewer/planning_jobs.h"
 #include "viewer/script_player.h"
+#include "viewer/widget_map.h"
 #include "viewer/viewer_actions.h"
 #include "viewer/viewer_help.h"
 #include "viewer/viewer_panel.h"
@@ -210,6 +211,11 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   int shown_contact = -1;
   bool framed = false;
   const auto started = std::chrono::steady_clock::now();
+  WidgetMap widgets;  // where the panel drew what, for the script's clicks on widgets by name
+  setWidgetMap(&widgets);
+  struct Unset {
+    ~Unset() { setWidgetMap(nullptr); }
+  } unset;
 
   while (!glfwWindowShouldClose(window)) {
     // --steps N: the run, started paused, is let on one report at a time until it holds at the N-th
@@ -225,7 +231,8 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
-    if (scripted && !planning) script.play(io, (io.DisplaySize.x - kPanelWidth) / 2, io.DisplaySize.y / 2);
+    widgets.nextFrame();
+    if (scripted && !planning) script.play(io, (io.DisplaySize.x - kPanelWidth) / 2, io.DisplaySize.y / 2, widgets);
     ImGui::NewFrame();
     int fb_width = 0, fb_height = 0;
     glfwGetFramebufferSize(window, &fb_width, &fb_height);

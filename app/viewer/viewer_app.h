@@ -21,7 +21,7 @@ struct ViewerOptions {
   int steps = 0;                   // with plan: hold the run after this many of its steps (0: run to its end)
   std::string screenshot;          // write the window here and quit, after the keys (and the planning)
   std::vector<std::string> keys;   // with screenshot: keys pressed one a frame (right, left, up, down, ...)
-  std::vector<std::string> mouse;  // with screenshot, after the keys: drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y
+  std::vector<std::string> mouse;  // with screenshot, after the keys: drag, pan, wheel, click, type
   double timeout = 600;            // with screenshot: most seconds to wait for the planning
 };
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "viewer/viewer_actions.h"
+#include "viewer/widget_map.h"
 
 namespace settle::viewer {
 namespace {
@@ -71,7 +72,7 @@ void keysTable(ViewerState& s) {
     ImGui::TextWrapped("%s", a.does);
     ImGui::TableNextColumn();
     ImGui::PushID(a.key);
-    if (ImGui::SmallButton("do it")) a.run(s);
+    if (notedSmallButton("do it", (std::string("do it ") + a.key).c_str())) a.run(s);
     ImGui::PopID();
   }
   ImGui::EndTable();
@@ -125,7 +126,8 @@ void drawHelp(ViewerState& s, float width, float height) {
   if (ImGui::CollapsingHeader("Scripted runs"))
     ImGui::TextWrapped(
         "--screenshot F.png writes the window and quits, after --keys (pressed one a frame: %s), the --mouse "
-        "gestures (drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y, type:TEXT) and a --plan run that ends or holds at its "
+        "gestures (drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y, click:@LABEL, type:TEXT) and a --plan run that ends or "
+        "holds at its "
         "--steps. It prints the node or result shown.",
         scriptedNames().c_str());
   ImGui::End();

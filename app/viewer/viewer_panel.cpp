@@ -14,6 +14,7 @@
 #include "viewer/planning_jobs.h"
 #include "viewer/viewer_actions.h"
 #include "viewer/viewer_parameters.h"
+#include "viewer/widget_map.h"
 
 namespace settle::viewer {
 namespace {
@@ -64,8 +65,9 @@ void sceneSection(ViewerState& s) {
   ImGui::TextUnformatted(meshLine("area", s.doc.base().area).c_str());
   ImGui::SetNextItemWidth(-60);
   ImGui::InputTextWithHint("##open", "a trace or result file (.json)", s.open_path.data(), s.open_path.size());
+  noteWidget("open");
   ImGui::SameLine();
-  if (ImGui::Button("Open")) openFile(s, s.open_path.data());
+  if (notedButton("Open")) openFile(s, s.open_path.data());
 }
 
 bool startRun(ViewerState& s, const char* what, bool grasp) {
@@ -100,31 +102,31 @@ void planSection(ViewerState& s) {
     const std::string text =
         st.what + " " + std::to_string(st.done) + "/" + std::to_string(st.all) + (st.held ? " (paused)" : "");
     ImGui::ProgressBar(share, ImVec2(-1, 0), text.c_str());
-    if (ImGui::Button(st.pausing ? "Resume" : "Pause")) st.pausing ? s.planner.resume() : s.planner.pause();
+    if (notedButton(st.pausing ? "Resume" : "Pause")) st.pausing ? s.planner.resume() : s.planner.pause();
     ImGui::SameLine();
-    if (ImGui::Button("Step")) s.planner.step();
+    if (notedButton("Step")) s.planner.step();
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) s.planner.cancel();
+    if (notedButton("Cancel")) s.planner.cancel();
     if (st.held) ImGui::TextWrapped("Paused after step %d; the trees show what the planner had then.", st.reports);
   } else {
     ImGui::BeginDisabled(!s.doc.base().area);
-    if (ImGui::Button("Plan placements")) startRun(s, "placements", false);
+    if (notedButton("Plan placements")) startRun(s, "placements", false);
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Plan grasps")) startRun(s, "grasps", true);
+    if (notedButton("Plan grasps")) startRun(s, "grasps", true);
     ImGui::SameLine();
-    ImGui::Checkbox("a step at a time", &s.step_by_step);
+    notedCheckbox("a step at a time", &s.step_by_step);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(
           "Hold after each step of the planner: every tree one level deeper (placements), or one phase of every\n"
           "approach (grasps: the approach, the base, then each closing joint). Step goes on, Resume runs to the end.");
-    if (ImGui::TreeNode("parameters")) {
+    if (notedTreeNode("parameters")) {
       triangleCount(s.triangles);
-      if (s.doc.base().area && ImGui::TreeNodeEx("placements", ImGuiTreeNodeFlags_DefaultOpen)) {
+      if (s.doc.base().area && notedTreeNode("placements", ImGuiTreeNodeFlags_DefaultOpen)) {
         placementParameters(s.placement, defaultPlacementParams(s.doc));
         ImGui::TreePop();
       }
-      if (ImGui::TreeNodeEx("grasps", ImGuiTreeNodeFlags_DefaultOpen)) {
+      if (notedTreeNode("grasps", ImGuiTreeNodeFlags_DefaultOpen)) {
         try {
           graspParameters(s.grasp, s.doc.gripper().hand);
         } catch (const std::exception& e) {  // a gripper that does not load: planning grasps will say so too
@@ -145,8 +147,9 @@ void saveRow(ViewerState& s, const char* id, std::array<char, 1024>& path, Save 
   ImGui::PushID(id);
   ImGui::SetNextItemWidth(-60);
   ImGui::InputText("##path", path.data(), path.size());
+  noteWidget((std::string(id) + " file").c_str());
   ImGui::SameLine();
-  if (ImGui::Button("Save")) {
+  if (notedButton("Save", ("Save " + std::string(id)).c_str())) {
     try {
       s.message = "wrote " + save(std::string(path.data()));
     } catch (const std::exception& e) {
@@ -165,6 +168,7 @@ void nodeTree(ViewerState& s, int id, const std::vector<int>& path) {
   if (id == s.browser.selected()) flags |= ImGuiTreeNodeFlags_Selected;
   if (s.reveal_selected && std::find(path.begin(), path.end(), id) != path.end()) ImGui::SetNextItemOpen(true);
   const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(intptr_t(id)), flags, "%s", nodeLabel(n).c_str());
+  noteWidget(nodeLabel(n).c_str());
   if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) s.browser.select(id), s.result = -1;  // seen already
   if (s.reveal_selected && id == s.browser.selected()) ImGui::SetScrollHereY();
   if (open && !children.empty()) {
@@ -196,12 +200,12 @@ void traceSection(ViewerState& s) {
            s.browser.treeSummary(k);
   };
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::BeginCombo("##tree", treeLabel(tree).c_str())) {
+  if (notedCombo("##tree", treeLabel(tree).c_str())) {
     ImGuiListClipper clipper;
     clipper.Begin(int(s.browser.roots().size()));
     while (clipper.Step())
       for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k)
-        if (ImGui::Selectable(treeLabel(k).c_str(), k == tree)) showNode(s, s.browser.roots()[size_t(k)]);
+        if (notedSelectable(treeLabel(k).c_str(), k == tree)) showNode(s, s.browser.roots()[size_t(k)]);
     ImGui::EndCombo();
   }
   ImGui::BeginChild("nodes", ImVec2(0, 220), true);
@@ -223,7 +227,7 @@ void rankedSection(ViewerState& s) {
     const TraceNode& n = s.doc.trace().nodes[size_t(ranked[k])];
     char row[96];
     std::snprintf(row, sizeof row, "%zu.  node %d  quality %.4g  tree %d", k, n.id, n.quality, s.browser.treeOf(n.id));
-    if (ImGui::Selectable(row, s.result < 0 && n.id == s.browser.selected())) showNode(s, n.id);
+    if (notedSelectable(row, s.result < 0 && n.id == s.browser.selected())) showNode(s, n.id);
   }
   ImGui::EndChild();
 }
@@ -233,10 +237,10 @@ template <class T>
 bool anyOf(const char* label, std::optional<T>& value, const std::vector<T>& values, std::string_view (*name)(T)) {
   bool changed = false;
   ImGui::SetNextItemWidth(130);
-  if (ImGui::BeginCombo(label, value ? std::string(name(*value)).c_str() : "any")) {
-    if (ImGui::Selectable("any", !value)) value.reset(), changed = true;
+  if (notedCombo(label, value ? std::string(name(*value)).c_str() : "any")) {
+    if (notedSelectable("any", !value)) value.reset(), changed = true;
     for (T v : values)
-      if (ImGui::Selectable(std::string(name(v)).c_str(), value == v)) value = v, changed = true;
+      if (notedSelectable(std::string(name(v)).c_str(), value == v)) value = v, changed = true;
     ImGui::EndCombo();
   }
   return changed;
@@ -250,6 +254,7 @@ void findSection(ViewerState& s) {
   anyOf("step", s.find.step, traceSteps(), traceStepName);
   ImGui::SetNextItemWidth(-60);
   ImGui::InputText("note", s.find_note.data(), s.find_note.size());
+  noteWidget("note");
   s.find.note = s.find_note.data();
   const Trace& t = s.doc.trace();
   const std::vector<int> found = findNodes(t, s.find);
@@ -261,7 +266,7 @@ void findSection(ViewerState& s) {
     for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
       const TraceNode& n = t.nodes[size_t(found[size_t(k)])];
       const std::string row = nodeLabel(n) + (n.note.empty() ? "" : ": " + n.note);
-      if (ImGui::Selectable(row.c_str(), s.result < 0 && n.id == s.browser.selected())) showNode(s, n.id);
+      if (notedSelectable(row.c_str(), s.result < 0 && n.id == s.browser.selected())) showNode(s, n.id);
     }
   ImGui::EndChild();
 }
@@ -279,7 +284,7 @@ void nodeSection(ViewerState& s) {
   ImGui::Text("motion: %s", app::traceMotionText(n.motion).c_str());
   ImGui::Text("contacts: %zu", n.contacts.size());
   if (s.contact_node == n.id && s.contact >= 0) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
-  if (!n.contacts.empty() && ImGui::TreeNode("contact points (click one to mark it)")) {
+  if (!n.contacts.empty() && notedTreeNode("contact points (click one to mark it)")) {
     ImGui::BeginChild("contacts", ImVec2(0, std::min(22.0f * float(n.contacts.size()) + 8, 150.0f)), true);
     for (size_t k = 0; k < n.contacts.size(); ++k) {
       const Contact& c = n.contacts[k];
@@ -288,7 +293,7 @@ void nodeSection(ViewerState& s) {
                     std::string(contactKindName(c.kind)).c_str(), c.point.x(), c.point.y(), c.point.z(), c.normal.x(),
                     c.normal.y(), c.normal.z());
       const bool marked = s.contact_node == n.id && int(k) == s.contact;
-      if (ImGui::Selectable(row, marked)) s.contact = marked ? -1 : int(k), s.contact_node = n.id;
+      if (notedSelectable(row, marked)) s.contact = marked ? -1 : int(k), s.contact_node = n.id;
     }
     ImGui::EndChild();
     ImGui::TreePop();
@@ -309,7 +314,7 @@ void nodeSection(ViewerState& s) {
     ImGui::Text("  %s  %.1f deg", joint.c_str(), angle * 180 / std::numbers::pi);
   if (!n.note.empty()) ImGui::TextWrapped("note: %s", n.note.c_str());
   if (s.doc.trace().planner == "placement" && n.outcome == TraceOutcome::Stable && !s.planner.status().running &&
-      ImGui::Button("Grasp it where it lies"))
+      notedButton("Grasp it where it lies"))
     graspWhereItLies(s, n.pose, "node " + std::to_string(n.id));
 }
 
@@ -328,7 +333,7 @@ std::string resultRow(const ViewerDocument& doc, int k) {
 }
 
 void contactRows(const std::vector<std::pair<std::string, Contact>>& rows) {
-  if (rows.empty() || !ImGui::TreeNode("contact points")) return;
+  if (rows.empty() || !notedTreeNode("contact points")) return;
   for (const auto& [what, c] : rows)
     ImGui::Text("%-14s at %.4f %.4f %.4f  n %.2f %.2f %.2f", what.c_str(), c.point.x(), c.point.y(), c.point.z(),
                 c.normal.x(), c.normal.y(), c.normal.z());
@@ -368,10 +373,10 @@ void resultDetails(ViewerState& s, int k) {
   contactRows(contacts);
   if (doc.hasTrace() && node >= 0 && node < int(doc.trace().nodes.size())) {
     const std::string label = "Show its trace node (" + std::to_string(node) + ")";
-    if (ImGui::Button(label.c_str())) showNode(s, node);
+    if (notedButton(label.c_str())) showNode(s, node);
   }
   if (doc.placements() && !s.planner.status().running) {
-    if (ImGui::Button("Grasp it where it lies"))
+    if (notedButton("Grasp it where it lies"))
       graspWhereItLies(s, doc.placements()->placements[size_t(k)].pose, "placement " + std::to_string(k));
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Plan grasps of the object at this placement, the area an obstacle (as settle plan does)");
@@ -398,30 +403,31 @@ void resultsSection(ViewerState& s) {
   clipper.Begin(count);
   while (clipper.Step())
     for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k)
-      if (ImGui::Selectable(resultRow(doc, k).c_str(), k == s.result)) s.result = s.last_result = k;
+      if (notedSelectable(resultRow(doc, k).c_str(), k == s.result)) s.result = s.last_result = k;
   ImGui::EndChild();
   if (s.result >= 0) resultDetails(s, s.result);
 }
 
 void showSection(ViewerState& s) {
   DisplayOptions& d = s.show;
-  ImGui::Checkbox("area", &d.area);
+  notedCheckbox("area", &d.area);
   ImGui::SameLine();
-  ImGui::Checkbox("gripper", &d.gripper);
+  notedCheckbox("gripper", &d.gripper);
   ImGui::SameLine();
-  ImGui::Checkbox("contacts", &d.contacts);
-  ImGui::Checkbox("support hull", &d.support);
+  notedCheckbox("contacts", &d.contacts);
+  notedCheckbox("support hull", &d.support);
   ImGui::SameLine();
-  ImGui::Checkbox("centre of mass", &d.centre_of_mass);
-  ImGui::Checkbox("motion", &d.motion);
+  notedCheckbox("centre of mass", &d.centre_of_mass);
+  notedCheckbox("motion", &d.motion);
   ImGui::SameLine();
-  ImGui::Checkbox("grid", &d.grid);
+  notedCheckbox("grid", &d.grid);
   ImGui::SameLine();
-  ImGui::Checkbox("legend", &d.legend);
-  ImGui::Checkbox("friction cones, mu", &d.friction_cones);
+  notedCheckbox("legend", &d.legend);
+  notedCheckbox("friction cones, mu", &d.friction_cones);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(110);
   if (ImGui::InputDouble("##mu", &d.cone_mu, 0.05, 0.5, "%.2f")) d.cone_mu = std::clamp(d.cone_mu, 0.0, 5.0);
+  noteWidget("mu");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "each contact's cone of forces at this friction, linearised with 8 edges as the grasp quality is");
@@ -438,17 +444,17 @@ void drawPanel(ViewerState& s, float window_width, float window_height) {
   ImGui::SetNextWindowPos(ImVec2(window_width - kPanelWidth, 0));
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, window_height));
   ImGui::Begin("settle", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  if (ImGui::Button(s.help ? "Close the help (H)" : "Help (H)")) s.help = !s.help;
-  if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(s);
-  if (ImGui::CollapsingHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) planSection(s);
-  if (!s.doc.resultsFile().empty() && ImGui::CollapsingHeader("Results", ImGuiTreeNodeFlags_DefaultOpen))
+  if (notedButton(s.help ? "Close the help (H)" : "Help (H)")) s.help = !s.help;
+  if (notedHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(s);
+  if (notedHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) planSection(s);
+  if (!s.doc.resultsFile().empty() && notedHeader("Results", ImGuiTreeNodeFlags_DefaultOpen))
     resultsSection(s);
-  if (ImGui::CollapsingHeader("Trace", ImGuiTreeNodeFlags_DefaultOpen)) traceSection(s);
-  if (ImGui::CollapsingHeader("Best stable nodes", ImGuiTreeNodeFlags_DefaultOpen)) rankedSection(s);
-  if (s.doc.hasTrace() && ImGui::CollapsingHeader("Find nodes")) findSection(s);
-  if (ImGui::CollapsingHeader("Node", ImGuiTreeNodeFlags_DefaultOpen)) nodeSection(s);
-  if (ImGui::CollapsingHeader("Show", ImGuiTreeNodeFlags_DefaultOpen)) showSection(s);
-  if (ImGui::CollapsingHeader("Keys")) keysSection();
+  if (notedHeader("Trace", ImGuiTreeNodeFlags_DefaultOpen)) traceSection(s);
+  if (notedHeader("Best stable nodes", ImGuiTreeNodeFlags_DefaultOpen)) rankedSection(s);
+  if (s.doc.hasTrace() && notedHeader("Find nodes")) findSection(s);
+  if (notedHeader("Node", ImGuiTreeNodeFlags_DefaultOpen)) nodeSection(s);
+  if (notedHeader("Show", ImGuiTreeNodeFlags_DefaultOpen)) showSection(s);
+  if (notedHeader("Keys")) keysSection();
   ImGui::End();
 }
 

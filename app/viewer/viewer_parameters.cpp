@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <string>
 
+#include "viewer/widget_map.h"
+
 namespace settle::viewer {
 namespace {
 
@@ -38,14 +40,14 @@ void placementParameters(PlacementParams& p, const PlacementParams& defaults) {
        "--tipping-angle: stable only if it must tilt this much to tip");
   real("support", p.support, 0, 0.099, 0.0005, "%.4f",
        "--support: contacts within this share of the object's size count for the support");
-  ImGui::Checkbox("balance", &p.balance);
+  notedCheckbox("balance", &p.balance);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("--balance: ask stable poses for static equilibrium with friction");
   ImGui::SameLine();
-  ImGui::Checkbox("smooth support", &p.smooth_support);
+  notedCheckbox("smooth support", &p.smooth_support);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("a curved part of the object on a wire supports it at a point");
   ImGui::Text("gravity %.2f %.2f %.2f", p.gravity.x(), p.gravity.y(), p.gravity.z());
   ImGui::SameLine();
-  if (ImGui::SmallButton("Defaults")) p = defaults;
+  if (notedSmallButton("Defaults", "placement Defaults")) p = defaults;
   ImGui::PopID();
 }
 
@@ -66,10 +68,11 @@ void graspParameters(GraspParams& p, const Hand& hand) {
       const auto at = std::find(p.presets.begin(), p.presets.end(), preset.name);
       bool on = at != p.presets.end();
       if (&preset != &hand.presets.front()) ImGui::SameLine();
-      if (ImGui::Checkbox(preset.name.c_str(), &on)) on ? p.presets.push_back(preset.name) : (void)p.presets.erase(at);
+      if (notedCheckbox(preset.name.c_str(), &on, ("preset " + preset.name).c_str()))
+        on ? p.presets.push_back(preset.name) : (void)p.presets.erase(at);
     }
   }
-  if (ImGui::SmallButton("Defaults")) p = GraspParams{};
+  if (notedSmallButton("Defaults", "grasp Defaults")) p = GraspParams{};
   ImGui::PopID();
 }
 

@@ -198,8 +198,8 @@ TEST_F(ViewCli, OpensItsHelpByKey) {
   // its "do it" buttons do what their keys do: Right's goes to node 0's first child, Page Down's to the next tree
   ASSERT_EQ(runSettle("place --scene " + kScene + " --trace " + path("t.json")).code, 0);
   const std::string traced = kScene + " --trace " + path("t.json") + " --screenshot " + path("d.png") + " --keys h";
-  EXPECT_EQ(shownNode(runViewer(traced + " --mouse click:879:204")), 294);  // the Right row's button
-  EXPECT_EQ(shownNode(runViewer(traced + " --mouse click:879:272")), 1);    // the Page Down row's
+  EXPECT_EQ(shownNode(runViewer(traced + " --mouse 'click:@do it Right'")), 294);
+  EXPECT_EQ(shownNode(runViewer(traced + " --mouse 'click:@do it Page Down'")), 1);
 }
 
 // Scripted mouse gestures over the picture move the camera as a person's would; a click in the panel works its button.
@@ -224,6 +224,57 @@ TEST_F(ViewCli, TheMouseTurnsPansZoomsAndClicks) {
   EXPECT_NEAR(double(panned.green), double(plain.green), 0.3 * double(plain.green)) << "and does not zoom";
   EXPECT_GT(help.window_bg, plain.window_bg + 0.15) << "the Help button opens the help";
   EXPECT_NEAR(picture_click.window_bg, plain.window_bg, 0.01) << "a click on the picture opens nothing";
+}
+
+// click:@NAME clicks the panel's widget of that name wherever the layout puts it, scrolled to where it is out of
+// sight: a section, a field typed into, a row of what it found, a result's button, a box, the Plan button.
+TEST_F(ViewCli, ClicksThePanelsWidgetsByName) {
+  needXvfb();
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --trace " + path("t.json") + " --out " + path("p.json")).code, 0);
+  const Trace t = readTrace(path("t.json"));
+  int stuck = -1;
+  for (const TraceNode& n : t.nodes)
+    if (n.note.find("stuck") != std::string::npos) {
+      stuck = n.id;
+      break;
+    }
+  ASSERT_GT(stuck, 0) << "the default scene's trace has drops that stick";
+  const std::string opened = kScene + " --trace " + path("t.json") + " --placements " + path("p.json");
+  auto view = [&](const std::string& png, const std::string& mouse) {
+    const CliOutcome r =
+        runViewer(opened + " --screenshot " + path(png) + (mouse.empty() ? "" : " --mouse '" + mouse + "'"));
+    EXPECT_EQ(r.code, 0) << mouse << ": " << r.err;
+    return r;
+  };
+  // Find nodes lies below the results and the trace, out of sight in a 900-pixel window
+  const std::string row = std::to_string(stuck) + "  drop";
+  EXPECT_EQ(shownNode(view("found.png", "click:@Find nodes,click:@note,type:stuck,click:@" + row)), stuck);
+  // the result's own button
+  const int node = readPlacements(path("p.json")).placements[0].trace_node;
+  EXPECT_EQ(shownNode(view("its.png", "click:@Show its trace node")), node);
+  EXPECT_EQ(shownResult(view("plain.png", "")), 0);
+  // a box: the area hidden
+  view("no_area.png", "click:@area");
+  EXPECT_GT(changedShare(render::readPng(path("plain.png")), render::readPng(path("no_area.png"))), 0.1);
+  // the Plan button plans as --plan does
+  const CliOutcome planned = runViewer(kScene + " --screenshot " + path("v.png") + " --mouse 'click:@Plan placements'");
+  ASSERT_EQ(planned.code, 0) << planned.err;
+  EXPECT_NE(planned.out.find("planned placements in"), std::string::npos) << planned.out;
+  EXPECT_EQ(shownNode(planned), node);
+  // no such widget, or several: one line that says what there is, and no picture
+  fs::remove(path("v.png"));
+  const struct {
+    std::string mouse, message;
+  } bad[] = {{"click:@Launch", "no widget 'Launch' in the window (there are: Help (H), Scene, "},
+             {"click:@Find nodes", "no widget 'Find nodes'"},  // a section of a trace's, and there is none
+             {"click:@P", "several widgets begin so (Plan, Plan placements, Plan grasps): say which"}};
+  for (const auto& b : bad) {
+    const CliOutcome r = runViewer(kScene + " --screenshot " + path("v.png") + " --mouse '" + b.mouse + "'");
+    EXPECT_NE(r.code, 0) << b.mouse;
+    EXPECT_NE(r.err.find(b.message), std::string::npos) << b.mouse << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(path("v.png"))) << b.mouse;
+  }
 }
 
 // --contact K marks contact K of --node N: a cyan sphere in the picture, absent without it.
@@ -325,10 +376,9 @@ TEST_F(ViewCli, OpensTheTracesAndResultFilesGivenAfterTheScene) {
 TEST_F(ViewCli, OpensAFileTypedIntoThePanel) {
   needXvfb();
   ASSERT_EQ(runSettle("place --scene " + kScene + " --trace " + path("t.json")).code, 0);
-  // the Open row is the Scene section's fourth line: its field at x 1300, its button at 1550, both at y 133
+  // the Open row: its field, and its button
   auto open = [&](const std::string& file) {
-    return runViewer(kScene + " --screenshot " + path("v.png") + " --mouse click:1300:133,type:" + file +
-                     ",click:1550:133");
+    return runViewer(kScene + " --screenshot " + path("v.png") + " --mouse click:@open,type:" + file + ",click:@Open");
   };
   const CliOutcome opened = open(path("t.json"));
   ASSERT_EQ(opened.code, 0) << opened.err;
@@ -452,7 +502,7 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " --keys right", "--keys: only with --screenshot"},
       {kMug + " --mouse wheel:1", "--mouse: only with --screenshot"},
       {kMug + " --mouse drag:1x:0" + shot, "--mouse: 'drag:1x:0': '1x' is not a number"},
-      {kMug + " --mouse stroke:1:2" + shot, "expected drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y or type:TEXT"},
+      {kMug + " --mouse stroke:1:2" + shot, "expected drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y, click:@NAME or"},
       {kMug + " " + kBin + " --trace " + path("t.json") + " --contact 0" + shot, "--contact: give --node too"},
       {kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --contact 0" + shot, "node 1 has 0 contacts"},
       {kMug + " --plan dinner" + shot, "--plan: expected placements or grasps"},
