@@ -221,7 +221,8 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     // --steps N: the run, started paused, is let on one report at a time until it holds at the N-th
     const PlannerSession::Status st = s.planner.status();
     if (st.held && st.reports < o.steps && st.reports != stepped_at) s.planner.step(), stepped_at = st.reports;
-    const bool planning = st.running && !(st.held && st.reports >= o.steps && o.steps > 0);
+    // a run held for the person (paused, or at its --steps) waits for the script: the script goes on
+    const bool planning = st.running && !(st.held && st.reports >= o.steps);
     if (scripted) {
       glfwPollEvents();
       if (planning) std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the cores are the planner's

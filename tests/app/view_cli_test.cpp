@@ -253,6 +253,17 @@ TEST_F(ViewCli, ClicksThePanelsWidgetsByName) {
   const int node = readPlacements(path("p.json")).placements[0].trace_node;
   EXPECT_EQ(shownNode(view("its.png", "click:@Show its trace node")), node);
   EXPECT_EQ(shownResult(view("plain.png", "")), 0);
+  // a result's Grasp it where it lies plans as --plan grasps --at-placement does
+  auto grasped = [](const CliOutcome& r) {
+    const size_t at = r.out.find("planned grasps in");
+    return at == std::string::npos ? "none: " + r.out : r.out.substr(r.out.find(" s: ", at));
+  };
+  const CliOutcome clicked = runViewer(opened + " --result 2 --screenshot " + path("g.png") +
+                                       " --mouse 'click:@Grasp it where it lies'");
+  const CliOutcome given = runViewer(kScene + " --placements " + path("p.json") +
+                                     " --plan grasps --at-placement 2 --screenshot " + path("g.png"));
+  EXPECT_EQ(grasped(clicked), grasped(given));
+  EXPECT_EQ(grasped(clicked).find("none"), std::string::npos) << clicked.out;
   // a box: the area hidden
   view("no_area.png", "click:@area");
   EXPECT_GT(changedShare(render::readPng(path("plain.png")), render::readPng(path("no_area.png"))), 0.1);
@@ -477,6 +488,37 @@ TEST_F(ViewCli, HoldsThePlannerAfterItsSteps) {
     EXPECT_EQ(std::stol(m[2]), long(shallower)) << "after step " << steps;
     EXPECT_LT(std::stol(m[2]), long(full.nodes.size()));
   }
+}
+
+// The panel's planner buttons, clicked as a person would: "a step at a time" and Plan hold the run after its first
+// step, each Step lets it take one more (the trace the same as --steps gives), Resume runs it to its end, Cancel
+// drops it. A run held for the person does not keep the script waiting.
+TEST_F(ViewCli, DrivesThePlannerByItsButtons) {
+  needXvfb();
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --trace " + path("t.json")).code, 0);
+  const Trace full = readTrace(path("t.json"));
+  auto click = [&](const std::string& mouse) {
+    const CliOutcome r =
+        runViewer(kScene + " --timeout 60 --screenshot " + path("v.png") + " --mouse 'click:@a step at a time," +
+                  "click:@Plan placements" + mouse + "'");
+    EXPECT_EQ(r.code, 0) << mouse << ": " << r.err;
+    return r;
+  };
+  for (int steps : {1, 3}) {
+    std::string mouse;
+    for (int k = 1; k < steps; ++k) mouse += ",click:@Step";
+    const CliOutcome r = click(mouse);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(held after step (\d+) .*; (\d+) nodes so far)"))) << r.out;
+    EXPECT_EQ(std::stoi(m[1]), steps);
+    EXPECT_EQ(std::stol(m[2]), long(std::count_if(full.nodes.begin(), full.nodes.end(),
+                                                  [&](const TraceNode& n) { return n.depth < steps; })));
+  }
+  const CliOutcome resumed = click(",click:@Step,click:@Resume");
+  EXPECT_NE(resumed.out.find("planned placements in"), std::string::npos) << resumed.out;
+  EXPECT_NE(resumed.out.find(std::to_string(full.nodes.size()) + " nodes"), std::string::npos) << resumed.out;
+  const CliOutcome cancelled = click(",click:@Cancel");
+  EXPECT_NE(cancelled.out.find("placements: cancelled"), std::string::npos) << cancelled.out;
 }
 
 TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
