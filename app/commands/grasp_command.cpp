@@ -136,8 +136,10 @@ void runGrasp(GraspOptions o) {
 }
 
 struct PlanOptions {
-  std::string scene, out_dir = "settle-out", backend = "auto";
+  std::string scene, out_dir = "settle-out", backend = "auto", gripper, hand;
   int orientations = 6;
+  int top = 10;        // placements kept, and tried in turn
+  int grasp_top = 10;  // grasps kept
   std::set<std::string> given;  // options given on the command line: a scene's "planner" values do not replace them
 };
 
@@ -162,13 +164,17 @@ void runPlan(const PlanOptions& o) {
   const Mesh object = simplifyMesh(full, 1000);
   const Mesh area = transformed(loadSceneMesh(scene, *scene.area, "area"), scene.area->pose);
   GraspOptions go;
+  go.gripper = o.gripper, go.hand = o.hand;  // the command line's first, then the scene's
   gripperFromScene(scene, go.gripper, go.hand);
   if (go.gripper.empty()) go.gripper = defaultGripper();
   const Gripper gripper = openGripper(go.gripper, go.hand);
+  GraspParams gp;
+  gp.top = o.grasp_top;
 
   PlacementParams pp;
   pp.gravity = scene.gravity;
   pp.orientations = o.orientations;
+  pp.top = o.top;
   pp.com = CentreOfMass::VolumeCentroid;
   pp = scene.placement.over(pp, o.given);
   BackendOptions bo;
@@ -195,7 +201,7 @@ void runPlan(const PlanOptions& o) {
   for (size_t k = 0; k < placed.placements.size() && !found; ++k) {
     const Placement& at = placed.placements[k];
     Attempt a{k, transformed(area, at.pose.inverse()), {}, {}};
-    a.result = planGrasps(object, gripper, GraspParams{}, *grasp_backend, &a.trace, {&a.obstacle}, graspProgress);
+    a.result = planGrasps(object, gripper, gp, *grasp_backend, &a.trace, {&a.obstacle}, graspProgress);
     std::printf("  placement %zu (quality %.3f at %.3f %.3f %.3f): %d force-closure grasps\n", k, at.quality,
                 at.pose.translation().x(), at.pose.translation().y(), at.pose.translation().z(),
                 a.result.force_closure);
@@ -262,6 +268,13 @@ void addPlanCommand(CLI::App& root) {
       ->required();
   cmd->add_option("--out-dir", o->out_dir, "where results and pictures go");
   cmd->add_option("--orientations", o->orientations, "extra initial orientations of the placement planner");
+  cmd->add_option("--top", o->top, "placements to keep, and to grasp the object at in turn until one allows a grasp")
+      ->check(positiveNumber());
+  cmd->add_option("--grasp-top", o->grasp_top, "grasps to keep")->check(positiveNumber());
+  cmd->add_option("--gripper", o->gripper, "gripper URDF (default: the scene's, else the bundled settle_hand)");
+  cmd->add_option("--hand", o->hand,
+                  "hand file (default: the scene's, else NAME.hand.json beside the URDF, else the bundled one for its "
+                  "robot)");
   cmd->add_option("--backend", o->backend, "auto, cpu or cuda");
   cmd->callback([o, cmd] {
     o->given = givenOptions(*cmd);

@@ -74,6 +74,34 @@ TEST(PlanCli, GraspsTheObjectWhereItStands) {
   fs::remove_all(out);
 }
 
+// The command line's gripper over the scene's (the real SDH, its hand file found by its robot's name), the grasps
+// kept (--grasp-top), and the placements tried (--top): on the bundled scene the best placement stands against the
+// bin's wall and allows no grasp, so with only it kept there is none.
+TEST(PlanCli, TakesTheGripperAndHowManyToKeep) {
+  SETTLE_REQUIRE_DATA();
+  const fs::path out = freshTempDir("settle_plan_options");
+  const std::string sdh = (dataDir() / "grippers" / "schunk_description" / "urdf" / "sdh.urdf").string();
+  const CliOutcome r =
+      runSettle("plan --scene " + kScene + " --gripper " + sdh + " --grasp-top 1 --out-dir " + (out / "a").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const GraspResult grasps = readGrasps((out / "a" / "grasps.json").string());
+  EXPECT_EQ(grasps.gripper, sdh);
+  EXPECT_EQ(grasps.grasps.size(), 1u);  // of 2 that the placement allows
+  EXPECT_NE(grasps.grasps.front().joints.count("sdh_knuckle_joint"), 0u);
+  EXPECT_NE(loadScene((out / "a" / "placed_scene.json").string()).gripper_json.find(sdh), std::string::npos);
+  const size_t at = r.out.find("grasped at placement ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  ASSERT_GT(std::stoi(r.out.substr(at + 21)), 0) << "the best placement allows no grasp: " << r.out;
+
+  const CliOutcome one = runSettle("plan --scene " + kScene + " --top 1 --out-dir " + (out / "b").string());
+  EXPECT_EQ(one.code, 1);
+  EXPECT_NE(one.err.find("no force-closure grasp of the object at any of its 1 placements"), std::string::npos)
+      << one.err;
+  EXPECT_EQ(readPlacements((out / "b" / "placements.json").string()).placements.size(), 1u);
+  EXPECT_FALSE(fs::exists(out / "b" / "grasps.json"));
+  fs::remove_all(out);
+}
+
 TEST(PlanCli, BadScenesAreErrorsAndWriteNothing) {
   const fs::path dir = freshTempDir("settle_plan_bad");
   const std::string mesh = (dir / "box.obj").string();
