@@ -33,6 +33,14 @@ float number(const std::string& text, const std::string& entry) {
 }  // namespace
 
 ScriptPlayer::ScriptPlayer(const std::vector<std::string>& keys, const std::vector<std::string>& mouse) {
+  // the pointer there in one frame, the button down in the next, up in the one after
+  auto click = [&](Frame f) {
+    frames_.push_back(f);
+    f.button = 0;
+    frames_.push_back(f);
+    f.button = -1;
+    frames_.push_back(f);
+  };
   for (const std::string& k : keys) {
     const ViewerAction* a = scriptedAction(k);
     if (!a) throw Error("--keys: unknown key '" + k + "' (expected one of " + scriptedNames() + ")");
@@ -53,20 +61,14 @@ ScriptPlayer::ScriptPlayer(const std::vector<std::string>& keys, const std::vect
     if (m.rfind("click:@", 0) == 0 && m.size() > 7) {
       Frame f;
       f.mouse = true, f.from_centre = false, f.widget = m.substr(7), f.entry = m;
-      frames_.push_back(f);
-      f.button = 0;
-      frames_.push_back(f);
-      f.button = -1;
-      frames_.push_back(f);
+      click(f);
       continue;
     }
     const std::vector<std::string> p = split(m);
     const std::string& what = p.front();
     const size_t args = what == "wheel" ? 2 : 3;
     if ((what != "drag" && what != "pan" && what != "wheel" && what != "click") || p.size() != args)
-      throw Error("--mouse: '" + m +
-                  "': expected drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y, click:@NAME or "
-                  "type:TEXT");
+      throw Error("--mouse: '" + m + "': expected drag:DX:DY, pan:DX:DY, wheel:N, click:X:Y, click:@NAME or type:TEXT");
     Frame f;
     f.mouse = true;
     if (what == "wheel") {
@@ -78,11 +80,7 @@ ScriptPlayer::ScriptPlayer(const std::vector<std::string>& keys, const std::vect
     const float x = number(p[1], m), y = number(p[2], m);
     if (what == "click") {
       f.from_centre = false, f.x = x, f.y = y;
-      frames_.push_back(f);
-      f.button = 0;
-      frames_.push_back(f);
-      f.button = -1;
-      frames_.push_back(f);
+      click(f);
       continue;
     }
     frames_.push_back(f);

@@ -17,6 +17,12 @@ std::string nameOf(const char* label, const char* name) {
   return hashes == 0 ? l.substr(2) : l.substr(0, hashes);
 }
 
+// Notes ImGui's last item (the widget just drawn, whose answer `drawn` is) and passes the answer on.
+bool noting(bool drawn, const char* label, const char* name = nullptr) {
+  if (noted) noted->noteLastItem(nameOf(label, name));
+  return drawn;
+}
+
 }  // namespace
 
 void WidgetMap::nextFrame() {
@@ -70,41 +76,14 @@ void noteWidget(const char* name) {
   if (noted) noted->noteLastItem(name);
 }
 
-bool notedButton(const char* label, const char* name) {
-  const bool pressed = ImGui::Button(label);
-  if (noted) noted->noteLastItem(nameOf(label, name));
-  return pressed;
-}
-
-bool notedSmallButton(const char* label, const char* name) {
-  const bool pressed = ImGui::SmallButton(label);
-  if (noted) noted->noteLastItem(nameOf(label, name));
-  return pressed;
-}
-
+bool notedButton(const char* label, const char* name) { return noting(ImGui::Button(label), label, name); }
+bool notedSmallButton(const char* label, const char* name) { return noting(ImGui::SmallButton(label), label, name); }
 bool notedCheckbox(const char* label, bool* value, const char* name) {
-  const bool changed = ImGui::Checkbox(label, value);
-  if (noted) noted->noteLastItem(nameOf(label, name));
-  return changed;
+  return noting(ImGui::Checkbox(label, value), label, name);
 }
-
-bool notedSelectable(const char* label, bool selected) {
-  const bool clicked = ImGui::Selectable(label, selected);
-  if (noted) noted->noteLastItem(nameOf(label, nullptr));
-  return clicked;
-}
-
-bool notedHeader(const char* label, int flags) {
-  const bool open = ImGui::CollapsingHeader(label, flags);
-  if (noted) noted->noteLastItem(nameOf(label, nullptr));
-  return open;
-}
-
-bool notedTreeNode(const char* label, int flags) {
-  const bool open = ImGui::TreeNodeEx(label, flags);
-  if (noted) noted->noteLastItem(nameOf(label, nullptr));
-  return open;
-}
+bool notedSelectable(const char* label, bool selected) { return noting(ImGui::Selectable(label, selected), label); }
+bool notedHeader(const char* label, int flags) { return noting(ImGui::CollapsingHeader(label, flags), label); }
+bool notedTreeNode(const char* label, int flags) { return noting(ImGui::TreeNodeEx(label, flags), label); }
 
 bool notedCombo(const char* label, const char* preview) {
   const bool open = ImGui::BeginCombo(label, preview);
