@@ -435,7 +435,9 @@ void showSection(ViewerState& s) {
 
 void keysSection() {
   for (const ViewerAction& a : viewerActions()) ImGui::Text("%-10s %s", a.key, a.does);
-  ImGui::TextWrapped("Mouse: left drag turns, right drag (or Shift) pans, wheel zooms. H: all of it, with buttons.");
+  ImGui::TextWrapped(
+      "Mouse: left drag turns, right drag (or Shift) pans, wheel zooms, a click on a contact marks it. H: all of it, "
+      "with buttons.");
 }
 
 }  // namespace

@@ -88,6 +88,7 @@ struct Shares {
   double green_x = -1;               // mean column of the object's green pixels
   size_t green = 0;                  // how many there are
   size_t cyan = 0;                   // pixels of the highlight's cyan (a marked contact) in the picture
+  double cyan_x = -1, cyan_y = -1;   // and where they are on average
 };
 
 Shares shares(const render::Image& im) {
@@ -106,13 +107,14 @@ Shares shares(const render::Image& im) {
         view += near(p, 247, 247, 250);
         window += near(p, 240, 240, 240);
         if (p[1] > p[0] + 40 && p[1] > p[2] + 40) ++green, green_sum += x;
-        s.cyan += p[0] < 90 && p[1] > 150 && p[2] > 180 && p[2] > p[1];
+        if (p[0] < 90 && p[1] > 150 && p[2] > 180 && p[2] > p[1]) ++s.cyan, s.cyan_x += x, s.cyan_y += y;
       }
     }
   s.panel_bg = double(panel) / (double(kPanel) * im.height);
   s.view_bg = double(view) / (double(im.width - kPanel) * im.height);
   s.window_bg = double(window) / (double(im.width - kPanel) * im.height);
   if (green > 500) s.green_x = green_sum / double(green);
+  if (s.cyan > 0) s.cyan_x = (s.cyan_x + 1) / double(s.cyan), s.cyan_y = (s.cyan_y + 1) / double(s.cyan);
   s.green = green;
   return s;
 }
@@ -380,6 +382,33 @@ TEST_F(ViewCli, OpensTheTracesAndResultFilesGivenAfterTheScene) {
   EXPECT_EQ(shownResult(runViewer(both)), 0);  // the results first, as with --placements
   EXPECT_EQ(shownNode(runViewer(both + " --keys r,right")), 294);  // and the trace behind them
   EXPECT_EQ(shownNode(runViewer(kScene + " " + path("t.json") + " --node 24 --screenshot " + path("v.png"))), 24);
+}
+
+// A click on a contact point in the picture marks it, as --contact does (and says which it is); a click on it again
+// unmarks it; a click beside every contact marks none.
+TEST_F(ViewCli, PicksAContactByClickingIt) {
+  needXvfb();
+  Trace t = placesTrace();
+  t.nodes[1].contacts = {{Vec3(0.1, 0, 0.06), Vec3::UnitZ(), ContactKind::VertexFace},
+                         {Vec3(0.13, 0.03, 0.06), Vec3::UnitZ(), ContactKind::EdgeEdge}};
+  writeTrace(t, path("t.json"));
+  const std::string base = kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --screenshot ";
+  ASSERT_EQ(runViewer(base + path("marked.png") + " --contact 1").code, 0);
+  const Shares marked = shares(render::readPng(path("marked.png")));
+  ASSERT_GT(marked.cyan, 100u);
+  const std::string at = std::to_string(int(std::lround(marked.cyan_x))) + ":" +
+                         std::to_string(int(std::lround(marked.cyan_y)));
+  const CliOutcome picked = runViewer(base + path("picked.png") + " --mouse click:" + at);
+  ASSERT_EQ(picked.code, 0) << picked.err;
+  EXPECT_NE(picked.out.find("contact 1 of node 1: edge_edge at 0.1300 0.0300 0.0600"), std::string::npos)
+      << at << "\n" << picked.out;
+  EXPECT_GT(shares(render::readPng(path("picked.png"))).cyan, 100u);
+  const CliOutcome twice = runViewer(base + path("twice.png") + " --mouse click:" + at + ",click:" + at);
+  EXPECT_NE(twice.out.find("contact 1 unmarked"), std::string::npos) << twice.out;
+  EXPECT_EQ(shares(render::readPng(path("twice.png"))).cyan, 0u);
+  const CliOutcome beside = runViewer(base + path("beside.png") + " --mouse click:200:700");
+  EXPECT_EQ(beside.out.find("contact "), std::string::npos) << beside.out;
+  EXPECT_EQ(shares(render::readPng(path("beside.png"))).cyan, 0u);
 }
 
 // The panel's Open row, driven by the mouse and typing: a trace opened while the window is open, and a file that is
