@@ -38,7 +38,7 @@ add_executable(settle
   viewer/viewer_document.cpp
   viewer/planner_session.cpp
   viewer/planning_jobs.cpp
-  viewer/contact_pick.cpp
+  viewer/picture_pick.cpp
   viewer/script_player.cpp
   viewer/widget_map.cpp
   viewer/viewer_actions.cpp

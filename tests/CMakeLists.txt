@@ -74,9 +74,9 @@ settle_add_test(grasp_sdh_test SOURCES integration/grasp_integration_test.cpp LI
 target_compile_definitions(grasp_sdh_test PRIVATE SETTLE_INTEGRATION_SDH)
 
 # The viewer: its window-free parts, and settle view itself under Xvfb (label gui; skips where xvfb-run is absent)
-settle_add_test(viewer_test SOURCES app/viewer_test.cpp app/contact_pick_test.cpp ../app/viewer/trace_browser.cpp
+settle_add_test(viewer_test SOURCES app/viewer_test.cpp app/picture_pick_test.cpp ../app/viewer/trace_browser.cpp
                 ../app/viewer/node_filter.cpp ../app/viewer/orbit_camera.cpp ../app/viewer/planner_session.cpp
-                ../app/viewer/contact_pick.cpp LIBS settle_render_scene LABELS unit)
+                ../app/viewer/picture_pick.cpp LIBS settle_render_scene LABELS unit)
 target_include_directories(viewer_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_IMGUI REQUIRED IMPORTED_TARGET imgui)

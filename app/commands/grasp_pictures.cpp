@@ -40,7 +40,7 @@ render::SceneContent GraspScene::at(const Pose& base, const std::map<std::string
   const JointValues q = jointValues(gripper_, joints, zeroValues(gripper_));
   const std::vector<Pose> poses = linkPoses(gripper_, q, base);
   for (size_t l = 0; l < links_.size(); ++l)
-    if (links_[l]) c.gripper.push_back({links_[l], poses[l]});
+    if (links_[l]) c.gripper.push_back({links_[l], poses[l], gripper_.links[l].name});
   c.contacts = contacts;
   if (motion && motion->rotation) c.rotation_axis = render::DirectionMarker{motion->axis_point, motion->axis};
   if (motion && !motion->rotation)

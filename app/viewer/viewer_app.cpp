@@ -15,8 +15,8 @@
 #include "settle/render/gl/context.h"
 #include "settle/render/gl/renderer.h"
 #include "settle/render/image.h"
-#include "viewer/contact_pick.h"
 #include "viewer/orbit_camera.h"
+#include "viewer/picture_pick.h"
 #include "viewer/planning_jobs.h"
 #include "viewer/script_player.h"
 #include "viewer/viewer_actions.h"
@@ -77,29 +77,41 @@ void handleInput(ViewerState& s, OrbitCamera& camera, int height) {
 constexpr double kPickRadius = 12;  // window pixels around a contact's centre that a click picks it within
 
 // A click on the picture (pressed and released without a drag) on a contact point of the node shown marks it, as a
-// click on its row does; on the marked one, unmarks it. `points` are the node's contacts as drawn, `scale` the
+// click on its row does (on the marked one, unmarks it); elsewhere it says what it landed on: the object, the area or
+// a gripper link, and where. `shown` is what the picture shows (of node `node`, -1 for a result), `scale` the
 // framebuffer's pixels per window pixel.
-void pickContact(ViewerState& s, const render::Camera& camera, const std::vector<Contact>& points, int node,
-                 int view_width, int height, float scale) {
+void pickInPicture(ViewerState& s, const render::Camera& camera, const render::SceneContent& shown, int node,
+                   int view_width, int height, float scale) {
   const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantCaptureMouse || !ImGui::IsMouseReleased(0) || io.MouseDragMaxDistanceSqr[0] > 9 || points.empty()) return;
+  if (io.WantCaptureMouse || !ImGui::IsMouseReleased(0) || io.MouseDragMaxDistanceSqr[0] > 9) return;
+  const double x = io.MousePos.x * scale, y = io.MousePos.y * scale;
+  if (x >= view_width) return;
+  char text[200];
   std::vector<Vec3> at;
-  for (const Contact& c : points) at.push_back(c.point);
-  const int k =
-      pickPoint(at, camera, view_width, height, io.MousePos.x * scale, io.MousePos.y * scale, kPickRadius * scale);
-  if (k < 0) return;
-  if (s.contact_node == node && s.contact == k) {
-    s.contact = -1;
-    s.message = "contact " + std::to_string(k) + " unmarked";
+  if (node >= 0 && s.show.contacts)
+    for (const Contact& c : shown.contacts) at.push_back(c.point);
+  if (const int k = pickPoint(at, camera, view_width, height, x, y, kPickRadius * scale); k >= 0) {
+    if (s.contact_node == node && s.contact == k) {
+      s.contact = -1;
+      s.message = "contact " + std::to_string(k) + " unmarked";
+      return;
+    }
+    s.contact = k, s.contact_node = node;
+    const Contact& c = shown.contacts[size_t(k)];
+    std::snprintf(text, sizeof text, "contact %d of node %d: %s at %.4f %.4f %.4f, normal %.2f %.2f %.2f", k, node,
+                  std::string(contactKindName(c.kind)).c_str(), c.point.x(), c.point.y(), c.point.z(), c.normal.x(),
+                  c.normal.y(), c.normal.z());
+    s.message = text;
     return;
   }
-  s.contact = k, s.contact_node = node;
-  const Contact& c = points[size_t(k)];
-  char text[160];
-  std::snprintf(text, sizeof text, "contact %d of node %d: %s at %.4f %.4f %.4f, normal %.2f %.2f %.2f", k, node,
-                std::string(contactKindName(c.kind)).c_str(), c.point.x(), c.point.y(), c.point.z(), c.normal.x(),
-                c.normal.y(), c.normal.z());
-  s.message = text;
+  render::SceneContent seen = shown;  // what is drawn: the area and the gripper only where shown
+  if (!s.show.area) seen.area.reset();
+  if (!s.show.gripper) seen.gripper.clear();
+  if (const std::optional<MeshHit> hit = pickMesh(seen, rayThrough(camera, view_width, height, x, y))) {
+    std::snprintf(text, sizeof text, "%s at %.4f %.4f %.4f", hit->what.c_str(), hit->point.x(), hit->point.y(),
+                  hit->point.z());
+    s.message = text;
+  }
 }
 
 // The trace of the run going on, as far as it got: shown as it grows, the node selected in it kept.
@@ -238,7 +250,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
   int settled = 0;  // scripted: frames since the script and the planning ended
   DisplayOptions shown_with;
   int shown_contact = -1;
-  std::vector<Contact> shown_points;  // the contacts of the node shown, as drawn: what a click picks from
+  render::SceneContent shown_content;  // what the picture shows: what a click on it picks from
   bool framed = false;
   const auto started = std::chrono::steady_clock::now();
   WidgetMap widgets;  // where the panel drew what, for the script's clicks on widgets by name
@@ -272,7 +284,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
     takeFinished(s, o);  // before the keys, so that a scripted key finds the run's trace
     s.now = glfwGetTime();
     handleInput(s, camera, fb_height);
-    if (s.result < 0) pickContact(s, camera.camera(), shown_points, shown, view_width, fb_height, scale);
+    pickInPicture(s, camera.camera(), shown_content, s.result < 0 ? shown : -1, view_width, fb_height, scale);
     if (s.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
     stepPlay(s);
     drawPanel(s, io.DisplaySize.x, io.DisplaySize.y);
@@ -286,7 +298,7 @@ void runViewer(ViewerDocument& doc, const ViewerOptions& o) {
         const render::SceneContent content =
             s.result >= 0 ? doc.resultContent(s.result, s.show) : doc.content(node, s.show);
         list = render::buildDrawList(content);
-        shown_points = s.result < 0 && s.show.contacts ? content.contacts : std::vector<Contact>{};
+        shown_content = content;
         if (contact >= 0 && contact < int(content.contacts.size()))
           render::addHighlight(list, content.contacts[size_t(contact)].point, "contact " + std::to_string(contact),
                                render::markerSize(content));

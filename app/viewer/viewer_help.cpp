@@ -96,7 +96,8 @@ void drawHelp(ViewerState& s, float width, float height) {
   if (ImGui::CollapsingHeader("Mouse", ImGuiTreeNodeFlags_DefaultOpen))
     ImGui::TextWrapped(
         "Over the picture: left drag turns the view about what it frames, right drag (or Shift and left drag) pans, "
-        "the wheel zooms, a click on a contact point marks it and says where it is and what kind (again: unmarks it). "
+        "the wheel zooms, a click on a contact point marks it and says where it is and what kind (again: unmarks it); "
+        "a click elsewhere says what it landed on (the object, the area, which link of the gripper) and where. "
         "In the panel: click a tree, a node, a best node, a result or a contact to show it; Find "
         "nodes lists the nodes of an outcome, a step or with words in their note (\"stuck\", a joint's name).");
   if (ImGui::CollapsingHeader("Planning here, a step at a time"))

@@ -436,8 +436,8 @@ void showSection(ViewerState& s) {
 void keysSection() {
   for (const ViewerAction& a : viewerActions()) ImGui::Text("%-10s %s", a.key, a.does);
   ImGui::TextWrapped(
-      "Mouse: left drag turns, right drag (or Shift) pans, wheel zooms, a click on a contact marks it. H: all of it, "
-      "with buttons.");
+      "Mouse: left drag turns, right drag (or Shift) pans, wheel zooms, a click on a contact marks it (elsewhere: says "
+      "what is there). H: all of it, with buttons.");
 }
 
 }  // namespace
@@ -449,8 +449,7 @@ void drawPanel(ViewerState& s, float window_width, float window_height) {
   if (notedButton(s.help ? "Close the help (H)" : "Help (H)")) s.help = !s.help;
   if (notedHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(s);
   if (notedHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) planSection(s);
-  if (!s.doc.resultsFile().empty() && notedHeader("Results", ImGuiTreeNodeFlags_DefaultOpen))
-    resultsSection(s);
+  if (!s.doc.resultsFile().empty() && notedHeader("Results", ImGuiTreeNodeFlags_DefaultOpen)) resultsSection(s);
   if (notedHeader("Trace", ImGuiTreeNodeFlags_DefaultOpen)) traceSection(s);
   if (notedHeader("Best stable nodes", ImGuiTreeNodeFlags_DefaultOpen)) rankedSection(s);
   if (s.doc.hasTrace() && notedHeader("Find nodes")) findSection(s);

@@ -85,7 +85,7 @@ Trace placesTrace() {
 struct Shares {
   double panel_bg = 0, view_bg = 0;  // ImGui's light window colour in the panel; the renderer's background left of it
   double window_bg = 0;              // ImGui's window colour left of the panel: a window over the picture
-  double green_x = -1;               // mean column of the object's green pixels
+  double green_x = -1, green_y = -1;  // mean column and row of the object's green pixels
   size_t green = 0;                  // how many there are
   size_t cyan = 0;                   // pixels of the highlight's cyan (a marked contact) in the picture
   double cyan_x = -1, cyan_y = -1;   // and where they are on average
@@ -106,20 +106,37 @@ Shares shares(const render::Image& im) {
       } else {
         view += near(p, 247, 247, 250);
         window += near(p, 240, 240, 240);
-        if (p[1] > p[0] + 40 && p[1] > p[2] + 40) ++green, green_sum += x;
+        if (p[1] > p[0] + 40 && p[1] > p[2] + 40) ++green, green_sum += x, s.green_y += y;
         if (p[0] < 90 && p[1] > 150 && p[2] > 180 && p[2] > p[1]) ++s.cyan, s.cyan_x += x, s.cyan_y += y;
       }
     }
   s.panel_bg = double(panel) / (double(kPanel) * im.height);
   s.view_bg = double(view) / (double(im.width - kPanel) * im.height);
   s.window_bg = double(window) / (double(im.width - kPanel) * im.height);
-  if (green > 500) s.green_x = green_sum / double(green);
+  if (green > 500) s.green_x = green_sum / double(green), s.green_y /= double(green);
   if (s.cyan > 0) s.cyan_x = (s.cyan_x + 1) / double(s.cyan), s.cyan_y = (s.cyan_y + 1) / double(s.cyan);
   s.green = green;
   return s;
 }
 
 // The share of pixels of the picture (left of the panel) that differ between two screenshots.
+// "X:Y", a pixel of the picture in the middle of a 15 x 15 block of pixels that are all `of` a mesh's colour: where
+// a click surely lands on that mesh. "" when there is none.
+template <class Of>
+std::string pixelWithin(const render::Image& im, Of&& of) {
+  for (int y = 8; y + 8 < im.height; y += 4)
+    for (int x = 8; x + 8 < im.width - kPanel; x += 4) {
+      bool all = true;
+      for (int dy = -7; dy <= 7 && all; ++dy)
+        for (int dx = -7; dx <= 7 && all; ++dx) all = of(im.pixel(x + dx, y + dy));
+      if (all) return std::to_string(x) + ":" + std::to_string(y);
+    }
+  return "";
+}
+// the gripper's tan and the area's grey blue (render::palette's kGripper and kArea, shaded)
+bool gripperTan(const uint8_t* p) { return p[0] > 90 && p[0] > p[1] + 12 && p[1] > p[2] + 12; }
+bool areaBlue(const uint8_t* p) { return p[0] > 60 && p[0] < 200 && p[2] > p[0] + 10 && p[2] >= p[1] && p[1] >= p[0]; }
+
 double changedShare(const render::Image& a, const render::Image& b) {
   size_t changed = 0;
   for (int y = 0; y < a.height; ++y)
@@ -385,8 +402,8 @@ TEST_F(ViewCli, OpensTheTracesAndResultFilesGivenAfterTheScene) {
 }
 
 // A click on a contact point in the picture marks it, as --contact does (and says which it is); a click on it again
-// unmarks it; a click beside every contact marks none.
-TEST_F(ViewCli, PicksAContactByClickingIt) {
+// unmarks it; a click beside every contact marks none, and says what it landed on (the object, the area, a link).
+TEST_F(ViewCli, SaysWhatAClickOnThePictureLandsOn) {
   needXvfb();
   Trace t = placesTrace();
   t.nodes[1].contacts = {{Vec3(0.1, 0, 0.06), Vec3::UnitZ(), ContactKind::VertexFace},
@@ -409,6 +426,25 @@ TEST_F(ViewCli, PicksAContactByClickingIt) {
   const CliOutcome beside = runViewer(base + path("beside.png") + " --mouse click:200:700");
   EXPECT_EQ(beside.out.find("contact "), std::string::npos) << beside.out;
   EXPECT_EQ(shares(render::readPng(path("beside.png"))).cyan, 0u);
+
+  // beside the contacts, a click says what it landed on: the object, the area
+  const Shares plain = shares(render::readPng(path("beside.png")));
+  ASSERT_GT(plain.green_x, 0);
+  const CliOutcome object = runViewer(base + path("o.png") + " --mouse click:" +
+                                      std::to_string(int(plain.green_x)) + ":" + std::to_string(int(plain.green_y)));
+  EXPECT_NE(object.out.find("  object at "), std::string::npos) << object.out;
+  const std::string bin = pixelWithin(render::readPng(path("beside.png")), areaBlue);
+  ASSERT_FALSE(bin.empty()) << "no bin in the picture";
+  const CliOutcome area = runViewer(base + path("a.png") + " --mouse click:" + bin);
+  EXPECT_NE(area.out.find("  area at "), std::string::npos) << bin << "\n" << area.out;
+  // and a gripper's link, by its name
+  ASSERT_EQ(runSettle("grasp --object " + kMug + " --top 1 --out " + path("g.json")).code, 0);
+  const std::string grasp = kMug + " --grasps " + path("g.json") + " --screenshot ";
+  ASSERT_EQ(runViewer(grasp + path("g.png")).code, 0);
+  const std::string link = pixelWithin(render::readPng(path("g.png")), gripperTan);
+  ASSERT_FALSE(link.empty()) << "no link in the picture";
+  const CliOutcome clicked = runViewer(grasp + path("g.png") + " --mouse click:" + link);
+  EXPECT_TRUE(std::regex_search(clicked.out, std::regex("  link [a-z_0-9]+ at "))) << link << "\n" << clicked.out;
 }
 
 // The panel's Open row, driven by the mouse and typing: a trace opened while the window is open, and a file that is

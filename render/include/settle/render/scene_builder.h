@@ -17,6 +17,7 @@ namespace settle::render {
 struct PlacedMesh {
   std::shared_ptr<const Mesh> mesh;
   Pose pose = Pose::Identity();
+  std::string label = "";  // what it is where that is not its place in the content (a gripper link's name)
 };
 
 /// A ray drawn as an arrow: origin and direction (any length; drawn at marker length).
