@@ -38,6 +38,7 @@ struct SnapshotOptions {
   std::string grasps, gripper, hand, placements, trace;
   int grasp = -1, placement = -1, node = -1;
   bool path = false;
+  bool before = false;  // with --trace: what each node's step moved, faint, where it began
   double scale = 1.0;
   double friction_cones = 0;  // > 0: the contacts' friction cones of this coefficient
   int width = 1280, height = 720, samples = 4;
@@ -76,6 +77,7 @@ void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content,
                   const std::string& file, std::vector<SnapshotJob>& jobs) {
   const Trace trace = readTrace(o.trace);
   TraceStage stage{content};
+  stage.before = o.before;
   std::optional<Gripper> gripper;
   if (trace.planner == "grasp") {
     gripper = chooseGripper(o.gripper, o.hand, trace.gripper, scene);
@@ -152,6 +154,7 @@ void runSnapshot(const SnapshotOptions& o) {
     throw Error("snapshot: --placements draws in --scene (the scene the placements were planned for)");
   if (o.trace.empty() != (o.node < 0)) throw Error("snapshot: --trace and --node go together");
   if (o.path && o.trace.empty()) throw Error("snapshot: --path draws the nodes of --trace down to --node");
+  if (o.before && o.trace.empty()) throw Error("snapshot: --before draws where a step of --trace began");
   if (!o.trace.empty() && (!o.grasps.empty() || !o.placements.empty()))
     throw Error("snapshot: --trace draws a node of a trace; --grasps and --placements draw results, one at a time");
   if (!o.scene.empty() && (!o.area.empty() || !o.pose.empty()))
@@ -200,6 +203,9 @@ void addSnapshotCommand(CLI::App& root) {
       ->check(nonNegativeNumber());
   cmd->add_flag("--path", options->path,
                 "with --trace: every node from the node's root down to it, OUT/node_ID.png each (--out a folder)");
+  cmd->add_flag(
+      "--before", options->before,
+      "with --trace: what each node's step moved (the object, the hand's links), faint, where the step began");
   cmd->add_option("--gripper", options->gripper,
                   "the gripper URDF of --grasps or a grasp --trace (default: the one the file names)");
   cmd->add_option("--hand", options->hand,

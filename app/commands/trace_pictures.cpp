@@ -28,6 +28,32 @@ std::string traceNodeTitle(const Trace& trace, const TraceNode& n) {
          (n.note.empty() ? "" : " (" + n.note + ")");
 }
 
+namespace {
+
+// What node n's step moved, where the step began (n and its content `c` in the picture's frame): the object where a
+// placement step started; the links a grasp step moved, where its parent node had them (the hand where the approach
+// started, for a root).
+std::vector<render::PlacedMesh> before(const Trace& trace, const TraceNode& n, const TraceStage& stage,
+                                       const render::SceneContent& c, const GraspScene* hand) {
+  if (!hand) {
+    if (!n.motion || !c.object) return {};
+    render::PlacedMesh start = *c.object;
+    start.pose = poseBefore(n);
+    return {start};
+  }
+  if (n.parent < 0) return hand->at(poseBefore(n), n.joints, {}, std::nullopt, "").gripper;
+  const TraceNode p = movedBy(stage.frame, trace.nodes[size_t(n.parent)]);
+  requireJoints("nodes[" + std::to_string(p.id) + "].joints", p.joints, *stage.gripper, stage.gripper->source,
+                trace.gripper);
+  std::vector<render::PlacedMesh> moved;
+  const std::vector<render::PlacedMesh> was = hand->at(p.pose, p.joints, {}, std::nullopt, "").gripper;
+  for (size_t l = 0; l < was.size() && l < c.gripper.size(); ++l)
+    if (!was[l].pose.isApprox(c.gripper[l].pose, 1e-12)) moved.push_back(was[l]);
+  return moved;
+}
+
+}  // namespace
+
 std::vector<TracePicture> traceNodePictures(const Trace& trace, const std::string& file, int node, bool path,
                                             const TraceStage& stage) {
   const int count = static_cast<int>(trace.nodes.size());
@@ -54,6 +80,7 @@ std::vector<TracePicture> traceNodePictures(const Trace& trace, const std::strin
     } else {
       c = placementNodeContent(stage.scene, n);
     }
+    if (stage.before) c.before = before(trace, n, stage, c, hand ? &*hand : nullptr);
     c.title = (stage.scene.title.empty() ? "" : stage.scene.title + "  ") + traceNodeTitle(trace, n);
     pictures.push_back({id, std::move(c)});
   }

@@ -18,6 +18,7 @@ struct TraceStage {
   render::SceneContent scene;
   Pose frame = Pose::Identity();
   const Gripper* gripper = nullptr;
+  bool before = false;  // each picture shows too what its step moved, where the step began (SceneContent::before)
 };
 
 struct TracePicture {

@@ -197,6 +197,7 @@ render::SceneContent ViewerDocument::content(int node, const DisplayOptions& sho
   render::SceneContent c = base_;
   if (node >= 0 && trace_) {
     app::TraceStage stage{base_};
+    stage.before = show.before;
     if (trace_->planner == "grasp") {
       stage.gripper = &gripper();
       stage.frame = base_.object->pose;  // a grasp trace lies in the object's frame

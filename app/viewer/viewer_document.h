@@ -31,6 +31,7 @@ struct ViewerInputs {
 struct DisplayOptions {
   bool area = true, gripper = true, contacts = true, support = true, centre_of_mass = true, motion = true;
   bool grid = true, legend = true;
+  bool before = false;          // what the node's step moved, faint, where the step began
   bool friction_cones = false;  // at the contacts, of this Coulomb coefficient (the grasp quality's 0.2 to start)
   double cone_mu = 0.2;
   bool operator==(const DisplayOptions&) const = default;

@@ -423,6 +423,9 @@ void showSection(ViewerState& s) {
   notedCheckbox("grid", &d.grid);
   ImGui::SameLine();
   notedCheckbox("legend", &d.legend);
+  notedCheckbox("before the step", &d.before);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("what the node's step moved (the object, or the links of the hand), faint, where it began");
   notedCheckbox("friction cones, mu", &d.friction_cones);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(110);

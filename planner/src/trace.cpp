@@ -78,6 +78,20 @@ std::vector<int> tracePath(const Trace& trace, int node) {
   return {path.rbegin(), path.rend()};
 }
 
+Pose poseBefore(const TraceNode& n) {
+  if (!n.motion || n.step == TraceStep::FingerClose) return n.pose;
+  const TraceMotion& m = *n.motion;
+  Pose back = Pose::Identity();
+  if (m.rotation) {
+    back.translation() = m.axis_point;
+    back.rotate(Eigen::AngleAxisd(-m.angle, m.axis));
+    back.translate(-m.axis_point);
+  } else {
+    back.translation() = -m.distance * m.direction;
+  }
+  return back * n.pose;
+}
+
 TraceNode movedBy(const Pose& world, TraceNode n) {
   const auto point = [&](Vec3& p) { p = world * p; };
   const auto direction = [&](Vec3& d) { d = world.linear() * d; };

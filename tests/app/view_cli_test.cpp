@@ -271,6 +271,9 @@ TEST_F(ViewCli, ClicksThePanelsWidgetsByName) {
   // the result's own button
   const int node = readPlacements(path("p.json")).placements[0].trace_node;
   EXPECT_EQ(shownNode(view("its.png", "click:@Show its trace node")), node);
+  // and where its step began, faint (the drop's start, above it)
+  view("before.png", "click:@Show its trace node,click:@before the step");
+  EXPECT_GT(changedShare(render::readPng(path("its.png")), render::readPng(path("before.png"))), 0.002);
   EXPECT_EQ(shownResult(view("plain.png", "")), 0);
   // a result's Grasp it where it lies plans as --plan grasps --at-placement does
   auto grasped = [](const CliOutcome& r) {

@@ -1,8 +1,8 @@
 // A trace node moved into another frame (what pictures of a trace in a scene need): every point and direction it
 // holds moves with the frame, and distances and angles between them stay as they were.
-#include <gtest/gtest.h>
-
 #include "settle/trace.h"
+
+#include <gtest/gtest.h>
 
 namespace settle {
 namespace {
@@ -72,6 +72,29 @@ TEST(TraceNode, MovedByAFrameMovesEveryPointAndDirection) {
     expectNear(c.stability->com, s.com);
     expectNear(c.contacts[1].point, a.contacts[1].point);
   }
+}
+
+// Where a step began: its motion undone. A translation moves back along its direction; a turn turns back about its
+// axis (the axis point stays); a finger's step leaves the base where it is; no motion, no change.
+TEST(TraceNode, PoseBeforeUndoesTheStepsMotion) {
+  const TraceNode moved = someNode(false);
+  const Pose back = poseBefore(moved);
+  expectNear(back.translation(), moved.pose.translation() - 0.25 * Vec3(0, -1, 0));
+  EXPECT_LT((back.linear() - moved.pose.linear()).norm(), 1e-12);
+
+  const TraceNode turned = someNode(true);
+  const Pose start = poseBefore(turned);
+  const Vec3 c(0.4, 0.5, 0.6);
+  const Eigen::AngleAxisd turn(0.7, Vec3::UnitZ());
+  EXPECT_LT(((turn * (start.linear())) - turned.pose.linear()).norm(), 1e-12) << "turned by the angle from there";
+  expectNear(c + turn * (start.translation() - c), turned.pose.translation());
+
+  TraceNode finger = someNode(true);
+  finger.step = TraceStep::FingerClose;
+  EXPECT_LT((poseBefore(finger).matrix() - finger.pose.matrix()).norm(), 1e-15);
+  TraceNode still = someNode(false);
+  still.motion.reset();
+  EXPECT_LT((poseBefore(still).matrix() - still.pose.matrix()).norm(), 1e-15);
 }
 
 TEST(Trace, PathRunsFromTheRootDownToTheNode) {

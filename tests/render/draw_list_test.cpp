@@ -1,8 +1,9 @@
 // The scene layer without GL: which elements a scene becomes, in which colours, where; cameras; mesh preparation;
 // image comparison.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
+#include <algorithm>
 
 #include "render/test_scenes.h"
 #include "settle/error.h"
@@ -57,8 +58,8 @@ TEST(DrawList, CubeOnPlaneHasEveryElementInItsColour) {
   EXPECT_LE(list.grid->center.z(), 0.0);  // at the scene's lowest point
   EXPECT_GT(list.grid->half_count * list.grid->spacing, 0.15);
 
-  const std::vector<std::string> expected = {"object", "area", "contact vertex_face", "support polygon",
-                                             "centre of mass", "com projection", "gravity"};
+  const std::vector<std::string> expected = {
+      "object", "area", "contact vertex_face", "support polygon", "centre of mass", "com projection", "gravity"};
   ASSERT_EQ(list.legend.size(), expected.size());
   for (size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(list.legend[i].text, expected[i]);
 }
@@ -76,6 +77,28 @@ TEST(DrawList, ContactKindsHaveDistinctColoursAndLegendEntries) {
   int contact_entries = 0;
   for (const LegendEntry& e : list.legend) contact_entries += e.text.rfind("contact ", 0) == 0;
   EXPECT_EQ(contact_entries, 3);
+}
+
+// What a step moved, where it began: see-through meshes of their own colour and legend, only where given.
+TEST(DrawList, WhereTheStepBeganIsFaintAndSeeThrough) {
+  SceneContent c;
+  c.object = PlacedMesh{std::make_shared<const Mesh>(makeBox({0, 0, 0}, {1, 1, 1}))};
+  const DrawList plain = buildDrawList(c);
+  EXPECT_EQ(
+      std::count_if(plain.meshes.begin(), plain.meshes.end(), [](const MeshItem& m) { return m.name == "before"; }), 0);
+  Pose up = Pose::Identity();
+  up.translation() = Vec3(0, 0, 2);
+  c.before = {PlacedMesh{c.object->mesh, up}};
+  const DrawList list = buildDrawList(c);
+  const auto it =
+      std::find_if(list.meshes.begin(), list.meshes.end(), [](const MeshItem& m) { return m.name == "before"; });
+  ASSERT_NE(it, list.meshes.end());
+  EXPECT_TRUE(it->transparent);
+  EXPECT_LT(it->color.a, 0.5f);
+  EXPECT_EQ(it->color, palette::kBefore);
+  EXPECT_LT((it->transform.matrix() - up.matrix()).norm(), 1e-15);
+  EXPECT_TRUE(std::any_of(list.legend.begin(), list.legend.end(),
+                          [](const LegendEntry& e) { return e.text == "before the step"; }));
 }
 
 TEST(DrawList, AHighlightIsALargerSphereInItsOwnColourWithItsLabel) {
@@ -158,7 +181,8 @@ TEST(DrawList, SideGravityTiltsTheGrid) {
 }
 
 TEST(DrawList, YupCentimetreMeshStandsUpInMetres) {
-  const DrawList list = buildDrawList(test::yupCentimetreScene(std::filesystem::path(::testing::TempDir()) / ("yup_" + std::to_string(::getpid()))));
+  const DrawList list = buildDrawList(
+      test::yupCentimetreScene(std::filesystem::path(::testing::TempDir()) / ("yup_" + std::to_string(::getpid()))));
   const MeshItem* object = list.findMesh("object");
   ASSERT_TRUE(object);
   Eigen::AlignedBox3d box;
@@ -172,8 +196,8 @@ TEST(SceneBuilder, Helpers) {
   EXPECT_DOUBLE_EQ(niceSpacing(1.0), 0.1);
   EXPECT_DOUBLE_EQ(niceSpacing(0.3), 0.02);
   EXPECT_DOUBLE_EQ(niceSpacing(0.65), 0.05);
-  test::expectNear(projectAlongGravity(Vec3(1, 2, 3), Vec3(0, 0, -2), Vec3(0, 0, 0.5), Vec3(0, 0, 1)),
-                   Vec3(1, 2, 0.5), 1e-12);
+  test::expectNear(projectAlongGravity(Vec3(1, 2, 3), Vec3(0, 0, -2), Vec3(0, 0, 0.5), Vec3(0, 0, 1)), Vec3(1, 2, 0.5),
+                   1e-12);
   Grid g;
   g.half_count = 2;
   EXPECT_EQ(gridLines(g).size(), 10u);

@@ -1,12 +1,12 @@
 // `settle snapshot --trace T --node N`: any node of a placement or grasp trace drawn where it happened, checked
 // against the pictures of the results those nodes became; bad requests fail with one line and no PNG.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "render/snapshot_cli_support.h"
 #include "settle/io/grasps_io.h"
@@ -99,6 +99,40 @@ TEST_F(SnapshotTrace, PlacementNodeInItsScene) {
   EXPECT_FALSE(fs::exists(one / "node_0.png"));
 }
 
+// --before draws too what the step moved, where it began: here a block that slid 30 cm along -x, faint where it
+// started, right of where it stopped (both on the area, so that the camera frames both pictures alike).
+TEST_F(SnapshotTrace, BeforeDrawsWhereTheStepBegan) {
+  const std::string s = scene(kScene);
+  const std::string trace = (dir_ / "trace.json").string();
+  Trace slid = twoNodes();
+  slid.nodes.resize(1);
+  slid.nodes[0].step = TraceStep::Translate;
+  slid.nodes[0].pose.translation() = Vec3(0.1, -0.3, 0);
+  slid.nodes[0].motion = TraceMotion::translation(Vec3(-1, 0, 0), 0.3, true);
+  writeTrace(slid, trace);
+  const std::string look = "snapshot --scene " + s + " --trace " + trace + " --width 320 --height 240 --camera front";
+  ASSERT_EQ(settle(look + " --node 0 --out " + (dir_ / "a").string()).code, 0);
+  const CliRun r = settle(look + " --node 0 --before --out " + (dir_ / "b").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const render::Image plain = png(dir_ / "a" / "node_0.png"), before = png(dir_ / "b" / "node_0.png");
+  // right of the legend (which names "before the step" too), the changed pixels lie right of the block
+  const test::ColourBlob block = greenBlob(plain);
+  ASSERT_GT(block.count, 30u);
+  size_t right = 0, elsewhere = 0;
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 140; x < plain.width; ++x) {
+      const uint8_t *p = plain.pixel(x, y), *q = before.pixel(x, y);
+      if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) < 24) continue;
+      (x > block.x + 15 ? right : elsewhere) += 1;
+    }
+  EXPECT_GT(right, 30u) << "the block where the slide began, right of it";
+  EXPECT_LT(elsewhere, right / 4) << "and little else";
+  EXPECT_GT(greenBlob(before).count, block.count * 9 / 10) << "the block itself is still drawn";
+  const CliRun alone = settle("snapshot --scene " + s + " --before --out " + (dir_ / "c.png").string());
+  EXPECT_NE(alone.code, 0);
+  EXPECT_NE(alone.output.find("--before draws where a step of --trace began"), std::string::npos) << alone.output;
+}
+
 // A grasp trace's node is the grasp the planner returned, and the hand moves with the object where --pose puts it.
 TEST_F(SnapshotTrace, GraspNodeIsTheGraspAndFollowsItsObject) {
   const fs::path plate = dir_ / "plate.obj";  // 60 x 60 cm at the cube's scale: it fixes the camera's frame
@@ -139,6 +173,29 @@ TEST_F(SnapshotTrace, GraspNodeIsTheGraspAndFollowsItsObject) {
   EXPECT_NEAR(hand_moved.y - hand_node.y, object_moved.y - object.y, 3.0);
   // and a grasp of a result drawn with --pose moves alike
   EXPECT_LT(apart(tanBlob(png(gm)), hand_moved), 3.0);
+
+  // --before: the approach's hand where it started, far off; a finger's links where its joint started turning
+  const Trace t = readTrace(trace);
+  int finger = -1;
+  for (const TraceNode& k : t.nodes)
+    if (k.step == TraceStep::FingerClose && k.motion && k.motion->angle > 0.5 && finger < 0) finger = k.id;
+  ASSERT_GE(finger, 0) << "no finger turned half a radian";
+  for (int id : {t.nodes[size_t(finger)].root, finger}) {
+    const std::string at = "snapshot --object " + cube_ + " --scale 0.06 --width 640 --height 480 --trace " + trace +
+                           " --node " + std::to_string(id);
+    const fs::path a = dir_ / "plain.png", b = dir_ / "before.png";
+    ASSERT_EQ(settle(at + " --out " + a.string()).code, 0);
+    ASSERT_EQ(settle(at + " --before --out " + b.string()).code, 0);
+    // outside the legend's corner (where "before the step" is added), pixels that changed: the faint links
+    const render::Image plain = png(a), before = png(b);
+    size_t changed = 0;
+    for (int y = 0; y < plain.height; ++y)
+      for (int x = 0; x < plain.width; ++x) {
+        const uint8_t *p = plain.pixel(x, y), *q = before.pixel(x, y);
+        changed += (x > 300 || y > 260) && std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 24;
+      }
+    EXPECT_GT(changed, 40u) << "node " << id;
+  }
 }
 
 TEST_F(SnapshotTrace, BadRequestsFailWithOneLineAndNoPicture) {

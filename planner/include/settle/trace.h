@@ -90,4 +90,8 @@ std::vector<int> tracePath(const Trace& trace, int node);
 /// grasps) into it. Moves the pose, the motion, the contacts and the stability analysis alike.
 TraceNode movedBy(const Pose& world, TraceNode node);
 
+/// Where the node's step began: its pose with its motion undone (moved back by the distance, or turned back by the
+/// angle about the axis); its pose where it has no motion. Of a finger's step, the hand's base: it does not move.
+Pose poseBefore(const TraceNode& node);
+
 }  // namespace settle

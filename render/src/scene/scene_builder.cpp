@@ -40,9 +40,12 @@ Vec3 perpendicular(const Vec3& n) {
 
 Color contactColor(ContactKind kind) {
   switch (kind) {
-    case ContactKind::VertexFace: return palette::kVertexFace;
-    case ContactKind::FaceVertex: return palette::kFaceVertex;
-    case ContactKind::EdgeEdge: return palette::kEdgeEdge;
+    case ContactKind::VertexFace:
+      return palette::kVertexFace;
+    case ContactKind::FaceVertex:
+      return palette::kFaceVertex;
+    case ContactKind::EdgeEdge:
+      return palette::kEdgeEdge;
   }
   return palette::kVertexFace;
 }
@@ -84,19 +87,27 @@ void addArea(DrawList& list, const PlacedMesh& area) {
 }
 
 void addGripper(DrawList& list, const std::vector<PlacedMesh>& links) {
-  for (const PlacedMesh& l : links) list.meshes.push_back({"gripper", l.mesh, l.pose, palette::kGripper, true, false, false});
+  for (const PlacedMesh& l : links)
+    list.meshes.push_back({"gripper", l.mesh, l.pose, palette::kGripper, true, false, false});
   if (!links.empty()) list.addLegend("gripper", palette::kGripper);
+}
+
+void addBefore(DrawList& list, const std::vector<PlacedMesh>& meshes) {
+  for (const PlacedMesh& m : meshes)
+    list.meshes.push_back({"before", m.mesh, m.pose, palette::kBefore, true, true, false});
+  if (!meshes.empty()) list.addLegend("before the step", palette::kBefore);
 }
 
 void addContacts(DrawList& list, const Contacts& contacts, double size) {
   for (const Contact& c : contacts) {
     const Color color = contactColor(c.kind);
     list.points.push_back({c.point, kContactRadius * size, color, true});
-    list.arrows.push_back({c.point, unitOr(c.normal, Vec3::UnitZ()) * kNormalLength * size, kNormalRadius * size,
-                           color, true});
+    list.arrows.push_back(
+        {c.point, unitOr(c.normal, Vec3::UnitZ()) * kNormalLength * size, kNormalRadius * size, color, true});
   }
   for (ContactKind kind : {ContactKind::VertexFace, ContactKind::FaceVertex, ContactKind::EdgeEdge}) {
-    const bool present = std::any_of(contacts.begin(), contacts.end(), [&](const Contact& c) { return c.kind == kind; });
+    const bool present =
+        std::any_of(contacts.begin(), contacts.end(), [&](const Contact& c) { return c.kind == kind; });
     if (present) list.addLegend("contact " + std::string(contactKindName(kind)), contactColor(kind));
   }
 }
@@ -187,7 +198,8 @@ void addGrid(DrawList& list, const Vec3& gravity) {
   if (box.isEmpty()) return;
   const Vec3 g = unitOr(gravity, Vec3(0, 0, -1));
   double lowest = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 8; ++i) lowest = std::max(lowest, box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)).dot(g));
+  for (int i = 0; i < 8; ++i)
+    lowest = std::max(lowest, box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)).dot(g));
   const Vec3 u = perpendicular(g), v = g.cross(u);
   const Vec3 c = box.center();
   double extent = 0;
@@ -228,6 +240,7 @@ DrawList buildDrawList(const SceneContent& content) {
   if (content.object) addObject(list, *content.object);
   if (content.area) addArea(list, *content.area);
   addGripper(list, content.gripper);
+  addBefore(list, content.before);
   addContacts(list, content.contacts, size);
   if (content.friction_cones) addFrictionCones(list, content.contacts, *content.friction_cones, size);
   addSupportPolygon(list, content.support_polygon);

@@ -27,6 +27,7 @@ inline constexpr Color kRotationAxis{0.50f, 0.20f, 0.90f, 1};    // violet
 inline constexpr Color kGravity{0.20f, 0.20f, 0.22f, 1};         // near black
 inline constexpr Color kFrictionCone{0.30f, 0.30f, 0.75f, 1};    // slate blue
 inline constexpr Color kHighlight{0.05f, 0.85f, 0.95f, 1};       // cyan: the one point singled out (the viewer's)
+inline constexpr Color kBefore{0.45f, 0.45f, 0.50f, 0.30f};      // faint grey: what moved, where the step began
 inline constexpr Color kGrid{0.80f, 0.81f, 0.84f, 1};
 inline constexpr Color kGridAxisX{0.90f, 0.55f, 0.55f, 1};
 inline constexpr Color kGridAxisY{0.55f, 0.80f, 0.55f, 1};

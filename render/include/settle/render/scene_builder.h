@@ -39,6 +39,7 @@ struct SceneContent {
   std::optional<PlacedMesh> object;
   std::optional<PlacedMesh> area;
   std::vector<PlacedMesh> gripper;     // the gripper's links at their poses (grasps)
+  std::vector<PlacedMesh> before;      // what a trace node's step moved, where the step began: drawn faint
   Contacts contacts;                   // world coordinates, normals from the area toward the object
   std::optional<FrictionCones> friction_cones;  // drawn at the contacts when set
   std::vector<Vec3> support_polygon;   // convex, in order, world coordinates
@@ -63,6 +64,8 @@ DrawList buildDrawList(const SceneContent& content);
 void addObject(DrawList& list, const PlacedMesh& object);
 void addArea(DrawList& list, const PlacedMesh& area);
 void addGripper(DrawList& list, const std::vector<PlacedMesh>& links);
+/// What a step moved, where it began: faint grey, see-through, legend "before the step".
+void addBefore(DrawList& list, const std::vector<PlacedMesh>& meshes);
 void addContacts(DrawList& list, const Contacts& contacts, double size);
 /// Each contact's friction cone as lines: its edges from the contact point along the directions at atan(mu) about the
 /// normal, as long as the normal's arrow, and the ring through their ends; the cone opens along the normal (the
