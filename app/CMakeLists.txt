@@ -25,6 +25,7 @@ add_executable(settle
   commands/assets_command.cpp
   commands/validate_command.cpp
   commands/place_command.cpp
+  commands/demo_report.cpp
   commands/grasp_command.cpp
   commands/grasp_pictures.cpp
   commands/gripper_command.cpp

@@ -9,8 +9,11 @@
 #include "commands/cli_checks.h"
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/demo_report.h"
 #include "commands/placement_pictures.h"
 #include "settle/error.h"
+#include "settle/io/atomic_write.h"
+#include "settle/io/grasps_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
 #include "settle/io/scene.h"
@@ -148,7 +151,8 @@ void addPlaceOptions(CLI::App* cmd, PlaceOptions& o) {
                 "angle's tilts (the default; --no-balance: only poses on wires, posts or rims that the plane "
                 "heuristic rejects)");
   cmd->add_option("--support", o.support, "surfaces this share of the object's size apart count as supporting");
-  cmd->add_option("--tipping-angle", o.tipping, "degrees it must tilt before it tips over its support to count as stable");
+  cmd->add_option("--tipping-angle", o.tipping,
+                  "degrees it must tilt before it tips over its support to count as stable");
   cmd->add_option("--backend", o.backend, "auto (the CPU: faster than the CUDA backend so far), cpu or cuda");
   cmd->add_option("--out", o.out, "write the result (settle.placements/1)");
   cmd->add_option("--trace", o.trace, "write the trace (settle.trace/1)");
@@ -161,8 +165,8 @@ void printPlacementSummary(const PlacementResult& r) {
   std::printf("\n  %-28s %s\n", "object", r.object.c_str());
   std::printf("  %-28s %s\n", "area", r.area.c_str());
   std::printf("  %-28s %d\n", "initial positions", r.initial_positions);
-  std::printf("  %-28s %zu (%zu translations, %zu rotations, %zu contact computations)\n", "tree nodes",
-              r.timing.nodes, r.timing.translations, r.timing.rotations, r.timing.contact_queries);
+  std::printf("  %-28s %zu (%zu translations, %zu rotations, %zu contact computations)\n", "tree nodes", r.timing.nodes,
+              r.timing.translations, r.timing.rotations, r.timing.contact_queries);
   std::printf("  %-28s %d\n", "stable poses found", r.stable_count);
   std::printf("  %-28s %zu\n", "placements kept (distinct)", r.placements.size());
   std::printf("  %-28s %.3f\n", "best quality", r.placements.empty() ? 0.0 : r.placements[0].quality);
@@ -217,14 +221,20 @@ void addPlaceCommand(CLI::App& root) {
     runPlace(o);
     std::printf("\n  grasps of the object with the bundled hand:\n");
     runDemoGrasps(o.scene, d->out_dir);
+    const std::string report = (fs::path(d->out_dir) / "report.md").string();
+    writeFileAtomically(demoReport(loadScene(o.scene), readPlacements(o.out),
+                                   readGrasps((fs::path(d->out_dir) / "grasps.json").string()), d->out_dir),
+                        report);
+    std::printf("\n  wrote %s: what was planned, the tables and the pictures, on one page\n", report.c_str());
     // where to look next: every step of both planners is in the traces
     const std::string out = d->out_dir;
     const std::string object = loadScene(o.scene).object.resolved;  // the grasps were planned with it alone
-    std::printf("\n  to look at any step, in a window: settle view %s --trace %s/trace.json\n"
-                "                                  settle view %s --trace %s/grasp_trace.json\n"
-                "  as text: settle trace info %s/trace.json [--node N]; a picture:\n"
-                "  settle snapshot --scene %s --trace %s/trace.json --node N --out DIR\n",
-                o.scene.c_str(), out.c_str(), object.c_str(), out.c_str(), out.c_str(), o.scene.c_str(), out.c_str());
+    std::printf(
+        "\n  to look at any step, in a window: settle view %s --trace %s/trace.json\n"
+        "                                  settle view %s --trace %s/grasp_trace.json\n"
+        "  as text: settle trace info %s/trace.json [--node N]; a picture:\n"
+        "  settle snapshot --scene %s --trace %s/trace.json --node N --out DIR\n",
+        o.scene.c_str(), out.c_str(), object.c_str(), out.c_str(), out.c_str(), o.scene.c_str(), out.c_str());
     if (d->view) {
       viewer::ViewerInputs inputs;
       inputs.files = {o.scene};

@@ -1,19 +1,19 @@
 // The settle executable as users and scripts call it: exit codes, JSON on stdout, one-line errors on stderr.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "cli_support.h"
-#include <nlohmann/json.hpp>
-
 #include "settle/io/grasps_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
@@ -117,7 +117,7 @@ TEST_F(Cli, OutOfRangeNumbersReadPlainly) {
 
 TEST_F(Cli, TranslateAnswersJson) {
   const Outcome r = settle("query translate --moving " + cube_ + " --fixed " + plane_ +
-                       " --moving-pose 1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1 --direction 0,0,-1");
+                           " --moving-pose 1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1 --direction 0,0,-1");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["hit"].get<bool>());
@@ -132,7 +132,8 @@ TEST_F(Cli, TranslateAnswersJson) {
 
 TEST_F(Cli, RotateAnswersJson) {
   // Resting cube tipped about its bottom edge at y = 0.05: its side face lands after 90 degrees.
-  const Outcome r = settle("query rotate --moving " + cube_ + " --fixed " + plane_ + " --axis-point 0,0.05,0 --axis -1,0,0");
+  const Outcome r =
+      settle("query rotate --moving " + cube_ + " --fixed " + plane_ + " --axis-point 0,0.05,0 --axis -1,0,0");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["hit"].get<bool>());
@@ -185,6 +186,26 @@ TEST_F(Cli, DemoPlansPlacementsAndGraspsOfTheBundledScene) {
   EXPECT_TRUE(fs::exists(out / "pictures" / "placement_0.png"));
   EXPECT_TRUE(fs::exists(out / "grasp_pictures" / "grasp_0.png"));
   EXPECT_EQ(readTrace((out / "grasp_trace.json").string()).planner, "grasp");
+
+  // the report: both tables, a row a result, each picture it links there
+  std::ifstream in(out / "report.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string report = text.str();
+  for (const char* part : {"# settle demo: default.json", "## Placements", "## Grasps", "## Looking further",
+                           "settle view ", "| rank | quality |", "| rank | epsilon |"})
+    EXPECT_NE(report.find(part), std::string::npos) << part << "\n" << report;
+  char best[64];
+  std::snprintf(best, sizeof best, "| 0 | %.3f |", placed.placements[0].quality);
+  EXPECT_NE(report.find(best), std::string::npos) << best << "\n" << report;
+  std::snprintf(best, sizeof best, "| 0 | %.4f |", grasped.grasps[0].quality.epsilon);
+  EXPECT_NE(report.find(best), std::string::npos) << best << "\n" << report;
+  const std::regex link(R"(!\[[^\]]*\]\(([^)]+)\))");
+  size_t links = 0;
+  for (std::sregex_iterator it(report.begin(), report.end(), link), end; it != end; ++it, ++links)
+    EXPECT_TRUE(fs::is_regular_file(out / (*it)[1].str())) << (*it)[1].str();
+  EXPECT_EQ(links, placed.placements.size() + grasped.grasps.size());
+  EXPECT_NE(r.out.find("report.md"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, GraspOfABoxWritesRankedForceClosureGrasps) {
@@ -198,7 +219,7 @@ TEST_F(Cli, GraspOfABoxWritesRankedForceClosureGrasps) {
   ASSERT_GE(g.grasps.size(), 1u);
   for (size_t i = 1; i < g.grasps.size(); ++i) EXPECT_LE(g.grasps[i].quality.score, g.grasps[i - 1].quality.score);
   for (const Grasp& k : g.grasps) EXPECT_GE(k.quality.weight, 0.05);  // the default --min-weight
-  EXPECT_EQ(g.grasps[0].joints.size(), 8u);  // the bundled hand's moving joints, by name
+  EXPECT_EQ(g.grasps[0].joints.size(), 8u);                           // the bundled hand's moving joints, by name
   // --min-weight 0 keeps the weak ones too; a bound no grasp reaches keeps none
   const Outcome all = settle("grasp --object " + box + " --triangles 0 --min-weight 0 --top 1000 --out " +
                              (dir_ / "all.json").string());
@@ -218,13 +239,13 @@ TEST_F(Cli, GraspOfABoxWritesRankedForceClosureGrasps) {
   EXPECT_TRUE(nowhere.out.empty()) << nowhere.out;
   // and the picture of one of them
   const fs::path png = dir_ / "grasp.png";
-  const Outcome s = settle("snapshot --object " + box + " --grasps " + out.string() + " --grasp 0 --out " + png.string());
+  const Outcome s =
+      settle("snapshot --object " + box + " --grasps " + out.string() + " --grasp 0 --out " + png.string());
   EXPECT_EQ(s.code, 0) << s.err;
   EXPECT_TRUE(fs::exists(png));
   const Outcome negative =
       settle("snapshot --object " + box + " --grasps " + out.string() + " --grasp -1 --out " + png.string());
-  EXPECT_NE(negative.err.find("--grasp: must be zero or a positive number, got -1"), std::string::npos)
-      << negative.err;
+  EXPECT_NE(negative.err.find("--grasp: must be zero or a positive number, got -1"), std::string::npos) << negative.err;
   // a grasp naming a joint its own gripper lacks: the file is broken, and both commands say where
   nlohmann::json broken = nlohmann::json::parse(std::ifstream(out));
   broken["grasps"][0]["joints"]["elbow"] = 0.5;
@@ -254,9 +275,8 @@ TEST_F(Cli, GraspBadInputIsAOneLineError) {
   EXPECT_FALSE(fs::exists("x.png"));
 }
 
-
-// settle bench place on W0, briefly: the planner's counts, and Bullet's alternative settled on every core (one process a
-// core, as the planner runs on all of them) from a few of the same initial positions.
+// settle bench place on W0, briefly: the planner's counts, and Bullet's alternative settled on every core (one process
+// a core, as the planner runs on all of them) from a few of the same initial positions.
 TEST(BenchPlace, ReportsThePlannerAndBulletOnAllCores) {
   SETTLE_REQUIRE_DATA();
   const Outcome r = settle("bench place --data " + dataDir().string() + " --repeats 1 --bullet-positions 3 --json");
