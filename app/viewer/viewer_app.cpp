@@ -78,8 +78,8 @@ constexpr double kPickRadius = 12;  // window pixels around a contact's centre t
 
 // A click on the picture (pressed and released without a drag) on a contact point of the node shown marks it, as a
 // click on its row does (on the marked one, unmarks it); elsewhere it says what it landed on: the object, the area or
-// a gripper link, and where. `shown` is what the picture shows (of node `node`, -1 for a result), `scale` the
-// framebuffer's pixels per window pixel.
+// a gripper link, and where. `shown` is what the picture shows, as its Show boxes leave it (of node `node`, -1 for a
+// result), `scale` the framebuffer's pixels per window pixel.
 void pickInPicture(ViewerState& s, const render::Camera& camera, const render::SceneContent& shown, int node,
                    int view_width, int height, float scale) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -88,7 +88,7 @@ void pickInPicture(ViewerState& s, const render::Camera& camera, const render::S
   if (x >= view_width) return;
   char text[200];
   std::vector<Vec3> at;
-  if (node >= 0 && s.show.contacts)
+  if (node >= 0)
     for (const Contact& c : shown.contacts) at.push_back(c.point);
   if (const int k = pickPoint(at, camera, view_width, height, x, y, kPickRadius * scale); k >= 0) {
     if (s.contact_node == node && s.contact == k) {
@@ -104,10 +104,7 @@ void pickInPicture(ViewerState& s, const render::Camera& camera, const render::S
     s.message = text;
     return;
   }
-  render::SceneContent seen = shown;  // what is drawn: the area and the gripper only where shown
-  if (!s.show.area) seen.area.reset();
-  if (!s.show.gripper) seen.gripper.clear();
-  if (const std::optional<MeshHit> hit = pickMesh(seen, rayThrough(camera, view_width, height, x, y))) {
+  if (const std::optional<MeshHit> hit = pickMesh(shown, rayThrough(camera, view_width, height, x, y))) {
     std::snprintf(text, sizeof text, "%s at %.4f %.4f %.4f", hit->what.c_str(), hit->point.x(), hit->point.y(),
                   hit->point.z());
     s.message = text;

@@ -10,18 +10,24 @@
 namespace settle::viewer {
 namespace {
 
-// An integer or a real within [lo, hi], a tooltip saying which option of the command line it is.
-void integer(const char* label, int& v, int lo, int hi, const char* option) {
-  ImGui::SetNextItemWidth(140);
-  if (ImGui::InputInt(label, &v)) v = std::clamp(v, lo, hi);
+constexpr float kFieldWidth = 140;
+
+// An integer or a real within [lo, hi], a tooltip saying which option of the command line it is; a click in the
+// field selects its text, so what is typed replaces it. Noted by `name` (default: the label) for scripted clicks.
+void integer(const char* label, int& v, int lo, int hi, const char* option, const char* name = nullptr) {
+  ImGui::SetNextItemWidth(kFieldWidth);
+  noteNumberField(name ? name : label, kFieldWidth);
+  if (ImGui::InputInt(label, &v, 1, 100, ImGuiInputTextFlags_AutoSelectAll)) v = std::clamp(v, lo, hi);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%d to %d)", option, lo, hi);
 }
 
 void real(const char* label, double& v, double lo, double hi, double step, const char* format, const char* option,
-          double scale = 1) {
+          double scale = 1, const char* name = nullptr) {
   double shown = v * scale;
-  ImGui::SetNextItemWidth(140);
-  if (ImGui::InputDouble(label, &shown, step, step * 10, format)) v = std::clamp(shown / scale, lo, hi);
+  ImGui::SetNextItemWidth(kFieldWidth);
+  noteNumberField(name ? name : label, kFieldWidth);
+  if (ImGui::InputDouble(label, &shown, step, step * 10, format, ImGuiInputTextFlags_AutoSelectAll))
+    v = std::clamp(shown / scale, lo, hi);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", option);
 }
 
@@ -35,7 +41,8 @@ void placementParameters(PlacementParams& p, const PlacementParams& defaults) {
   int com = int(p.com);
   ImGui::SetNextItemWidth(140);
   if (ImGui::Combo("centre of mass", &com, "vertex mean\0surface\0volume\0")) p.com = CentreOfMass(com);
-  real("friction", p.friction, 0, 5, 0.05, "%.2f", "--friction: a support plane steeper than atan(friction) slides");
+  real("friction", p.friction, 0, 5, 0.05, "%.2f", "--friction: a support plane steeper than atan(friction) slides", 1,
+       "placement friction");
   real("tipping angle, deg", p.tipping_angle, 0, 59, 0.5, "%.1f",
        "--tipping-angle: stable only if it must tilt this much to tip");
   real("support", p.support, 0, 0.099, 0.0005, "%.4f",
@@ -57,7 +64,7 @@ void graspParameters(GraspParams& p, const Hand& hand) {
   integer("base steps", p.base_steps, 0, 16, "--base-steps: base rotations after the approach, at most");
   integer("candidates", p.max_candidates, 0, 100000,
           "--max-candidates: approaches taken, largest patches first (0: all)");
-  real("friction", p.friction, 0.01, 5, 0.05, "%.2f", "--friction: Coulomb, for the quality");
+  real("friction", p.friction, 0.01, 5, 0.05, "%.2f", "--friction: Coulomb, for the quality", 1, "grasp friction");
   integer("cone edges", p.cone_edges, 3, 64, "the friction cones' edges, for the quality (8: the paper's)");
   integer("contacts per link", p.contacts_per_link, 1, 16,
           "contact points kept per link for the quality (farthest apart)");

@@ -36,11 +36,15 @@ void WidgetMap::noteLastItem(std::string name) {
     if (!wanted_.empty() && name.rfind(wanted_, 0) == 0) ImGui::SetScrollHereY(0.5f);
     return;
   }
-  // the part of the item inside its window: a row half scrolled away is clicked where it shows
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  note(std::move(name), lo.x, lo.y, hi.x, hi.y);
+}
+
+void WidgetMap::note(std::string name, float x0, float y0, float x1, float y1) {
+  // the part of the item inside its window: a row half scrolled away is clicked where it shows
   const ImVec2 w0 = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
-  Spot s{std::move(name), std::max(lo.x, w0.x), std::max(lo.y, w0.y), std::min(hi.x, w0.x + size.x),
-         std::min(hi.y, w0.y + size.y)};
+  Spot s{std::move(name), std::max(x0, w0.x), std::max(y0, w0.y), std::min(x1, w0.x + size.x),
+         std::min(y1, w0.y + size.y)};
   if (s.x0 < s.x1 && s.y0 < s.y1) drawing_.push_back(std::move(s));
 }
 
@@ -74,6 +78,14 @@ void setWidgetMap(WidgetMap* map) { noted = map; }
 
 void noteWidget(const char* name) {
   if (noted) noted->noteLastItem(name);
+}
+
+void noteNumberField(const char* name, float item_width) {
+  if (!noted) return;
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float buttons = 2 * (ImGui::GetFrameHeight() + style.ItemInnerSpacing.x);  // as ImGui's InputScalar lays out
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  noted->note(name, at.x, at.y, at.x + std::max(1.0f, item_width - buttons), at.y + ImGui::GetFrameHeight());
 }
 
 bool notedButton(const char* label, const char* name) { return noting(ImGui::Button(label), label, name); }

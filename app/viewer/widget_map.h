@@ -20,6 +20,8 @@ class WidgetMap {
   /// ImGui's last item, as `name`, where it is visible (not clipped, nor scrolled out of its window). The widget
   /// wanted, when it is scrolled out of its window, is scrolled into the middle of it instead.
   void noteLastItem(std::string name);
+  /// A widget's place, window coordinates, where it lies inside the current window.
+  void note(std::string name, float x0, float y0, float x1, float y1);
   /// The widget a click waits for: scrolled to where it is drawn out of sight (as a person would scroll to it).
   void want(std::string name) { wanted_ = std::move(name); }
   /// Where the widget named `name` was drawn in the last whole frame: that name exactly, else the one name that
@@ -54,5 +56,9 @@ bool notedTreeNode(const char* label, int flags = 0);
 bool notedCombo(const char* label, const char* preview);
 /// Notes the item just drawn (an input field, say) as `name`.
 void noteWidget(const char* name);
+/// Notes as `name` the number field that InputInt or InputDouble is about to draw at the cursor, of the item width
+/// set (SetNextItemWidth), with its - and + buttons: ImGui draws the three as one group, so the field's own place is
+/// known only before.
+void noteNumberField(const char* name, float item_width);
 
 }  // namespace settle::viewer

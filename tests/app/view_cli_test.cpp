@@ -1,16 +1,15 @@
 // settle view, the interactive viewer, driven as a test drives it: under Xvfb (xvfb-run), keys pressed by --keys,
 // the window written by --screenshot. Bad input must fail before any window opens, so those tests run without a
 // display at all.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "cli_support.h"
 #include "settle/io/grasps_io.h"
@@ -83,12 +82,12 @@ Trace placesTrace() {
 }
 
 struct Shares {
-  double panel_bg = 0, view_bg = 0;  // ImGui's light window colour in the panel; the renderer's background left of it
-  double window_bg = 0;              // ImGui's window colour left of the panel: a window over the picture
+  double panel_bg = 0, view_bg = 0;   // ImGui's light window colour in the panel; the renderer's background left of it
+  double window_bg = 0;               // ImGui's window colour left of the panel: a window over the picture
   double green_x = -1, green_y = -1;  // mean column and row of the object's green pixels
-  size_t green = 0;                  // how many there are
-  size_t cyan = 0;                   // pixels of the highlight's cyan (a marked contact) in the picture
-  double cyan_x = -1, cyan_y = -1;   // and where they are on average
+  size_t green = 0;                   // how many there are
+  size_t cyan = 0;                    // pixels of the highlight's cyan (a marked contact) in the picture
+  double cyan_x = -1, cyan_y = -1;    // and where they are on average
 };
 
 Shares shares(const render::Image& im) {
@@ -280,8 +279,8 @@ TEST_F(ViewCli, ClicksThePanelsWidgetsByName) {
     const size_t at = r.out.find("planned grasps in");
     return at == std::string::npos ? "none: " + r.out : r.out.substr(r.out.find(" s: ", at));
   };
-  const CliOutcome clicked = runViewer(opened + " --result 2 --screenshot " + path("g.png") +
-                                       " --mouse 'click:@Grasp it where it lies'");
+  const CliOutcome clicked =
+      runViewer(opened + " --result 2 --screenshot " + path("g.png") + " --mouse 'click:@Grasp it where it lies'");
   const CliOutcome given = runViewer(kScene + " --placements " + path("p.json") +
                                      " --plan grasps --at-placement 2 --screenshot " + path("g.png"));
   EXPECT_EQ(grasped(clicked), grasped(given));
@@ -372,10 +371,10 @@ TEST_F(ViewCli, StepsThroughAResultFile) {
             count - 1);  // and at the last
   EXPECT_EQ(shownResult(runViewer(base + " --keys right,right,home")), 0);
   EXPECT_EQ(shownResult(runViewer(base + " --result 3 --keys left")), 2);
-  EXPECT_EQ(shownNode(runViewer(base + " --keys r")), 0);               // the trace, where it stood
-  EXPECT_EQ(shownNode(runViewer(base + " --keys r,right")), 294);       // and moving in it: node 0's first child
-  EXPECT_EQ(shownResult(runViewer(base + " --keys right,r,r")), 1);     // back to the result last shown
-  EXPECT_EQ(shownNode(runViewer(base + " --node 24")), 24);             // --node: the trace first
+  EXPECT_EQ(shownNode(runViewer(base + " --keys r")), 0);            // the trace, where it stood
+  EXPECT_EQ(shownNode(runViewer(base + " --keys r,right")), 294);    // and moving in it: node 0's first child
+  EXPECT_EQ(shownResult(runViewer(base + " --keys right,r,r")), 1);  // back to the result last shown
+  EXPECT_EQ(shownNode(runViewer(base + " --node 24")), 24);          // --node: the trace first
 
   ASSERT_EQ(runViewer(base + " --result 0").code, 0);
   const Shares first = shares(render::readPng(path("v.png")));
@@ -399,7 +398,7 @@ TEST_F(ViewCli, OpensTheTracesAndResultFilesGivenAfterTheScene) {
   needXvfb();
   ASSERT_EQ(runSettle("place --scene " + kScene + " --out " + path("r.json") + " --trace " + path("t.json")).code, 0);
   const std::string both = kScene + " " + path("t.json") + " " + path("r.json") + " --screenshot " + path("v.png");
-  EXPECT_EQ(shownResult(runViewer(both)), 0);  // the results first, as with --placements
+  EXPECT_EQ(shownResult(runViewer(both)), 0);                      // the results first, as with --placements
   EXPECT_EQ(shownNode(runViewer(both + " --keys r,right")), 294);  // and the trace behind them
   EXPECT_EQ(shownNode(runViewer(kScene + " " + path("t.json") + " --node 24 --screenshot " + path("v.png"))), 24);
 }
@@ -416,12 +415,12 @@ TEST_F(ViewCli, SaysWhatAClickOnThePictureLandsOn) {
   ASSERT_EQ(runViewer(base + path("marked.png") + " --contact 1").code, 0);
   const Shares marked = shares(render::readPng(path("marked.png")));
   ASSERT_GT(marked.cyan, 100u);
-  const std::string at = std::to_string(int(std::lround(marked.cyan_x))) + ":" +
-                         std::to_string(int(std::lround(marked.cyan_y)));
+  const std::string at =
+      std::to_string(int(std::lround(marked.cyan_x))) + ":" + std::to_string(int(std::lround(marked.cyan_y)));
   const CliOutcome picked = runViewer(base + path("picked.png") + " --mouse click:" + at);
   ASSERT_EQ(picked.code, 0) << picked.err;
-  EXPECT_NE(picked.out.find("contact 1 of node 1: edge_edge at 0.1300 0.0300 0.0600"), std::string::npos)
-      << at << "\n" << picked.out;
+  EXPECT_NE(picked.out.find("contact 1 of node 1: edge_edge at 0.1300 0.0300 0.0600"), std::string::npos) << at << "\n"
+                                                                                                          << picked.out;
   EXPECT_GT(shares(render::readPng(path("picked.png"))).cyan, 100u);
   const CliOutcome twice = runViewer(base + path("twice.png") + " --mouse click:" + at + ",click:" + at);
   EXPECT_NE(twice.out.find("contact 1 unmarked"), std::string::npos) << twice.out;
@@ -433,8 +432,8 @@ TEST_F(ViewCli, SaysWhatAClickOnThePictureLandsOn) {
   // beside the contacts, a click says what it landed on: the object, the area
   const Shares plain = shares(render::readPng(path("beside.png")));
   ASSERT_GT(plain.green_x, 0);
-  const CliOutcome object = runViewer(base + path("o.png") + " --mouse click:" +
-                                      std::to_string(int(plain.green_x)) + ":" + std::to_string(int(plain.green_y)));
+  const CliOutcome object = runViewer(base + path("o.png") + " --mouse click:" + std::to_string(int(plain.green_x)) +
+                                      ":" + std::to_string(int(plain.green_y)));
   EXPECT_NE(object.out.find("  object at "), std::string::npos) << object.out;
   const std::string bin = pixelWithin(render::readPng(path("beside.png")), areaBlue);
   ASSERT_FALSE(bin.empty()) << "no bin in the picture";
@@ -473,8 +472,8 @@ TEST_F(ViewCli, OpensAFileTypedIntoThePanel) {
 TEST_F(ViewCli, SavesTheResultsItPlanned) {
   needXvfb();
   ASSERT_EQ(runSettle("place --scene " + kScene + " --out " + path("cli.json")).code, 0);
-  CliOutcome r = runViewer(kScene + " --plan placements --save-results " + path("view.json") + " --screenshot " +
-                           path("v.png"));
+  CliOutcome r =
+      runViewer(kScene + " --plan placements --save-results " + path("view.json") + " --screenshot " + path("v.png"));
   ASSERT_EQ(r.code, 0) << r.err;
   const PlacementResult cli = readPlacements(path("cli.json")), view = readPlacements(path("view.json"));
   ASSERT_EQ(view.placements.size(), cli.placements.size());
@@ -551,8 +550,8 @@ TEST_F(ViewCli, HoldsThePlannerAfterItsSteps) {
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(held after step (\d+) .*; (\d+) nodes so far)"))) << r.out;
     EXPECT_EQ(std::stoi(m[1]), steps);
-    const auto shallower = std::count_if(full.nodes.begin(), full.nodes.end(),
-                                         [&](const TraceNode& n) { return n.depth < steps; });
+    const auto shallower =
+        std::count_if(full.nodes.begin(), full.nodes.end(), [&](const TraceNode& n) { return n.depth < steps; });
     EXPECT_EQ(std::stol(m[2]), long(shallower)) << "after step " << steps;
     EXPECT_LT(std::stol(m[2]), long(full.nodes.size()));
   }
@@ -566,9 +565,8 @@ TEST_F(ViewCli, DrivesThePlannerByItsButtons) {
   ASSERT_EQ(runSettle("place --scene " + kScene + " --trace " + path("t.json")).code, 0);
   const Trace full = readTrace(path("t.json"));
   auto click = [&](const std::string& mouse) {
-    const CliOutcome r =
-        runViewer(kScene + " --timeout 60 --screenshot " + path("v.png") + " --mouse 'click:@a step at a time," +
-                  "click:@Plan placements" + mouse + "'");
+    const CliOutcome r = runViewer(kScene + " --timeout 60 --screenshot " + path("v.png") +
+                                   " --mouse 'click:@a step at a time," + "click:@Plan placements" + mouse + "'");
     EXPECT_EQ(r.code, 0) << mouse << ": " << r.err;
     return r;
   };
@@ -587,6 +585,16 @@ TEST_F(ViewCli, DrivesThePlannerByItsButtons) {
   EXPECT_NE(resumed.out.find(std::to_string(full.nodes.size()) + " nodes"), std::string::npos) << resumed.out;
   const CliOutcome cancelled = click(",click:@Cancel");
   EXPECT_NE(cancelled.out.find("placements: cancelled"), std::string::npos) << cancelled.out;
+
+  // a parameter typed into its field (a click selects what is there): the run plans with it, as settle place does
+  ASSERT_EQ(runSettle("place --scene " + kScene + " --depth 2 --trace " + path("d.json")).code, 0);
+  const size_t shallow = readTrace(path("d.json")).nodes.size();
+  ASSERT_LT(shallow, full.nodes.size());
+  const CliOutcome typed = runViewer(kScene + " --timeout 60 --screenshot " + path("v.png") +
+                                     " --mouse 'click:@parameters,click:@depth,type:2,click:@Plan placements'");
+  ASSERT_EQ(typed.code, 0) << typed.err;
+  EXPECT_NE(typed.out.find(": " + std::to_string(shallow) + " nodes"), std::string::npos) << shallow << "\n"
+                                                                                          << typed.out;
 }
 
 TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
@@ -629,8 +637,8 @@ TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
       {kMug + " " + kBin + " --placements " + path("r.json") + " --result 1" + shot, "--result 1: the file has 1"},
       {kMug + " " + kBin + " --placements " + path("r.json") + " --grasps " + path("g.json") + shot,
        "one result file at a time"},
-      {kMug + " " + kBin + " --placements " + path("r.json") + " --trace " + path("t.json") +
-           " --result 0 --node 0" + shot,
+      {kMug + " " + kBin + " --placements " + path("r.json") + " --trace " + path("t.json") + " --result 0 --node 0" +
+           shot,
        "show one of them first"},
       {kMug + " --grasps " + path("g.json") + shot, "little_finger is not a joint of"},
       {kMug + " --plan grasps --steps 0" + shot, "--steps"},

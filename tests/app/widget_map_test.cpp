@@ -93,6 +93,26 @@ TEST_F(WidgetMapTest, AWidgetOutOfSightIsScrolledToWhenWanted) {
   EXPECT_FALSE(map_.find("row 1")) << "scrolled away";
 }
 
+// A number field with its - and + buttons: the field alone, where InputInt draws it (its text, not a button, under the
+// click).
+TEST_F(WidgetMapTest, ANumberFieldIsItsTextNotItsButtons) {
+  float group_x0 = 0, group_x1 = 0, height = 0;
+  frame([&] {
+    int v = 3;
+    ImGui::SetNextItemWidth(140);
+    noteNumberField("depth", 140);
+    ImGui::InputInt("depth", &v);
+    group_x0 = ImGui::GetItemRectMin().x, group_x1 = ImGui::GetItemRectMax().x;  // field, buttons and label
+    height = ImGui::GetFrameHeight();
+  });
+  const auto field = map_.find("depth");
+  ASSERT_TRUE(field);
+  EXPECT_FLOAT_EQ(field->x0, group_x0) << "where the group begins";
+  EXPECT_FLOAT_EQ(field->y1 - field->y0, height);
+  EXPECT_GT(field->x1 - field->x0, 140 / 2) << "most of the item width";
+  EXPECT_LT(field->x1 + 2 * height, group_x1) << "the buttons and the label lie right of it";
+}
+
 TEST_F(WidgetMapTest, WithoutAMapTheWidgetsDrawAndNoteNothing) {
   setWidgetMap(nullptr);
   frame(panel);
