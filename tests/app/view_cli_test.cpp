@@ -81,6 +81,14 @@ Trace placesTrace() {
   return t;
 }
 
+// placesTrace() with two contacts on node 1, of two kinds, apart by more than a contact's ball.
+Trace touchingTrace() {
+  Trace t = placesTrace();
+  t.nodes[1].contacts = {{Vec3(0.1, 0, 0.06), Vec3::UnitZ(), ContactKind::VertexFace},
+                         {Vec3(0.13, 0.03, 0.06), Vec3::UnitZ(), ContactKind::EdgeEdge}};
+  return t;
+}
+
 struct Shares {
   double panel_bg = 0, view_bg = 0;   // ImGui's light window colour in the panel; the renderer's background left of it
   double window_bg = 0;               // ImGui's window colour left of the panel: a window over the picture
@@ -312,10 +320,7 @@ TEST_F(ViewCli, ClicksThePanelsWidgetsByName) {
 // --contact K marks contact K of --node N: a cyan sphere in the picture, absent without it.
 TEST_F(ViewCli, MarksAContactOfTheNode) {
   needXvfb();
-  Trace t = placesTrace();
-  t.nodes[1].contacts = {{Vec3(0.1, 0, 0.06), Vec3::UnitZ(), ContactKind::VertexFace},
-                         {Vec3(0.12, 0.02, 0.06), Vec3::UnitZ(), ContactKind::VertexFace}};
-  writeTrace(t, path("t.json"));
+  writeTrace(touchingTrace(), path("t.json"));
   const std::string base = kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --screenshot ";
   ASSERT_EQ(runViewer(base + path("marked.png") + " --contact 1").code, 0);
   ASSERT_EQ(runViewer(base + path("plain.png")).code, 0);
@@ -407,10 +412,7 @@ TEST_F(ViewCli, OpensTheTracesAndResultFilesGivenAfterTheScene) {
 // unmarks it; a click beside every contact marks none, and says what it landed on (the object, the area, a link).
 TEST_F(ViewCli, SaysWhatAClickOnThePictureLandsOn) {
   needXvfb();
-  Trace t = placesTrace();
-  t.nodes[1].contacts = {{Vec3(0.1, 0, 0.06), Vec3::UnitZ(), ContactKind::VertexFace},
-                         {Vec3(0.13, 0.03, 0.06), Vec3::UnitZ(), ContactKind::EdgeEdge}};
-  writeTrace(t, path("t.json"));
+  writeTrace(touchingTrace(), path("t.json"));
   const std::string base = kMug + " " + kBin + " --trace " + path("t.json") + " --node 1 --screenshot ";
   ASSERT_EQ(runViewer(base + path("marked.png") + " --contact 1").code, 0);
   const Shares marked = shares(render::readPng(path("marked.png")));
