@@ -83,7 +83,7 @@ pkg_check_modules(TEST_IMGUI REQUIRED IMPORTED_TARGET imgui)
 settle_add_test(widget_map_test SOURCES app/widget_map_test.cpp ../app/viewer/widget_map.cpp LIBS PkgConfig::TEST_IMGUI
                 LABELS unit)
 target_include_directories(widget_map_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
-settle_add_test(view_cli_test SOURCES app/view_cli_test.cpp LIBS settle_render_scene settle_io nlohmann_json::nlohmann_json LABELS gui)
+settle_add_test(view_cli_test SOURCES app/view_cli_test.cpp app/view_mouse_test.cpp LIBS settle_render_scene settle_io nlohmann_json::nlohmann_json LABELS gui)
 # The GL code through a GLFW window, which needs a display: under xvfb-run where it is installed (./run installs it)
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
