@@ -33,8 +33,8 @@ namespace {
 // What node n's step moved, where the step began (n and its content `c` in the picture's frame): the object where a
 // placement step started; the links a grasp step moved, where its parent node had them (the hand where the approach
 // started, for a root).
-std::vector<render::PlacedMesh> before(const Trace& trace, const TraceNode& n, const TraceStage& stage,
-                                       const render::SceneContent& c, const GraspScene* hand) {
+std::vector<render::PlacedMesh> before(const Trace& trace, const std::string& file, const TraceNode& n,
+                                       const TraceStage& stage, const render::SceneContent& c, const GraspScene* hand) {
   if (!hand) {
     if (!n.motion || !c.object) return {};
     render::PlacedMesh start = *c.object;
@@ -43,7 +43,7 @@ std::vector<render::PlacedMesh> before(const Trace& trace, const TraceNode& n, c
   }
   if (n.parent < 0) return hand->at(poseBefore(n), n.joints, {}, std::nullopt, "").gripper;
   const TraceNode p = movedBy(stage.frame, trace.nodes[size_t(n.parent)]);
-  requireJoints("nodes[" + std::to_string(p.id) + "].joints", p.joints, *stage.gripper, stage.gripper->source,
+  requireJoints(file + ": nodes[" + std::to_string(p.id) + "].joints", p.joints, *stage.gripper, stage.gripper->source,
                 trace.gripper);
   std::vector<render::PlacedMesh> moved;
   const std::vector<render::PlacedMesh> was = hand->at(p.pose, p.joints, {}, std::nullopt, "").gripper;
@@ -80,7 +80,7 @@ std::vector<TracePicture> traceNodePictures(const Trace& trace, const std::strin
     } else {
       c = placementNodeContent(stage.scene, n);
     }
-    if (stage.before) c.before = before(trace, n, stage, c, hand ? &*hand : nullptr);
+    if (stage.before) c.before = before(trace, file, n, stage, c, hand ? &*hand : nullptr);
     c.title = (stage.scene.title.empty() ? "" : stage.scene.title + "  ") + traceNodeTitle(trace, n);
     pictures.push_back({id, std::move(c)});
   }
