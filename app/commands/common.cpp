@@ -151,9 +151,13 @@ Gripper openGripper(const std::string& urdf, const std::string& hand) {
   return g;
 }
 
-Gripper chooseGripper(std::string urdf, std::string hand, const std::string& trace_gripper, const Scene* scene,
-                      std::string* chosen) {
-  if (urdf.empty()) urdf = trace_gripper;
+Gripper chooseGripper(std::string urdf, std::string hand, const std::string& file_gripper, const std::string& file_hand,
+                      const Scene* scene, std::string* chosen) {
+  if (urdf.empty() && !file_gripper.empty()) {
+    urdf = file_gripper;
+    std::error_code ec;
+    if (hand.empty() && std::filesystem::is_regular_file(file_hand, ec)) hand = file_hand;
+  }
   if (scene) gripperFromScene(*scene, urdf, hand);
   if (urdf.empty()) urdf = defaultGripper();
   if (chosen) *chosen = urdf;

@@ -51,10 +51,11 @@ std::string defaultGripper();
 Gripper openGripper(const std::string& urdf, const std::string& hand);
 
 /// The gripper grasps (and grasp traces) are drawn and planned with: `urdf` and `hand` as given on the command line,
-/// else the URDF `trace_gripper` names (a grasp trace's; may be empty), else the scene's (when given), else the
-/// bundled hand. `chosen` (when given) receives the URDF's path. Throws settle::Error when it does not load.
-Gripper chooseGripper(std::string urdf, std::string hand, const std::string& trace_gripper, const Scene* scene,
-                      std::string* chosen = nullptr);
+/// else the URDF `file_gripper` names (a grasp trace's or result's; may be empty) with its `file_hand` (where that
+/// file is still there), else the scene's (when given), else the bundled hand; hand files otherwise as openGripper()
+/// finds them. `chosen` (when given) receives the URDF's path. Throws settle::Error when it does not load.
+Gripper chooseGripper(std::string urdf, std::string hand, const std::string& file_gripper, const std::string& file_hand,
+                      const Scene* scene, std::string* chosen = nullptr);
 
 /// Throws settle::Error "KEY: NAME is not a joint of GRIPPER_NAME ..." for a joint `gripper` lacks, saying which
 /// gripper the file was `planned` with (its URDF; empty when the file names none) and to give it with --gripper.

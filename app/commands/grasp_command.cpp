@@ -119,6 +119,7 @@ void runGrasp(GraspOptions o) {
   GraspResult r = planGrasps(object, gripper, p, *backend, &trace, {obstacle ? &*obstacle : nullptr}, graspProgress);
   r.object = o.object;
   r.gripper = trace.gripper = o.gripper;
+  r.hand = trace.hand = gripper.hand.source;
   r.device = backendDevice(*backend);
   printSummary(r);
   if (r.grasps.empty()) {
@@ -138,8 +139,8 @@ void runGrasp(GraspOptions o) {
 struct PlanOptions {
   std::string scene, out_dir = "settle-out", backend = "auto", gripper, hand;
   int orientations = 6;
-  int top = 10;        // placements kept, and tried in turn
-  int grasp_top = 10;  // grasps kept
+  int top = 10;                 // placements kept, and tried in turn
+  int grasp_top = 10;           // grasps kept
   std::set<std::string> given;  // options given on the command line: a scene's "planner" values do not replace them
 };
 
@@ -218,6 +219,7 @@ void runPlan(const PlanOptions& o) {
   const Placement& stands = placed.placements[k];
   grasped.object = scene.object.resolved;
   grasped.gripper = grasp_trace.gripper = go.gripper;
+  grasped.hand = grasp_trace.hand = gripper.hand.source;
   grasped.device = backendDevice(*grasp_backend);
   printSummary(grasped);
   std::error_code ec;

@@ -65,7 +65,7 @@ void addGrasp(const SnapshotOptions& o, render::SceneContent& content) {
     throw Error(o.grasps + ": --grasp " + std::to_string(o.grasp) + ": the file has " +
                 std::to_string(r.grasps.size()) + " grasps (0 to " + std::to_string(int(r.grasps.size()) - 1) + ")");
   const std::string urdf = o.gripper.empty() ? r.gripper : o.gripper;
-  const Gripper gripper = openGripper(urdf, o.hand);
+  const Gripper gripper = chooseGripper(o.gripper, o.hand, r.gripper, r.hand, nullptr);
   graspJointValues(o.grasps, r, size_t(o.grasp), gripper, urdf);
   content = graspResultContent(content, gripper, r.grasps[size_t(o.grasp)], o.grasp);
 }
@@ -80,7 +80,7 @@ void addTraceJobs(const SnapshotOptions& o, const render::SceneContent& content,
   stage.before = o.before;
   std::optional<Gripper> gripper;
   if (trace.planner == "grasp") {
-    gripper = chooseGripper(o.gripper, o.hand, trace.gripper, scene);
+    gripper = chooseGripper(o.gripper, o.hand, trace.gripper, trace.hand, scene);
     stage.gripper = &*gripper;
     stage.frame = object;
   } else if (!o.pose.empty()) {

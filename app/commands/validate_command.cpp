@@ -259,7 +259,7 @@ void runValidateGrasps(ValidateOptions o) {
   const std::string urdf = !o.gripper.empty() ? o.gripper : result.gripper;
   Gripper gripper;
   if (!urdf.empty())
-    gripper = openGripper(urdf, o.hand);
+    gripper = chooseGripper(o.gripper, o.hand, result.gripper, result.hand, nullptr);
   else if (!o.hand.empty())
     gripper = openGripper(defaultGripper(), o.hand);
   else {

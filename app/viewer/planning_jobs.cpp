@@ -59,10 +59,12 @@ PlannerSession::Job graspJob(ViewerDocument& doc, const GraspParams& params, int
     PlannerSession::Planned planned;
     Trace& trace = planned.trace;
     trace.gripper = file;
+    trace.hand = gripper->hand.source;
     planned.grasps = planGrasps(o, *gripper, params, *backend, &trace, {obstacle ? &*obstacle : nullptr},
                                 [&](int done, int all) { progress(done, all, trace); });
     planned.grasps->object = object->name;
     planned.grasps->gripper = file;
+    planned.grasps->hand = gripper->hand.source;
     planned.grasps->device = app::backendDevice(*backend);
     return planned;
   };

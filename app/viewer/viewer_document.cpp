@@ -116,7 +116,7 @@ void ViewerDocument::setResults(std::optional<PlacementResult> placements, std::
     if (!inputs_.pose.empty()) throw Error("view: --pose: a placement result gives the object's pose");
   }
   if (grasps) {
-    if (!gripper_) named_gripper_ = grasps->gripper;
+    if (!gripper_) named_gripper_ = grasps->gripper, named_hand_ = grasps->hand;
     const Gripper& g = gripper();
     if (!planned)  // ones planned here were planned with this very gripper
       for (size_t k = 0; k < grasps->grasps.size(); ++k) app::graspJointValues(name, *grasps, k, g, gripper_file_);
@@ -161,8 +161,8 @@ render::SceneContent ViewerDocument::resultContent(int k, const DisplayOptions& 
 
 const Gripper& ViewerDocument::gripper() {
   if (!gripper_)
-    gripper_ = std::make_unique<Gripper>(
-        app::chooseGripper(inputs_.gripper, inputs_.hand, named_gripper_, scene_ ? &*scene_ : nullptr, &gripper_file_));
+    gripper_ = std::make_unique<Gripper>(app::chooseGripper(inputs_.gripper, inputs_.hand, named_gripper_, named_hand_,
+                                                            scene_ ? &*scene_ : nullptr, &gripper_file_));
   return *gripper_;
 }
 
@@ -173,7 +173,7 @@ void ViewerDocument::setTrace(Trace trace, std::string name, bool planned) {
     if (!base_.area) throw Error(name + ": a placement trace is drawn on its area: give one");
     if (!inputs_.pose.empty()) throw Error("view: --pose: a placement trace's nodes give the object's pose");
   } else {
-    if (!gripper_) named_gripper_ = trace.gripper, gripper();
+    if (!gripper_) named_gripper_ = trace.gripper, named_hand_ = trace.hand, gripper();
     if (!planned)  // one planned here was planned with this very gripper
       for (const TraceNode& n : trace.nodes)
         app::requireJoints(name + ": nodes[" + std::to_string(n.id) + "].joints", n.joints, *gripper_, gripper_->source,

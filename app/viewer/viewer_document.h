@@ -109,6 +109,7 @@ class ViewerDocument {
   std::unique_ptr<Gripper> gripper_;  // a fixed address: the trace's stage points at it
   std::string gripper_file_;
   std::string named_gripper_;  // the gripper the first grasp trace (or the grasp result) named: loaded with it
+  std::string named_hand_;     // and its hand file
   std::string results_file_;
   bool results_planned_ = false;
   std::optional<PlacementResult> placements_;

@@ -241,6 +241,32 @@ TEST_F(ViewCli, HoldsThePlannerAfterItsSteps) {
   }
 }
 
+// A grasp file remembers its hand file: the viewer plans grasps with a gripper whose hand file lies neither beside
+// its URDF nor among the bundled ones, when opened from a grasp file planned with it (and refuses without it).
+TEST_F(ViewCli, PlansWithTheHandFileAGraspFileNames) {
+  needXvfb();
+  fs::copy(kAssets + "grippers/settle_hand", path("hand"), fs::copy_options::recursive);
+  fs::create_directories(path("elsewhere"));
+  fs::rename(path("hand/settle_hand.hand.json"), path("elsewhere/custom.hand.json"));
+  const std::string urdf = path("hand/settle_hand.urdf"), hand = path("elsewhere/custom.hand.json");
+  const CliOutcome planned = runSettle("grasp --object " + kMug + " --gripper " + urdf + " --hand " + hand +
+                                       " --top 1 --out " + path("g.json") + " --trace " + path("t.json"));
+  ASSERT_EQ(planned.code, 0) << planned.err;
+  EXPECT_EQ(readGrasps(path("g.json")).hand, hand);
+  EXPECT_EQ(readTrace(path("t.json")).hand, hand);
+  for (const std::string file : {" --grasps " + path("g.json"), " --trace " + path("t.json")}) {
+    const CliOutcome r = runViewer(kMug + file + " --plan grasps --screenshot " + path("v.png"));
+    ASSERT_EQ(r.code, 0) << file << ": " << r.err;
+    EXPECT_NE(r.out.find("planned grasps in"), std::string::npos) << file << ": " << r.out;
+  }
+  // the hand file gone: the gripper has no hand, and the window's message says so instead of planning
+  fs::remove(hand);
+  const CliOutcome gone =
+      runViewer(kMug + " --grasps " + path("g.json") + " --plan grasps --screenshot " + path("v.png"));
+  EXPECT_NE(gone.out.find("no hand description"), std::string::npos) << gone.out << gone.err;
+  EXPECT_EQ(gone.out.find("planned grasps in"), std::string::npos) << gone.out;
+}
+
 TEST_F(ViewCli, BadInputFailsBeforeAnyWindow) {
   writeTrace(placesTrace(), path("t.json"));
   PlacementResult placements;

@@ -1,15 +1,16 @@
 // settle.grasps/1: a round trip compares equal field by field, files written before `weight`, `weak`, `turns` and
 // `passes` still read, and bad files name the file and the key.
 
+#include "settle/io/grasps_io.h"
+
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <limits>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "settle/error.h"
-#include "settle/io/grasps_io.h"
 #include "test_support.h"
 
 namespace settle {
@@ -24,6 +25,7 @@ GraspResult someGrasps() {
   r.device = "2 cores";
   r.object = "objects/mug.obj";
   r.gripper = "settle_hand";
+  r.hand = "hands/settle_hand.hand.json";
   r.candidates = 120;
   r.base_reached = 80;
   r.force_closure = 12;
@@ -59,9 +61,7 @@ GraspResult someGrasps() {
 
 class GraspsIoTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = test::freshTempDir("grasps_io_test");
-  }
+  void SetUp() override { dir_ = test::freshTempDir("grasps_io_test"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;
@@ -73,6 +73,8 @@ TEST_F(GraspsIoTest, RoundTrip) {
   const GraspResult b = readGrasps(path("g.json"));
   EXPECT_EQ(b.object, a.object);
   EXPECT_EQ(b.gripper, a.gripper);
+  EXPECT_EQ(b.hand, a.hand);
+  EXPECT_FALSE(toJson(GraspResult{}).contains("hand")) << "a file without a hand names none";
   EXPECT_EQ(b.force_closure, a.force_closure);
   EXPECT_EQ(b.weak, a.weak);
   EXPECT_EQ(b.behind, a.behind);

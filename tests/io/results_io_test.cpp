@@ -1,17 +1,18 @@
 // settle.placements/1 and settle.trace/1: round trips compare equal field by field; bad files name the file and key;
 // failed writes leave nothing behind.
 
+#include "settle/io/results_io.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "settle/error.h"
 #include "settle/io/atomic_write.h"
-#include "settle/io/results_io.h"
 #include "test_support.h"
 
 namespace settle {
@@ -141,9 +142,7 @@ void expectSameContacts(const Contacts& a, const Contacts& b) {
 
 class ResultsIoTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = test::freshTempDir("results_io_test");
-  }
+  void SetUp() override { dir_ = test::freshTempDir("results_io_test"); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::string write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
@@ -237,10 +236,13 @@ TEST_F(ResultsIoTest, PlacementsFollowTheContract) {
 TEST_F(ResultsIoTest, TraceRoundTrip) {
   Trace a = someTrace();
   a.gripper = "grippers/sdh.urdf";
+  a.hand = "hands/schunk_sdh.hand.json";
   writeTrace(a, path("t.json"));
   const Trace b = readTrace(path("t.json"));
   EXPECT_EQ(a.planner, b.planner);
   EXPECT_EQ(a.gripper, b.gripper);
+  EXPECT_EQ(a.hand, b.hand);
+  EXPECT_FALSE(toJson(someTrace()).contains("hand"));
   EXPECT_FALSE(toJson(someTrace()).contains("gripper"));  // a placement trace names none
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
   for (size_t i = 0; i < a.nodes.size(); ++i) {
@@ -369,8 +371,11 @@ TEST_F(ResultsIoTest, BadPlacementsNameFileAndKey) {
   expectError([](json& j) { j["placements"][0]["pose"][2][1] = true; }, "placements[0].pose[2][1]");
   expectError([](json& j) { j["placements"][0]["pose"][0][0] = 2.0; }, "placements[0].pose");
   expectError([](json& j) { j["placements"][2]["contacts"][1]["kind"] = "corner"; }, "placements[2].contacts[1].kind");
-  expectError([](json& j) { j["placements"][2]["support_hull"][0] = json::array({1, 2}); },
-              "placements[2].support_hull[0]");
+  expectError(
+      [](json& j) {
+        j["placements"][2]["support_hull"][0] = json::array({1, 2});
+      },
+      "placements[2].support_hull[0]");
   expectError([](json& j) { j["placements"][0]["stable"] = 1; }, "placements[0].stable");
   expectError([](json& j) { j["placements"][1]["tipping_margin"] = "steep"; }, "placements[1].tipping_margin");
   expectError([](json& j) { j["placements"][2]["level_margin"] = nullptr; }, "placements[2].level_margin");

@@ -75,6 +75,7 @@ struct GraspTiming {
 
 struct GraspResult {
   std::string backend, device, object, gripper;
+  std::string hand;  // the hand file the gripper was planned with (empty when unknown)
   int candidates = 0;        // approach candidates tried (times presets)
   int base_reached = 0;      // of them, with the base resting on the object
   int force_closure = 0;     // grasps with epsilon > 0

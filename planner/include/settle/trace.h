@@ -79,6 +79,7 @@ struct TraceNode {
 struct Trace {
   std::string planner;  // "placement" or "grasp"
   std::string gripper;  // grasp: the gripper's URDF, as the planner was given it (empty when unknown)
+  std::string hand;     // grasp: the hand file it was planned with (empty when unknown)
   std::vector<TraceNode> nodes;
 };
 

@@ -44,32 +44,34 @@ json toJson(const GraspResult& r) {
                       {"contacts", std::move(contacts)}});
   }
   const GraspTiming& t = r.timing;
-  return {{"schema", kGraspsSchema},
-          {"backend", r.backend},
-          {"device", r.device},
-          {"object", r.object},
-          {"gripper", r.gripper},
-          {"candidates", r.candidates},
-          {"base_reached", r.base_reached},
-          {"force_closure", r.force_closure},
-          {"weak", r.weak},
-          {"behind", r.behind},
-          {"turns", r.turns},
-          {"passes", r.passes},
-          {"timing_ms",
-           {{"total", finite(t.total_ms, "timing_ms.total")},
-            {"translations", finite(t.translations_ms, "timing_ms.translations")},
-            {"rotations", finite(t.rotations_ms, "timing_ms.rotations")},
-            {"contacts", finite(t.contacts_ms, "timing_ms.contacts")},
-            {"quality", finite(t.quality_ms, "timing_ms.quality")}}},
-          {"counts",
-           {{"nodes", t.nodes},
-            {"hand_translations", t.hand_translations},
-            {"hand_rotations", t.hand_rotations},
-            {"translation_queries", t.translations},
-            {"rotation_queries", t.rotations},
-            {"contact_queries", t.contact_queries}}},
-          {"grasps", std::move(grasps)}};
+  json out = {{"schema", kGraspsSchema},
+              {"backend", r.backend},
+              {"device", r.device},
+              {"object", r.object},
+              {"gripper", r.gripper},
+              {"candidates", r.candidates},
+              {"base_reached", r.base_reached},
+              {"force_closure", r.force_closure},
+              {"weak", r.weak},
+              {"behind", r.behind},
+              {"turns", r.turns},
+              {"passes", r.passes},
+              {"timing_ms",
+               {{"total", finite(t.total_ms, "timing_ms.total")},
+                {"translations", finite(t.translations_ms, "timing_ms.translations")},
+                {"rotations", finite(t.rotations_ms, "timing_ms.rotations")},
+                {"contacts", finite(t.contacts_ms, "timing_ms.contacts")},
+                {"quality", finite(t.quality_ms, "timing_ms.quality")}}},
+              {"counts",
+               {{"nodes", t.nodes},
+                {"hand_translations", t.hand_translations},
+                {"hand_rotations", t.hand_rotations},
+                {"translation_queries", t.translations},
+                {"rotation_queries", t.rotations},
+                {"contact_queries", t.contact_queries}}},
+              {"grasps", std::move(grasps)}};
+  if (!r.hand.empty()) out["hand"] = r.hand;
+  return out;
 }
 
 GraspResult graspsFromJson(const json& j, const std::string& file) {
@@ -80,6 +82,7 @@ GraspResult graspsFromJson(const json& j, const std::string& file) {
   out.device = r.string(r.at(j, "", "device"), "device");
   out.object = r.string(r.at(j, "", "object"), "object");
   out.gripper = r.string(r.at(j, "", "gripper"), "gripper");
+  if (j.contains("hand")) out.hand = r.string(j["hand"], "hand");  // later than the first files
   out.candidates = r.integer(r.at(j, "", "candidates"), "candidates");
   out.base_reached = r.integer(r.at(j, "", "base_reached"), "base_reached");
   out.force_closure = r.integer(r.at(j, "", "force_closure"), "force_closure");

@@ -1,16 +1,15 @@
 // settle.placements/1 and settle.trace/1 in and out.
 #include "settle/io/results_io.h"
-#include "json_support.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
 
-#include <nlohmann/json.hpp>
-
+#include "json_support.h"
 #include "settle/error.h"
 
 namespace settle {
@@ -38,18 +37,19 @@ json motionJson(const std::optional<TraceMotion>& m, const std::string& key) {
 
 json stabilityJson(const std::optional<Stability>& s, const std::string& key) {
   if (!s) return nullptr;
-  return {{"stable", s->stable},
-          {"com", vec(s->com, key + ".com")},
-          {"com_projection", vec(s->com_projection, key + ".com_projection")},
-          {"plane", {{"point", vec(s->plane_point, key + ".plane.point")},
-                     {"normal", vec(s->plane_normal, key + ".plane.normal")}}},
-          {"hull", points(s->hull, key + ".hull")},
-          {"failure_direction", vec(s->failure_direction, key + ".failure_direction")},
-          {"gravity", vec(s->gravity, key + ".gravity")},
-          {"leaning", s->leaning},
-          {"sliding", s->sliding},
-          {"cradled", s->cradled},
-          {"reason", s->reason}};
+  return {
+      {"stable", s->stable},
+      {"com", vec(s->com, key + ".com")},
+      {"com_projection", vec(s->com_projection, key + ".com_projection")},
+      {"plane",
+       {{"point", vec(s->plane_point, key + ".plane.point")}, {"normal", vec(s->plane_normal, key + ".plane.normal")}}},
+      {"hull", points(s->hull, key + ".hull")},
+      {"failure_direction", vec(s->failure_direction, key + ".failure_direction")},
+      {"gravity", vec(s->gravity, key + ".gravity")},
+      {"leaning", s->leaning},
+      {"sliding", s->sliding},
+      {"cradled", s->cradled},
+      {"reason", s->reason}};
 }
 
 std::optional<TraceMotion> readMotion(const Reader& r, const json& j, const std::string& key) {
@@ -105,8 +105,8 @@ json toJson(const PlacementResult& result) {
             {"initial_positions", result.initial_positions},
             {"stable_count", result.stable_count}};
   j["timing_ms"] = {{"total", finite(t.total_ms, "timing_ms.total")},
-                    {"first_stable", t.first_stable_ms < 0 ? json(nullptr)
-                                                           : json(finite(t.first_stable_ms, "timing_ms.first_stable"))},
+                    {"first_stable",
+                     t.first_stable_ms < 0 ? json(nullptr) : json(finite(t.first_stable_ms, "timing_ms.first_stable"))},
                     {"translations", finite(t.translations_ms, "timing_ms.translations")},
                     {"rotations", finite(t.rotations_ms, "timing_ms.rotations")},
                     {"contacts", finite(t.contacts_ms, "timing_ms.contacts")}};
@@ -162,6 +162,7 @@ json toJson(const Trace& trace) {
   }
   json j = {{"schema", kTraceSchema}, {"planner", trace.planner}};
   if (!trace.gripper.empty()) j["gripper"] = trace.gripper;
+  if (!trace.hand.empty()) j["hand"] = trace.hand;
   j["nodes"] = std::move(nodes);
   return j;
 }
@@ -220,6 +221,7 @@ Trace traceFromJson(const json& j, const std::string& file) {
   Trace out;
   out.planner = r.string(r.at(j, "", "planner"), "planner");
   if (j.contains("gripper")) out.gripper = r.string(j["gripper"], "gripper");
+  if (j.contains("hand")) out.hand = r.string(j["hand"], "hand");
   const json& nodes = r.array(r.at(j, "", "nodes"), "nodes");
   out.nodes.reserve(nodes.size());
   for (size_t i = 0; i < nodes.size(); ++i) {
@@ -244,7 +246,8 @@ Trace traceFromJson(const json& j, const std::string& file) {
     n.pose = r.pose(r.at(nj, k, "pose"), k + ".pose");
     if (nj.contains("joints")) {
       const json& joints = nj["joints"];
-      if (!joints.is_object()) r.fail(k + ".joints", "expected an object (name -> angle), got " + std::string(joints.type_name()));
+      if (!joints.is_object())
+        r.fail(k + ".joints", "expected an object (name -> angle), got " + std::string(joints.type_name()));
       for (const auto& [name, angle] : joints.items()) n.joints[name] = r.number(angle, k + ".joints." + name);
     }
     n.motion = readMotion(r, r.at(nj, k, "motion"), k + ".motion");
@@ -273,7 +276,9 @@ void writePlacements(const PlacementResult& result, const std::string& path) {
   writeFile(j.dump(1) + "\n", path);
 }
 
-PlacementResult readPlacements(const std::string& path) { return placementsFromJson(parseFile(path, "placements"), path); }
+PlacementResult readPlacements(const std::string& path) {
+  return placementsFromJson(parseFile(path, "placements"), path);
+}
 
 void writeTrace(const Trace& trace, const std::string& path) {
   json j;
@@ -284,7 +289,8 @@ void writeTrace(const Trace& trace, const std::string& path) {
   }
   // one node a line: traces run to many thousands of nodes, and this keeps them small and greppable
   std::string text = "{\"schema\": " + j["schema"].dump() + ", \"planner\": " + j["planner"].dump() +
-                     (j.contains("gripper") ? ", \"gripper\": " + j["gripper"].dump() : "") + ", \"nodes\": [";
+                     (j.contains("gripper") ? ", \"gripper\": " + j["gripper"].dump() : "") +
+                     (j.contains("hand") ? ", \"hand\": " + j["hand"].dump() : "") + ", \"nodes\": [";
   const json& nodes = j["nodes"];
   for (size_t i = 0; i < nodes.size(); ++i) text += (i ? ",\n  " : "\n  ") + nodes[i].dump();
   text += nodes.empty() ? "]}\n" : "\n]}\n";
