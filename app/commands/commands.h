@@ -1,9 +1,9 @@
 #pragma once
 // Each subcommand registers itself on the root CLI11 app; one file per command.
+#include <CLI/CLI.hpp>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
+#include "settle/grasp.h"
 #include "settle/placement.h"
 
 namespace settle::app {
@@ -24,7 +24,7 @@ void addViewCommand(CLI::App& root);
 /// What settle place prints when it is done: the run's figures and the ranked placements.
 void printPlacementSummary(const PlacementResult& r);
 
-/// settle demo's second half: grasps of the scene's object (alone, as a robot picks it up) into OUT_DIR.
-void runDemoGrasps(const std::string& scene, const std::string& out_dir);
+/// settle demo's second half: grasps of the scene's object (alone, as a robot picks it up) into OUT_DIR; returns them.
+GraspResult runDemoGrasps(const std::string& scene, const std::string& out_dir);
 
 }  // namespace settle::app

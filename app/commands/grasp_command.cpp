@@ -68,7 +68,7 @@ void printSummary(const GraspResult& r) {
                 g.quality.weight, g.contacts.size(), g.candidate, g.trace_node, g.preset.c_str());
 }
 
-void runGrasp(GraspOptions o) {
+GraspResult runGrasp(GraspOptions o) {
   Mesh object;
   std::optional<Mesh> obstacle;
   Pose world = Pose::Identity();  // where the object stands: the pictures show it there
@@ -134,6 +134,7 @@ void runGrasp(GraspOptions o) {
         writeGraspPictures(object, obstacle ? &*obstacle : nullptr, gripper, r, &trace, o.snapshot, o.top, world);
     std::printf("  wrote %zu pictures to %s\n", files.size(), o.snapshot.c_str());
   }
+  return r;
 }
 
 struct PlanOptions {
@@ -249,7 +250,7 @@ void runPlan(const PlanOptions& o) {
 
 }  // namespace
 
-void runDemoGrasps(const std::string& scene_path, const std::string& out_dir) {
+GraspResult runDemoGrasps(const std::string& scene_path, const std::string& out_dir) {
   const Scene scene = loadScene(scene_path);
   GraspOptions o;
   o.object = scene.object.resolved;
@@ -260,7 +261,7 @@ void runDemoGrasps(const std::string& scene_path, const std::string& out_dir) {
   o.out = (fs::path(out_dir) / "grasps.json").string();
   o.trace = (fs::path(out_dir) / "grasp_trace.json").string();
   o.snapshot = (fs::path(out_dir) / "grasp_pictures").string();
-  runGrasp(o);
+  return runGrasp(o);
 }
 
 void addPlanCommand(CLI::App& root) {

@@ -13,7 +13,6 @@
 #include "commands/placement_pictures.h"
 #include "settle/error.h"
 #include "settle/io/atomic_write.h"
-#include "settle/io/grasps_io.h"
 #include "settle/io/mesh_io.h"
 #include "settle/io/results_io.h"
 #include "settle/io/scene.h"
@@ -73,7 +72,7 @@ int deepestNode(const Trace& trace) {
 
 // Loads, plans, and writes what was asked for. Bad input writes nothing; a run that finds no stable placement writes
 // only the trace, to debug it by, and fails.
-void runPlace(PlaceOptions o) {
+PlacementResult runPlace(PlaceOptions o) {
   Mesh object, area;
   Pose object_pose = Pose::Identity();
   PlacementParams p;
@@ -126,6 +125,7 @@ void runPlace(PlaceOptions o) {
     const auto files = writePlacementPictures(object, area, r, trace, o.snapshot, o.top);
     std::printf("  wrote %zu pictures to %s\n", files.size(), o.snapshot.c_str());
   }
+  return r;
 }
 
 struct DemoOptions {
@@ -218,13 +218,11 @@ void addPlaceCommand(CLI::App& root) {
     o.trace = (fs::path(d->out_dir) / "trace.json").string();
     o.snapshot = (fs::path(d->out_dir) / "pictures").string();
     o.top = 5;
-    runPlace(o);
+    const PlacementResult placed = runPlace(o);
     std::printf("\n  grasps of the object with the bundled hand:\n");
-    runDemoGrasps(o.scene, d->out_dir);
+    const GraspResult grasped = runDemoGrasps(o.scene, d->out_dir);
     const std::string report = (fs::path(d->out_dir) / "report.md").string();
-    writeFileAtomically(demoReport(loadScene(o.scene), readPlacements(o.out),
-                                   readGrasps((fs::path(d->out_dir) / "grasps.json").string()), d->out_dir),
-                        report);
+    writeFileAtomically(demoReport(loadScene(o.scene), placed, grasped, d->out_dir), report);
     std::printf("\n  wrote %s: what was planned, the tables and the pictures, on one page\n", report.c_str());
     // where to look next: every step of both planners is in the traces
     const std::string out = d->out_dir;
